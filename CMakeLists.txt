@@ -1,0 +1,41 @@
+# opencv_poly4: standalone build against the system OpenCV (Debian 12: OpenCV 4.6, Eigen 3.4, Ceres 2.1).
+cmake_minimum_required(VERSION 3.16)
+project(opencv_poly4 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(POLY4_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POLY4_BUILD_SAMPLES "Build the samples" ON)
+
+include(GNUInstallDirs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2 REQUIRED)
+
+add_subdirectory(modules/poly4)
+
+if(POLY4_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+if(POLY4_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# find_package(opencv_poly4) for installed trees
+include(CMakePackageConfigHelpers)
+set(POLY4_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/opencv_poly4)
+configure_package_config_file(cmake/opencv_poly4Config.cmake.in
+  ${CMAKE_BINARY_DIR}/opencv_poly4Config.cmake INSTALL_DESTINATION ${POLY4_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/opencv_poly4ConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/opencv_poly4Config.cmake ${CMAKE_BINARY_DIR}/opencv_poly4ConfigVersion.cmake
+  DESTINATION ${POLY4_CMAKE_DIR})
+install(EXPORT opencv_poly4Targets DESTINATION ${POLY4_CMAKE_DIR})

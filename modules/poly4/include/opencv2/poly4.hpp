@@ -1,0 +1,109 @@
+#ifndef OPENCV_POLY4_HPP
+#define OPENCV_POLY4_HPP
+
+#include <opencv2/core.hpp>
+#include <opencv2/calib3d.hpp>
+
+#include "opencv2/poly4/p4p.hpp"
+
+/**
+@defgroup poly4 Polynomial perspective-4-point pose (SOLVEPNP_POLY4)
+
+The perspective-4-point solver of D. Lehavi and B. Osserman, "A polynomial formula for the perspective
+four points problem" (2025), behind the calling conventions of cv::solvePnP, cv::solvePnPGeneric and a
+Ceres Levenberg-Marquardt refinement.
+
+How a pose is computed for SOLVEPNP_POLY4:
+ 1. image points are undistorted to normalized rays (cv::undistortPoints when distortion is given);
+ 2. for a 4-tuple, each correspondence plays L_3 in turn; for each choice the invariants of §2.4 give
+    the quadrics Q_0..Q_3 (Appendix A), whose roots give 16 depth combinations ranked by the residual
+    of equations (4); the best 4 are polished by Gauss-Newton on equations (4);
+ 3. the depths give camera-frame points, Horn's absolute orientation gives R, t;
+ 4. the candidate poses are ranked by reprojection error over all points and the best few are refined
+    by Levenberg-Marquardt (ceres::TinySolver) on the pixel reprojection error with the full
+    distortion model.
+With more than 4 points (no outliers assumed, as for cv::solvePnP), several well-spread 4-subsets seed
+step 4, scored and refined on all points.
+
+cv::solvePnP cannot be given a new flag from outside (its dispatcher rejects unknown flags), so this
+module has its own functions with the same signatures: SOLVEPNP_POLY4 is solved here and every other
+flag is passed to OpenCV unchanged (results and errors are then OpenCV's own).
+*/
+
+namespace cv { namespace poly4 {
+
+//! @addtogroup poly4
+//! @{
+
+enum
+{
+    /** The Lehavi-Osserman solver. 100 is used by no cv::SolvePnPMethod or USAC flag of OpenCV 4.x
+    (0-8 and 32-38) or 5.x (0-6). */
+    SOLVEPNP_POLY4 = 100
+};
+
+//! Loss applied to each point's reprojection error in solvePnPRefineCeres.
+enum RefineLoss
+{
+    REFINE_LOSS_TRIVIAL = 0,  //!< plain least squares (ceres::TinySolver)
+    REFINE_LOSS_HUBER = 1,    //!< ceres::HuberLoss(lossScale) (ceres::Solve)
+    REFINE_LOSS_CAUCHY = 2    //!< ceres::CauchyLoss(lossScale) (ceres::Solve)
+};
+
+/** @brief Finds an object pose from 3D-2D point correspondences; a drop-in for cv::solvePnP.
+
+@param objectPoints Nx3 1-channel or 1xN/Nx1 3-channel array, or vector<Point3f/Point3d>, float or double.
+@param imagePoints Nx2 1-channel or 1xN/Nx1 2-channel array, or vector<Point2f/Point2d>, float or double.
+@param cameraMatrix 3x3 float or double camera matrix (fx, fy > 0; skew is ignored as OpenCV does).
+@param distCoeffs empty, or 4, 5, 8, 12 or 14 distortion coefficients of OpenCV's model.
+@param rvec output rotation vector (Rodrigues); 3x1 CV_64F unless a float output was preallocated.
+@param tvec output translation vector, the same conventions.
+@param useExtrinsicGuess for SOLVEPNP_POLY4: refine from the given rvec, tvec instead of solving.
+@param flags SOLVEPNP_POLY4, or any cv::SolvePnPMethod (forwarded to cv::solvePnP).
+
+For SOLVEPNP_POLY4 it needs N >= 4 and returns false, leaving rvec and tvec unchanged, for degenerate
+data: collinear or (N = 4) coincident object points, rays nearly orthogonal to every choice of L_3, or
+no pose found that puts every object point in front of the camera. A returned pose always has every
+point in front of the camera; like cv::solvePnP it is the best found, however large its error. Bad input (too few points, counts that
+differ, NaN or Inf, wrong types or shapes, an invalid camera matrix or distortion vector) raises
+cv::Exception with a message that names the problem.
+*/
+CV_EXPORTS_W bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                           InputArray distCoeffs, OutputArray rvec, OutputArray tvec,
+                           bool useExtrinsicGuess = false, int flags = cv::SOLVEPNP_ITERATIVE);
+
+/** @brief All plausible poses; a drop-in for cv::solvePnPGeneric.
+
+For SOLVEPNP_POLY4 it returns the distinct refined solutions whose RMS reprojection error is at most
+twice the best plus 0.1% of the mean focal length (in pixels) - for instance both poses of a planar
+square seen nearly head-on - sorted by ascending RMS reprojection error; 0 for degenerate data (see
+solvePnP). Outputs follow cv::solvePnPGeneric: rvecs/tvecs get one 3x1 vector per solution (CV_64F
+unless the caller fixed the type), reprojectionError one RMS value per solution.
+*/
+CV_EXPORTS_W int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                 InputArray distCoeffs, OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs,
+                                 bool useExtrinsicGuess = false, int flags = cv::SOLVEPNP_ITERATIVE,
+                                 InputArray rvec = noArray(), InputArray tvec = noArray(),
+                                 OutputArray reprojectionError = noArray());
+
+/** @brief Levenberg-Marquardt refinement of a pose in Ceres, on the pixel reprojection error with
+OpenCV's distortion model; the counterpart of cv::solvePnPRefineLM.
+
+@param objectPoints, imagePoints, cameraMatrix, distCoeffs as for solvePnP (N >= 3).
+@param rvec, tvec the initial pose, refined in place: 3x1 or 1x3, CV_32F or CV_64F (kept).
+@param criteria maxCount iterations (COUNT) and epsilon, the relative step size that ends the run (EPS).
+@param loss a RefineLoss. REFINE_LOSS_TRIVIAL runs ceres::TinySolver (about 3 us for 4 points);
+Huber and Cauchy run ceres::Solve with that loss on each point (about 20 us and more).
+@param lossScale the scale of the robust loss, in pixels.
+*/
+CV_EXPORTS_W void solvePnPRefineCeres(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                      InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec,
+                                      TermCriteria criteria = TermCriteria(TermCriteria::EPS + TermCriteria::COUNT,
+                                                                           20, FLT_EPSILON),
+                                      int loss = REFINE_LOSS_TRIVIAL, double lossScale = 1.0);
+
+//! @}
+
+}}  // namespace cv::poly4
+
+#endif

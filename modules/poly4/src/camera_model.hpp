@@ -1,0 +1,54 @@
+// OpenCV's pinhole camera with its distortion model (k1..k6, p1, p2, s1..s4, tau_x, tau_y), written
+// once as a template so that the Ceres cost functor (Jets) and the plain evaluation share it.
+#ifndef OPENCV_POLY4_CAMERA_MODEL_HPP
+#define OPENCV_POLY4_CAMERA_MODEL_HPP
+
+#include <opencv2/core.hpp>
+
+namespace cv { namespace poly4 { namespace detail {
+
+struct CameraModel
+{
+    double fx = 1, fy = 1, cx = 0, cy = 0;
+    double k[14] = {};       //!< k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x tau_y (zeros where not given)
+    bool distorted = false;  //!< any of k is non-zero
+    bool tilted = false;     //!< tau_x or tau_y is non-zero
+    Matx33d tilt = Matx33d::eye();  //!< OpenCV's tilt projection matrix (computeTiltProjectionMatrix)
+
+    //! Fills the model from a 3x3 double camera matrix and 0/4/5/8/12/14 distortion coefficients.
+    void set(const Matx33d& K, const std::vector<double>& dist);
+};
+
+//! Pixel coordinates of the camera-frame point X (X[2] != 0), as cv::projectPoints computes them.
+template <typename T>
+inline void projectCameraPoint(const CameraModel& m, const T X[3], T uv[2])
+{
+    const T iz = T(1.0) / X[2];
+    T x = X[0] * iz, y = X[1] * iz;
+    if (m.distorted)
+    {
+        const double* k = m.k;
+        const T r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+        const T radial = (T(1.0) + k[0] * r2 + k[1] * r4 + k[4] * r6) / (T(1.0) + k[5] * r2 + k[6] * r4 + k[7] * r6);
+        const T a1 = T(2.0) * x * y, a2 = r2 + T(2.0) * x * x, a3 = r2 + T(2.0) * y * y;
+        const T xd = x * radial + k[2] * a1 + k[3] * a2 + k[8] * r2 + k[9] * r4;
+        const T yd = y * radial + k[2] * a3 + k[3] * a1 + k[10] * r2 + k[11] * r4;
+        x = xd;
+        y = yd;
+        if (m.tilted)
+        {
+            const Matx33d& t = m.tilt;
+            const T w = T(1.0) / (t(2, 0) * x + t(2, 1) * y + T(t(2, 2)));
+            const T xt = (t(0, 0) * x + t(0, 1) * y + T(t(0, 2))) * w;
+            const T yt = (t(1, 0) * x + t(1, 1) * y + T(t(1, 2))) * w;
+            x = xt;
+            y = yt;
+        }
+    }
+    uv[0] = m.fx * x + T(m.cx);
+    uv[1] = m.fy * y + T(m.cy);
+}
+
+}}}  // namespace cv::poly4::detail
+
+#endif

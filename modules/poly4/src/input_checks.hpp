@@ -1,0 +1,27 @@
+// Reading and checking the arrays the solvePnP family takes, with errors that name what is wrong.
+#ifndef OPENCV_POLY4_INPUT_CHECKS_HPP
+#define OPENCV_POLY4_INPUT_CHECKS_HPP
+
+#include <opencv2/core.hpp>
+
+namespace cv { namespace poly4 { namespace detail {
+
+struct PnPInput
+{
+    std::vector<Vec3d> objectPoints;
+    std::vector<Vec2d> imagePoints;  //!< pixels, as given
+    Matx33d cameraMatrix;
+    std::vector<double> distCoeffs;  //!< 0, 4, 5, 8, 12 or 14 values
+};
+
+/** Reads and checks the inputs of solvePnP-like functions; throws cv::Exception (StsBadArg,
+StsBadSize, StsUnmatchedSizes, StsOutOfRange) naming `func` and the argument. */
+void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                  InputArray distCoeffs, int minPoints, PnPInput& out);
+
+//! Reads a pose (3x1 or 1x3 CV_32F/CV_64F rvec and tvec, finite) into params = (rvec, tvec).
+void readPose(const char* func, InputArray rvec, InputArray tvec, double params[6]);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

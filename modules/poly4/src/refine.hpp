@@ -1,0 +1,29 @@
+// Levenberg-Marquardt refinement of a pose on the pixel reprojection error, in Ceres.
+#ifndef OPENCV_POLY4_REFINE_HPP
+#define OPENCV_POLY4_REFINE_HPP
+
+#include "camera_model.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+struct RefineSettings
+{
+    int maxIterations = 20;
+    double parameterTolerance = 1e-10;  //!< stop when |step| <= tol * (|params| + tol)
+    int loss = 0;                       //!< a cv::poly4::RefineLoss
+    double lossScale = 1.0;             //!< pixels
+};
+
+/** Refines params = (rvec, tvec) in place. A trivial loss runs ceres::TinySolver (dense LM for small
+problems, no allocation per iteration beyond its buffers); a Huber or Cauchy loss runs ceres::Solve
+with that LossFunction on each point's 2-vector residual. Returns the number of iterations. */
+int refinePose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+               double params[6], const RefineSettings& settings);
+
+//! Sum of squared pixel reprojection errors; `inFront` tells whether every point has camera depth > 0.
+double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n,
+                                const CameraModel& camera, const double params[6], bool* inFront = nullptr);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The README's second command: install what is missing, build, run every test (CTest).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh
+bash scripts/build.sh
+# the generated coefficient header must match its generator (needs sympy, a development-time tool)
+if python3 -c "import sympy" 2>/dev/null; then
+  python3 tools/gen_quadric_coeffs.py --check
+else
+  echo "(sympy not installed: skipped the check that the generated coefficients are up to date)"
+fi
+ctest --test-dir build --output-on-failure -j "$(nproc)"

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+
+add_executable(opencv_poly4_test
+  test_main.cpp
+  test_example38.cpp
+  test_p4p_core.cpp
+  test_solvepnp_accuracy.cpp
+  test_solvepnp_inputs.cpp
+  test_bad_input.cpp
+  test_degenerate.cpp
+  test_refine_ceres.cpp
+  test_noise_comparison.cpp
+  noise_study.cpp
+)
+target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
+include(GoogleTest)
+gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60)
+
+# prints the side-by-side table of issue 2 (method x noise x median / p90 / p99)
+add_executable(poly4_accuracy_table accuracy_table.cpp noise_study.cpp)
+target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
+
+# cmake --install into a temporary prefix, then build and run a find_package(opencv_poly4) app against it
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)

@@ -1,0 +1,7 @@
+# A C++ OpenCV app that uses an installed opencv_poly4 the way users will.
+cmake_minimum_required(VERSION 3.16)
+project(poly4_install_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(opencv_poly4 REQUIRED)
+add_executable(app app.cpp)
+target_link_libraries(app opencv_poly4)

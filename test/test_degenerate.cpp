@@ -1,0 +1,106 @@
+// Degenerate but finite data returns false (and leaves the outputs alone), never a NaN pose.
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+
+const Matx33d K(500, 0, 320, 0, 500, 240, 0, 0, 1);
+
+bool solveKeeps(const vector<Point3d>& obj, const vector<Point2d>& img)
+{
+    Mat r = Mat::ones(3, 1, CV_64F), t = Mat::ones(3, 1, CV_64F);
+    const bool ok = poly4::solvePnP(obj, img, K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4);
+    if (!ok)
+    {
+        EXPECT_EQ(norm(r, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "rvec changed on failure";
+        EXPECT_EQ(norm(t, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "tvec changed on failure";
+    }
+    else
+    {
+        EXPECT_TRUE(cv::checkRange(r) && cv::checkRange(t)) << "NaN pose reported as success";
+    }
+    vector<Mat> rs, ts;
+    EXPECT_EQ(poly4::solvePnPGeneric(obj, img, K, noArray(), rs, ts, false, poly4::SOLVEPNP_POLY4) > 0, ok);
+    return ok;
+}
+
+vector<Point2d> project(const vector<Point3d>& obj, const Vec3d& r = Vec3d(0.1, 0.2, 0.1),
+                        const Vec3d& t = Vec3d(0, 0, 5))
+{
+    vector<Point2d> img;
+    projectPoints(obj, r, t, K, noArray(), img);
+    return img;
+}
+
+TEST(Poly4_Degenerate, coincident_object_points)
+{
+    const vector<Point3d> obj = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 1}};
+    EXPECT_FALSE(solveKeeps(obj, project(obj)));
+}
+
+TEST(Poly4_Degenerate, collinear_object_points)
+{
+    for (int n : {4, 7})
+    {
+        vector<Point3d> obj;
+        for (int i = 0; i < n; i++)
+            obj.push_back(Point3d(i, 2 * i, -i));
+        EXPECT_FALSE(solveKeeps(obj, project(obj))) << n;
+    }
+    const vector<Point3d> same(5, Point3d(1, 2, 3));
+    EXPECT_FALSE(solveKeeps(same, project(same)));
+}
+
+TEST(Poly4_Degenerate, points_behind_the_camera)
+{
+    // Points behind the camera project like points in front mirrored through the centre; POLY4 only
+    // returns poses with every point in front: false, or an in-front pose (never one behind).
+    const vector<Point3d> obj = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0.5}};
+    RNG rng(9);
+    int returnedFalse = 0;
+    for (int c = 0; c < 100; c++)
+    {
+        const Vec3d r(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+        const Vec3d t(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-3.0, -1.5));
+        const vector<Point3d> sub(obj.begin(), obj.begin() + 4 + c % 2);
+        const vector<Point2d> img = project(sub, r, t);
+        Mat rvec, tvec;
+        if (!poly4::solvePnP(sub, img, K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4))
+        {
+            returnedFalse++;
+            continue;
+        }
+        Matx33d R;
+        Rodrigues(rvec, R);
+        for (const Point3d& p : sub)
+            EXPECT_GT((R * Vec3d(p) + Vec3d(tvec))[2], 0) << "case " << c;
+    }
+    std::cout << returnedFalse << " of 100 returned false" << std::endl;
+}
+
+TEST(Poly4_Degenerate, rays_orthogonal_to_every_axis)
+{
+    // four rays at 90 degrees from each neighbour (image points far out along +-x, +-y): every choice
+    // of L_3 has a ray orthogonal to it
+    const vector<Point3d> obj = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0.5}};
+    const double far = 1e7;
+    const vector<Point2d> img = {{320 + far, 240}, {320, 240 + far}, {320 - far, 240}, {320, 240 - far}};
+    EXPECT_FALSE(solveKeeps(obj, img));
+}
+
+TEST(Poly4_Degenerate, random_garbage_never_gives_a_nan_pose)
+{
+    RNG rng(5);
+    for (int c = 0; c < 300; c++)
+    {
+        vector<Point3d> obj(4 + c % 3);
+        vector<Point2d> img(obj.size());
+        for (size_t i = 0; i < obj.size(); i++)
+        {
+            obj[i] = Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+            img[i] = Point2d(rng.uniform(0.0, 640.0), rng.uniform(0.0, 480.0));
+        }
+        solveKeeps(obj, img);
+    }
+}
+
+}}  // namespace opencv_test

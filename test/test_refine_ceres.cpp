@@ -1,0 +1,87 @@
+// solvePnPRefineCeres against cv::solvePnPRefineLM, the distortion models, the robust losses.
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+
+struct NoisyScene
+{
+    vector<Point3d> obj;
+    vector<Point2d> img;
+    Matx33d K = Matx33d(700, 0, 330, 0, 710, 250, 0, 0, 1);
+    Vec3d rvec = Vec3d(-0.3, 0.4, 0.2), tvec = Vec3d(0.2, 0.1, 7);
+    NoisyScene(int n, const vector<double>& dist, double noise, unsigned seed)
+    {
+        RNG rng(seed);
+        for (int i = 0; i < n; i++)
+            obj.push_back(Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+        projectPoints(obj, rvec, tvec, K, dist, img);
+        for (Point2d& p : img)
+            p += Point2d(rng.gaussian(noise), rng.gaussian(noise));
+    }
+};
+
+double rmsError(const NoisyScene& s, const vector<double>& dist, InputArray r, InputArray t)
+{
+    vector<Point2d> proj;
+    projectPoints(s.obj, r, t, s.K, dist, proj);
+    return norm(proj, s.img, NORM_L2) / std::sqrt(2.0 * s.obj.size());
+}
+
+TEST(Poly4_RefineCeres, agrees_with_solvePnPRefineLM)
+{
+    const vector<vector<double>> models = {
+        {}, {-0.1, 0.02, 0.001, -0.001}, {-0.1, 0.02, 0.001, -0.001, 0.01},
+        {-0.1, 0.02, 0.001, -0.001, 0.01, 0.01, 0.001, 0.002},
+        {-0.1, 0.02, 0.001, -0.001, 0.01, 0.01, 0.001, 0.002, 0.001, 0.0005, -0.001, 0.0002},
+        {-0.1, 0.02, 0.001, -0.001, 0.01, 0.01, 0.001, 0.002, 0.001, 0.0005, -0.001, 0.0002, 0.02, -0.01},
+    };
+    for (int n : {4, 12, 100})
+        for (const vector<double>& d : models)
+        {
+            const NoisyScene s(n, d, 0.7, 100 + n);
+            Mat r0 = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t0 = (Mat_<double>(3, 1) << 0.3, 0.0, 6.5);
+            Mat rC = r0.clone(), tC = t0.clone(), rL = r0.clone(), tL = t0.clone();
+            const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12);
+            poly4::solvePnPRefineCeres(s.obj, s.img, s.K, d, rC, tC, crit);
+            solvePnPRefineLM(s.obj, s.img, s.K, d, rL, tL, crit);
+            const std::string what = format("n = %d, %d coefficients", n, int(d.size()));
+            // the same least-squares minimum
+            EXPECT_LT(norm(rC, rL), 1e-6) << what;
+            EXPECT_LT(norm(tC, tL), 1e-6 * norm(tL)) << what;
+            EXPECT_LE(rmsError(s, d, rC, tC), rmsError(s, d, rL, tL) + 1e-9) << what;
+            EXPECT_LT(rmsError(s, d, rC, tC), rmsError(s, d, r0, t0)) << what;
+        }
+}
+
+TEST(Poly4_RefineCeres, keeps_the_callers_layout_and_depth)
+{
+    const NoisyScene s(8, {}, 0.5, 1);
+    Mat r = (Mat_<float>(1, 3) << -0.25f, 0.45f, 0.15f), t = (Mat_<float>(1, 3) << 0.3f, 0.f, 6.5f);
+    const float* rData = r.ptr<float>();
+    poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t);
+    EXPECT_EQ(r.type(), CV_32FC1);
+    EXPECT_EQ(r.size(), Size(3, 1));
+    EXPECT_EQ(r.ptr<float>(), rData) << "refined in place";
+    EXPECT_LT(norm(Vec3d(r.at<float>(0), r.at<float>(1), r.at<float>(2)) - s.rvec), 0.02);
+}
+
+TEST(Poly4_RefineCeres, robust_losses_resist_outliers)
+{
+    NoisyScene s(30, {}, 0.5, 2);
+    for (int i = 0; i < 5; i++)  // one point in six moved by 40-80 px
+        s.img[6 * i] += Point2d(40 + 8 * i, -60 + 4 * i);
+    double errTrivial = 0;
+    for (int loss : {poly4::REFINE_LOSS_TRIVIAL, poly4::REFINE_LOSS_HUBER, poly4::REFINE_LOSS_CAUCHY})
+    {
+        Mat r = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t = (Mat_<double>(3, 1) << 0.3, 0.0, 6.5);
+        poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
+                                   TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-10), loss, 2.0);
+        const double err = norm(r, Mat(s.rvec)) + norm(t, Mat(s.tvec)) / norm(s.tvec);
+        if (loss == poly4::REFINE_LOSS_TRIVIAL)
+            errTrivial = err;
+        else
+            EXPECT_LT(err, 0.5 * errTrivial) << "loss " << loss;
+    }
+}
+
+}}  // namespace opencv_test

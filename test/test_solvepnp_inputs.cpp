@@ -1,0 +1,228 @@
+// Input layouts and output conventions of cv::solvePnP / solvePnPGeneric, for SOLVEPNP_POLY4
+// (after the input_type and inputShape tests of OpenCV's test_solvepnp_ransac.cpp).
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+
+struct Scene
+{
+    vector<Point3d> obj;
+    vector<Point2d> img;
+    Matx33d K = Matx33d(800, 0, 320, 0, 780, 250, 0, 0, 1);
+    Vec3d rvec = Vec3d(0.2, -0.3, 0.1), tvec = Vec3d(0.1, -0.2, 6);
+    explicit Scene(int n)
+    {
+        RNG rng(7);
+        for (int i = 0; i < n; i++)
+            obj.push_back(Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+        projectPoints(obj, rvec, tvec, K, noArray(), img);
+    }
+};
+
+void expectPose(InputArray rvec, InputArray tvec, const Scene& s, double tol, const std::string& what)
+{
+    Mat r, t;
+    rvec.getMat().convertTo(r, CV_64F);
+    tvec.getMat().convertTo(t, CV_64F);
+    EXPECT_LT(norm(r.reshape(1, 3), Mat(s.rvec)), tol) << what;
+    EXPECT_LT(norm(t.reshape(1, 3), Mat(s.tvec)), tol) << what;
+}
+
+TEST(Poly4_SolvePnP, input_type)
+{
+    for (int n : {4, 10})
+    {
+        Scene s(n);
+        vector<Point3f> obj3f(s.obj.begin(), s.obj.end());
+        vector<Point2f> img2f(s.img.begin(), s.img.end());
+        Mat obj = Mat(s.obj).clone(), img = Mat(s.img).clone();
+        struct Variant { const char* name; Mat o, i; } variants[] = {
+            {"Nx1 3-channel double", obj, img},
+            {"1xN 3-channel double", obj.reshape(3, 1), img.reshape(2, 1)},
+            {"Nx3 1-channel double", obj.reshape(1, n), img.reshape(1, n)},
+            {"Nx3 1-channel float", Mat(obj3f).clone().reshape(1, n), Mat(img2f).clone().reshape(1, n)},
+            {"mixed float / double", Mat(obj3f).clone(), img},
+        };
+        for (const Variant& v : variants)
+        {
+            Mat rvec, tvec;
+            ASSERT_TRUE(poly4::solvePnP(v.o, v.i, s.K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4)) << v.name;
+            EXPECT_EQ(rvec.type(), CV_64FC1);
+            EXPECT_EQ(rvec.size(), Size(1, 3));
+            EXPECT_EQ(tvec.size(), Size(1, 3));
+            // float inputs carry ~1e-7 relative rounding
+            expectPose(rvec, tvec, s, v.o.depth() == CV_32F ? 1e-4 : 1e-6, v.name);
+        }
+        // vectors of points, float and double
+        Mat rvec, tvec;
+        ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4));
+        expectPose(rvec, tvec, s, 1e-6, "vector<Point3d>");
+        ASSERT_TRUE(poly4::solvePnP(obj3f, img2f, Matx33f(s.K), noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4));
+        expectPose(rvec, tvec, s, 1e-4, "vector<Point3f>, float camera matrix");
+        // a non-contiguous view (every other row of a wider matrix)
+        Mat wide(2 * n, 3, CV_64F);
+        for (int i = 0; i < n; i++)
+        {
+            wide.at<double>(2 * i, 0) = s.obj[i].x;
+            wide.at<double>(2 * i, 1) = s.obj[i].y;
+            wide.at<double>(2 * i, 2) = s.obj[i].z;
+        }
+        Mat strided(n, 3, CV_64F, wide.data, 2 * wide.step[0]);
+        ASSERT_TRUE(poly4::solvePnP(strided, s.img, s.K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4));
+        expectPose(rvec, tvec, s, 1e-6, "strided rows");
+    }
+}
+
+TEST(Poly4_SolvePnP, output_conventions)
+{
+    Scene s(4);
+    // preallocated float outputs keep their depth, as cv::solvePnP does
+    Mat rvec(3, 1, CV_32F, Scalar(0)), tvec(3, 1, CV_32F, Scalar(0));
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4));
+    EXPECT_EQ(rvec.type(), CV_32FC1);
+    EXPECT_EQ(tvec.type(), CV_32FC1);
+    expectPose(rvec, tvec, s, 1e-5, "float outputs");
+    Matx31f rf, tf;
+    Matx31d rd, td;
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rf, tf, false, poly4::SOLVEPNP_POLY4));
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rd, td, false, poly4::SOLVEPNP_POLY4));
+    expectPose(Mat(rf), Mat(tf), s, 1e-5, "Matx31f");
+    expectPose(Mat(rd), Mat(td), s, 1e-9, "Matx31d");
+    // the same output kinds as OpenCV's own solver gives for the same call
+    Mat rA, tA;
+    ASSERT_TRUE(cv::solvePnP(s.obj, s.img, s.K, noArray(), rA, tA, false, SOLVEPNP_AP3P));
+    Mat rP, tP;
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rP, tP, false, poly4::SOLVEPNP_POLY4));
+    EXPECT_EQ(rA.type(), rP.type());
+    EXPECT_EQ(rA.size(), rP.size());
+    EXPECT_EQ(tA.size(), tP.size());
+}
+
+TEST(Poly4_SolvePnPGeneric, outputs_and_errors)
+{
+    Scene s(4);
+    vector<Mat> rvecs, tvecs;
+    Mat err;
+    const int n = poly4::solvePnPGeneric(s.obj, s.img, s.K, noArray(), rvecs, tvecs, false, poly4::SOLVEPNP_POLY4,
+                                         noArray(), noArray(), err);
+    ASSERT_GE(n, 1);
+    ASSERT_EQ(rvecs.size(), size_t(n));
+    ASSERT_EQ(tvecs.size(), size_t(n));
+    EXPECT_EQ(err.rows, n);
+    EXPECT_EQ(err.type(), CV_64FC1);  // double inputs
+    expectPose(rvecs[0], tvecs[0], s, 1e-6, "best solution");
+    for (int i = 1; i < n; i++)
+        EXPECT_LE(err.at<double>(i - 1), err.at<double>(i));
+    // the RMS is the one cv::solvePnPGeneric reports
+    vector<Point2d> proj;
+    projectPoints(s.obj, rvecs[0], tvecs[0], s.K, noArray(), proj);
+    EXPECT_NEAR(err.at<double>(0), norm(proj, s.img, NORM_L2) / std::sqrt(8.0), 1e-9);
+    // fixed-type vector<Vec3f> outputs and float errors
+    vector<Vec3f> rv3, tv3;
+    vector<float> errf;
+    const int m = poly4::solvePnPGeneric(s.obj, s.img, s.K, noArray(), rv3, tv3, false, poly4::SOLVEPNP_POLY4,
+                                         noArray(), noArray(), errf);
+    ASSERT_EQ(m, n);
+    ASSERT_EQ(rv3.size(), size_t(n));
+    EXPECT_LT(norm(Vec3d(rv3[0]) - s.rvec), 1e-5);
+    EXPECT_EQ(errf.size(), size_t(n));
+}
+
+TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
+{
+    // a square nearly facing the camera: where both poses of the flip ambiguity explain the noisy
+    // corners (IPPE's two poses, refined, stay apart and within the keep rule), POLY4 returns both
+    const vector<Point3d> obj = {{-1, 1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, -1, 0}};
+    const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    RNG rng(3);
+    int twoMinima = 0, missed = 0;
+    for (int c = 0; c < 40; c++)
+    {
+        vector<Point2d> img;
+        projectPoints(obj, Vec3d(0.02, -0.01, 0), Vec3d(0, 0, 20), K, noArray(), img);
+        for (Point2d& p : img)
+            p += Point2d(rng.gaussian(0.5), rng.gaussian(0.5));
+        vector<Mat> rvecs, tvecs;
+        vector<double> err;
+        const int n = poly4::solvePnPGeneric(obj, img, K, noArray(), rvecs, tvecs, false, poly4::SOLVEPNP_POLY4,
+                                             noArray(), noArray(), err);
+        ASSERT_GE(n, 1);
+        vector<Mat> rI, tI;
+        ASSERT_EQ(cv::solvePnPGeneric(obj, img, K, noArray(), rI, tI, false, SOLVEPNP_IPPE_SQUARE), 2);
+        vector<Mat> minima;
+        for (int i = 0; i < 2; i++)
+        {
+            poly4::solvePnPRefineCeres(obj, img, K, noArray(), rI[i], tI[i],
+                                       TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-12));
+            vector<Point2d> proj;
+            projectPoints(obj, rI[i], tI[i], K, noArray(), proj);
+            const double rms = norm(proj, img, NORM_L2) / std::sqrt(8.0);
+            EXPECT_GE(rms, err[0] - 1e-9) << "POLY4's best is the best minimum";
+            const bool distinct = minima.empty() || norm(rI[i], minima[0]) > 1e-4;
+            if (distinct && rms <= 2 * err[0] + 0.8)  // the keep rule: 2 x best + 0.1% of f
+                minima.push_back(rI[i]);
+        }
+        twoMinima += minima.size() == 2 ? 1 : 0;
+        bool all = true;
+        for (const Mat& m : minima)
+        {
+            double closest = DBL_MAX;
+            for (const Mat& r : rvecs)
+                closest = std::min(closest, norm(r, m));
+            // head-on the cost is flat along the tilt: minima agree to ~1e-4 rad, not to 1e-9
+            all = all && closest < 1e-3;
+        }
+        missed += all ? 0 : 1;
+    }
+    std::cout << twoMinima << " of 40 cases with two minima, " << missed << " with a minimum missed" << std::endl;
+    EXPECT_GE(twoMinima, 5) << "the ambiguity was not exercised";
+    EXPECT_LE(missed, 2);
+}
+
+TEST(Poly4_SolvePnP, use_extrinsic_guess_refines_from_the_guess)
+{
+    Scene s(6);
+    Mat rvec = (Mat_<double>(3, 1) << 0.25, -0.25, 0.12), tvec = (Mat_<double>(3, 1) << 0.12, -0.18, 5.9);
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rvec, tvec, true, poly4::SOLVEPNP_POLY4));
+    expectPose(rvec, tvec, s, 1e-8, "from a guess");
+}
+
+TEST(Poly4_SolvePnP, other_flags_are_opencvs)
+{
+    Scene s(8);
+    for (int flag : {SOLVEPNP_ITERATIVE, SOLVEPNP_EPNP, SOLVEPNP_SQPNP, SOLVEPNP_AP3P})
+    {
+        if (flag == SOLVEPNP_AP3P)
+            s = Scene(4);
+        Mat r1, t1, r2, t2;
+        const bool a = cv::solvePnP(s.obj, s.img, s.K, noArray(), r1, t1, false, flag);
+        const bool b = poly4::solvePnP(s.obj, s.img, s.K, noArray(), r2, t2, false, flag);
+        EXPECT_EQ(a, b);
+        EXPECT_EQ(norm(r1, r2, NORM_INF), 0) << flag;
+        EXPECT_EQ(norm(t1, t2, NORM_INF), 0) << flag;
+    }
+    // and so are their errors
+    expectCvError([&] { Mat r, t; poly4::solvePnP(s.obj, s.img, s.K, noArray(), r, t, false, 999); }, "flags");
+}
+
+TEST(Poly4_SolvePnP, distortion_models)
+{
+    Scene s(8);
+    const vector<vector<double>> models = {
+        {-0.2, 0.05, 0.001, -0.002},
+        {-0.2, 0.05, 0.001, -0.002, 0.01},
+        {-0.2, 0.05, 0.001, -0.002, 0.01, 0.02, 0.001, 0.001},
+        {-0.2, 0.05, 0.001, -0.002, 0.01, 0.02, 0.001, 0.001, 0.001, -0.001, 0.002, 0.0005},
+        {-0.2, 0.05, 0.001, -0.002, 0.01, 0.02, 0.001, 0.001, 0.001, -0.001, 0.002, 0.0005, 0.01, -0.02},
+    };
+    for (const vector<double>& d : models)
+    {
+        vector<Point2d> img;
+        projectPoints(s.obj, s.rvec, s.tvec, s.K, d, img);
+        Mat rvec, tvec;
+        ASSERT_TRUE(poly4::solvePnP(s.obj, img, s.K, d, rvec, tvec, false, poly4::SOLVEPNP_POLY4)) << d.size();
+        expectPose(rvec, tvec, s, 1e-8, format("%d coefficients", int(d.size())));
+    }
+}
+
+}}  // namespace opencv_test
