@@ -24,12 +24,8 @@ void quadraticRoots(const double X[3], double roots[2])
 
 double sumSquares(const P4PInvariants& inv, const double z[4])
 {
-    double r[6];
-    p4pEquationResiduals(inv, z, r);
-    double s = 0;
-    for (double v : r)
-        s += v * v;
-    return s;
+    const double rms = p4pResidual(inv, z);
+    return 6 * rms * rms;
 }
 
 // Gauss-Newton on the six equations (4) for the four depths, keeping only steps that lower the cost.

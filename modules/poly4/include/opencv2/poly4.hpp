@@ -17,11 +17,12 @@ How a pose is computed for SOLVEPNP_POLY4:
  1. image points are undistorted to normalized rays (cv::undistortPoints when distortion is given);
  2. for a 4-tuple, each correspondence plays L_3 in turn; for each choice the invariants of §2.4 give
     the quadrics Q_0..Q_3 (Appendix A), whose roots give 16 depth combinations ranked by the residual
-    of equations (4); the best 4 are polished by Gauss-Newton on equations (4);
+    of equations (4); the best 8 are polished by Gauss-Newton on equations (4);
  3. the depths give camera-frame points, Horn's absolute orientation gives R, t;
  4. the candidate poses are ranked by reprojection error over all points and the best few are refined
     by Levenberg-Marquardt (ceres::TinySolver) on the pixel reprojection error with the full
-    distortion model.
+    distortion model; for a planar object each refined pose also seeds its mirror image (the two-fold
+    ambiguity).
 With more than 4 points (no outliers assumed, as for cv::solvePnP), several well-spread 4-subsets seed
 step 4, scored and refined on all points.
 
