@@ -1,6 +1,7 @@
 // Depths from the quadrics: roots, the 16 root combinations with the signs of §4, and the
 // Gauss-Newton polish on equations (4) that makes the formula usable under noise.
 #include "precomp.hpp"
+#include "equations4.hpp"
 
 namespace cv { namespace poly4 {
 
@@ -22,16 +23,10 @@ void quadraticRoots(const double X[3], double roots[2])
     roots[1] = (q != 0) ? X[0] / q : roots[0];
 }
 
-double sumSquares(const P4PInvariants& inv, const double z[4])
-{
-    const double rms = p4pResidual(inv, z);
-    return 6 * rms * rms;
-}
-
 // Gauss-Newton on the six equations (4) for the four depths, keeping only steps that lower the cost.
 void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
 {
-    double cost = sumSquares(inv, z);
+    double cost = detail::equations4SumSquares(inv, z);
     for (int it = 0; it < iterations && cost > 0; it++)
     {
         double r[6], J[6][4] = {};
@@ -67,7 +62,7 @@ void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
         double znew[4];
         for (int a = 0; a < 4; a++)
             znew[a] = z[a] - step[a];
-        const double newCost = sumSquares(inv, znew);
+        const double newCost = detail::equations4SumSquares(inv, znew);
         if (!(newCost < cost))
             break;
         std::copy(znew, znew + 4, z);
@@ -94,7 +89,7 @@ int solveP4PDepths(const P4PInvariants& inv, double depths[][4], double residual
     {
         for (int i = 0; i < 4; i++)
             z[m][i] = sign[i] * std::sqrt(std::max(roots[i][(m >> i) & 1], 0.0));
-        cost[m] = sumSquares(inv, z[m]);
+        cost[m] = detail::equations4SumSquares(inv, z[m]);
         if (!std::isfinite(cost[m]))
             cost[m] = DBL_MAX;
         order[m] = m;

@@ -1,5 +1,6 @@
 // Invariants of §2.4: squared distances on the object side, ray dot products on the image side.
 #include "precomp.hpp"
+#include "equations4.hpp"
 
 namespace cv { namespace poly4 {
 
@@ -53,14 +54,19 @@ void p4pEquationResiduals(const P4PInvariants& inv, const double z[4], double r[
     }
 }
 
-double p4pResidual(const P4PInvariants& inv, const double z[4])
+double detail::equations4SumSquares(const P4PInvariants& inv, const double z[4])
 {
     double r[6];
     p4pEquationResiduals(inv, z, r);
     double s = 0;
     for (double v : r)
         s += v * v;
-    return std::sqrt(s / 6);  // a, c are already relative to the mean squared distance
+    return s;
+}
+
+double p4pResidual(const P4PInvariants& inv, const double z[4])
+{
+    return std::sqrt(detail::equations4SumSquares(inv, z) / 6);  // a, c are already relative to the mean squared distance
 }
 
 }}  // namespace cv::poly4
