@@ -4,6 +4,7 @@ set(POLY4_SOURCES
   src/invariants.cpp
   src/quadrics.cpp
   src/depths.cpp
+  src/p4p_batch.cpp
   src/absolute_orientation.cpp
   src/p4p_pose.cpp
   src/camera_model.cpp
@@ -12,7 +13,21 @@ set(POLY4_SOURCES
   src/pnp_poly4.cpp
   src/solvepnp.cpp
 )
+# The batch kernel once per instruction set (p4p_batch_kernel.simd.hpp), chosen at run time.
+set(POLY4_SIMD_DEFINITIONS)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp)
+  set_source_files_properties(src/p4p_batch_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/p4p_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/p4p_batch_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized")  # GCC 12 false alarm inside avx512fintrin.h
+  set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128 POLY4_HAVE_AVX2 POLY4_HAVE_AVX512)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp)
+  set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128)
+endif()
 add_library(opencv_poly4 SHARED ${POLY4_SOURCES})
+target_compile_definitions(opencv_poly4 PRIVATE ${POLY4_SIMD_DEFINITIONS})
 target_include_directories(opencv_poly4 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

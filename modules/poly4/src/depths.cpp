@@ -7,6 +7,8 @@ namespace cv { namespace poly4 {
 
 namespace {
 
+const double kTinyStep = 1e-6;  // relative step always taken by the polish (p4p_batch_kernel.simd.hpp too)
+
 // Both roots of X2 x^2 + X1 x + X0 in the cancellation-free form; a negative discriminant (noise)
 // is clamped to a double root, a vanishing leading coefficient gives the linear root twice.
 void quadraticRoots(const double X[3], double roots[2])
@@ -23,7 +25,8 @@ void quadraticRoots(const double X[3], double roots[2])
     roots[1] = (q != 0) ? X[0] / q : roots[0];
 }
 
-// Gauss-Newton on the six equations (4) for the four depths, keeping only steps that lower the cost.
+// Gauss-Newton on the six equations (4) for the four depths, keeping only steps that lower the cost
+// (or that are tiny).
 void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
 {
     double cost = detail::equations4SumSquares(inv, z);
@@ -63,7 +66,15 @@ void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
         for (int a = 0; a < 4; a++)
             znew[a] = z[a] - step[a];
         const double newCost = detail::equations4SumSquares(inv, znew);
-        if (!(newCost < cost))
+        // near a minimum the cost cannot tell steps below ~1e-8 apart: take those regardless, so that
+        // the polish converges to the stationary point instead of stopping on rounding noise
+        double stepNorm = 0, zNorm = 0;
+        for (int a = 0; a < 4; a++)
+        {
+            stepNorm = std::max(stepNorm, std::abs(step[a]));
+            zNorm = std::max(zNorm, std::abs(z[a]));
+        }
+        if (!(newCost < cost) && !(stepNorm <= kTinyStep * zNorm && std::isfinite(newCost)))
             break;
         std::copy(znew, znew + 4, z);
         cost = newCost;

@@ -5,6 +5,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "opencv2/poly4/p4p.hpp"
+#include "opencv2/poly4/batch.hpp"
 
 /**
 @defgroup poly4 Polynomial perspective-4-point pose (SOLVEPNP_POLY4)

@@ -1,0 +1,71 @@
+// The batch P4P core: many 4-tuples at once, vectorized with OpenCV's universal intrinsics.
+#ifndef OPENCV_POLY4_BATCH_HPP
+#define OPENCV_POLY4_BATCH_HPP
+
+#include <opencv2/core.hpp>
+
+namespace cv { namespace poly4 {
+
+//! @addtogroup poly4
+//! @{
+
+//! Implementations of the batch core. All compute the same thing; they differ in lanes per instruction.
+enum P4PBatchPath
+{
+    P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default)
+    P4P_BATCH_SCALAR = 1,   //!< the scalar reference: computeP4PInvariants + solveP4PDepths per tuple
+    P4P_BATCH_SIMD128 = 2,  //!< 2 lanes: SSE2..SSE4.2 (x86-64), NEON (AArch64)
+    P4P_BATCH_AVX2 = 3,     //!< 4 lanes: AVX2 + FMA
+    P4P_BATCH_AVX512 = 4    //!< 8 lanes: AVX-512 F/CD/BW/DQ/VL (Skylake-X and later)
+};
+
+/** @brief Solves N 4-tuples with the formula of Lehavi & Osserman: per tuple the invariants, the
+quadrics, the best root combinations by the residual of equations (4), a Gauss-Newton polish of
+each, and the camera-frame points. Correspondence 3 of each tuple plays L_3; to try every choice of
+L_3, pass the four cyclic rotations of a tuple as four tuples.
+
+@param objectQuads N 4-tuples of object points, 12 numbers per tuple in the order P0 P1 P2 P3
+(x, y, z each): N x 12 (1 channel), N x 4 (3 channels) or vector<Point3d> of size 4N. CV_64F or CV_32F.
+@param rayQuads the N 4-tuples of viewing rays L0..L3 in the same layout (any non-zero length, e.g.
+normalized image points (x, y, 1)). Same N as objectQuads.
+@param cameraPoints output N x 12S CV_64F: for solution s of tuple t, the camera-frame points
+X_0..X_3 in columns 12s..12s+11 (zero where the solution is invalid). Units of the object points.
+@param residuals output N x S CV_64F: the residual of equations (4) (p4pResidual, dimensionless) of
+each solution, +inf where invalid; the solutions of a tuple are sorted by it, best first.
+@param valid optional output N x S CV_8U: 1 where the solution exists with all points in front of
+the camera; 0 for degenerate invariants (a ray within acos(minCosine) of orthogonal to L_3, a zero
+ray, coincident object points), no finite root combination, or a point behind the camera.
+@param solutionsPerTuple S, how many of the 16 root combinations are polished per tuple (1..16).
+@param polishIterations Gauss-Newton steps per solution (0: the formula as the paper states it).
+@param minCosine the smallest |cos| allowed between a ray and L_3.
+@return the number of valid solutions.
+
+Memory: nothing is allocated per tuple. Besides the outputs (13S doubles and S bytes per tuple) a
+float input is converted to one double copy (24 doubles per tuple); the kernels work in place on
+blocks of at most 8 tuples on the stack. Batches of more than 4096 tuples are split over
+cv::parallel_for_; the result does not depend on the number of threads.
+*/
+CV_EXPORTS int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray cameraPoints,
+                             OutputArray residuals, OutputArray valid = noArray(), int solutionsPerTuple = 1,
+                             int polishIterations = 4, double minCosine = 1e-3);
+
+/** @brief Forces a path of the batch core for this process (for tests and benchmarks);
+P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
+avx2, avx512 or auto), read once at the first call, sets the initial choice. Throws
+cv::Exception (StsNotImplemented) for a path the CPU or the build does not support. */
+CV_EXPORTS void setP4PBatchPath(int path);
+
+//! The path solveP4PBatch runs now (never P4P_BATCH_AUTO).
+CV_EXPORTS int getP4PBatchPath();
+
+//! Whether this build and this CPU can run `path`.
+CV_EXPORTS bool isP4PBatchPathSupported(int path);
+
+//! "auto", "scalar", "simd128", "avx2" or "avx512".
+CV_EXPORTS const char* p4pBatchPathName(int path);
+
+//! @}
+
+}}  // namespace cv::poly4
+
+#endif

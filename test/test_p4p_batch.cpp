@@ -1,0 +1,308 @@
+// The batch core: every instruction-set path against the scalar reference, odd sizes, threads,
+// Example 3.8, and bad arguments.
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+
+// N random non-planar 4-tuples seen by a camera at depth 4-8, rays (x, y, 1) with `noise` px at f = 800
+void randomQuads(int n, double noise, uint64 seed, Mat& P, Mat& L)
+{
+    RNG rng(seed);
+    P.create(n, 12, CV_64F);
+    L.create(n, 12, CV_64F);
+    for (int t = 0; t < n; t++)
+    {
+        Matx33d R;
+        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
+        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+        for (int i = 0; i < 4; i++)
+        {
+            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+            const Vec3d X = R * p + T;
+            const double x = X[0] / X[2] + rng.gaussian(noise) / 800, y = X[1] / X[2] + rng.gaussian(noise) / 800;
+            for (int k = 0; k < 3; k++)
+                P.at<double>(t, 3 * i + k) = p[k];
+            L.at<double>(t, 3 * i) = x;
+            L.at<double>(t, 3 * i + 1) = y;
+            L.at<double>(t, 3 * i + 2) = 1;
+        }
+    }
+}
+
+std::vector<int> supportedSimdPaths()
+{
+    std::vector<int> paths;
+    for (int p : {poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512})
+        if (poly4::isP4PBatchPathSupported(p))
+            paths.push_back(p);
+    return paths;
+}
+
+struct PathGuard
+{
+    int saved = poly4::getP4PBatchPath();
+    ~PathGuard() { poly4::setP4PBatchPath(saved); }
+};
+
+struct BatchResult
+{
+    Mat X, E, ok;
+    int count = 0;
+};
+
+BatchResult runBatch(int path, const Mat& P, const Mat& L, int solutions = 1, int polish = 4)
+{
+    PathGuard guard;
+    poly4::setP4PBatchPath(path);
+    BatchResult r;
+    r.count = poly4::solveP4PBatch(P, L, r.X, r.E, r.ok, solutions, polish);
+    return r;
+}
+
+// Every path agrees with the scalar reference to `tol`, relative to the size of the points, on the
+// tuples whose reference residual is below `consistent` (all of them by default).
+void expectSameAsScalar(const BatchResult& ref, const BatchResult& got, const std::string& what, double tol = 1e-12,
+                        double consistent = HUGE_VAL)
+{
+    ASSERT_EQ(got.X.size(), ref.X.size()) << what;
+    int mismatches = 0, compared = 0;
+    double worst = 0;
+    const int S = ref.E.cols;
+    for (int t = 0; t < ref.X.rows; t++)
+        for (int s = 0; s < S; s++)
+        {
+            if (!(ref.E.at<double>(t, s) < consistent))
+                continue;
+            compared++;
+            if (ref.ok.at<uchar>(t, s) != got.ok.at<uchar>(t, s))
+            {
+                mismatches++;
+                continue;
+            }
+            if (!ref.ok.at<uchar>(t, s))
+                continue;
+            const Mat a = ref.X.row(t).colRange(12 * s, 12 * s + 12), b = got.X.row(t).colRange(12 * s, 12 * s + 12);
+            worst = std::max(worst, norm(a, b, NORM_INF) / norm(a, NORM_INF));
+            worst = std::max(worst, std::abs(ref.E.at<double>(t, s) - got.E.at<double>(t, s)));
+        }
+    if (consistent == HUGE_VAL)
+        EXPECT_EQ(got.count, ref.count) << what;
+    EXPECT_GT(compared, ref.X.rows * S / 2) << what;
+    EXPECT_EQ(mismatches, 0) << what;
+    EXPECT_LE(worst, tol) << what;
+}
+
+BatchResult firstSolution(const BatchResult& r)
+{
+    BatchResult f;
+    f.X = r.X.colRange(0, 12).clone();
+    f.E = r.E.col(0).clone();
+    f.ok = r.ok.col(0).clone();
+    f.count = countNonZero(f.ok);
+    return f;
+}
+
+TEST(Poly4_Batch, every_path_matches_the_scalar_reference)
+{
+    const std::vector<int> paths = supportedSimdPaths();
+    ASSERT_FALSE(paths.empty()) << "no SIMD path: this build runs the scalar reference only";
+    Mat P, L;
+    randomQuads(2000, 0.0, 7, P, L);
+    const BatchResult ref = runBatch(poly4::P4P_BATCH_SCALAR, P, L);
+    EXPECT_GT(ref.count, 1990);
+    for (int path : paths)
+        expectSameAsScalar(ref, runBatch(path, P, L), poly4::p4pBatchPathName(path));
+}
+
+// Under noise the coefficients of Appendix A (sums of up to 88 monomials of degree 7) amplify the
+// rounding differences of fused against separate multiply-adds to ~1e-9 in the raw roots (up to 1e-4
+// on ill-conditioned tuples); the polish pulls consistent tuples back together, but a flat direction
+// of the least-squares problem lets a few of them stop apart.
+TEST(Poly4_Batch, every_path_matches_the_scalar_reference_under_noise)
+{
+    Mat P, L;
+    randomQuads(2000, 1.0, 8, P, L);
+    const BatchResult ref = runBatch(poly4::P4P_BATCH_SCALAR, P, L);
+    for (int path : supportedSimdPaths())
+    {
+        const BatchResult got = runBatch(path, P, L);
+        std::vector<double> diff;
+        for (int t = 0; t < P.rows; t++)
+            if (ref.E.at<double>(t) < 0.01)  // consistent: relative distance errors below ~0.5%
+            {
+                ASSERT_EQ(ref.ok.at<uchar>(t), got.ok.at<uchar>(t)) << "tuple " << t;
+                if (ref.ok.at<uchar>(t))
+                    diff.push_back(norm(ref.X.row(t), got.X.row(t), NORM_INF) / norm(ref.X.row(t), NORM_INF));
+            }
+        ASSERT_GT(diff.size(), 1000u);
+        std::sort(diff.begin(), diff.end());
+        EXPECT_LE(diff[diff.size() / 2], 1e-12) << poly4::p4pBatchPathName(path) << " median";
+        // measured: median 0 to 1e-15, p99 1.1e-9, max 2.1e-6 (AVX2 and AVX-512 against the scalar path)
+        EXPECT_LE(diff[diff.size() * 99 / 100], 1e-8) << poly4::p4pBatchPathName(path) << " p99";
+        EXPECT_LE(diff.back(), 1e-5) << poly4::p4pBatchPathName(path) << " max";
+    }
+}
+
+TEST(Poly4_Batch, several_solutions_per_tuple_match_the_scalar_reference)
+{
+    Mat P, L;
+    randomQuads(300, 0.0, 11, P, L);
+    for (int S : {2, 4, 16})
+    {
+        const BatchResult ref = runBatch(poly4::P4P_BATCH_SCALAR, P, L, S);
+        for (int t = 0; t < P.rows; t++)
+            for (int s = 1; s < S; s++)
+                ASSERT_LE(ref.E.at<double>(t, s - 1), ref.E.at<double>(t, s)) << "not sorted, tuple " << t;
+        // the best solution is the true one and agrees; the others are polished wrong combinations,
+        // as ill-conditioned as the roots they start from
+        for (int path : supportedSimdPaths())
+        {
+            const BatchResult got = runBatch(path, P, L, S);
+            EXPECT_EQ(got.count, ref.count);
+            expectSameAsScalar(firstSolution(ref), firstSolution(got), std::string(poly4::p4pBatchPathName(path)) + " S=" + std::to_string(S));
+        }
+    }
+}
+
+TEST(Poly4_Batch, sizes_around_the_lane_count)
+{
+    Mat P, L;
+    randomQuads(40, 0.0, 5, P, L);
+    const int lanes[] = {0, 1, 2, 4, 8};
+    for (int path : supportedSimdPaths())
+    {
+        const int w = lanes[path];
+        for (int n : {0, 1, w - 1, w, w + 1, 2 * w + 3, 37})
+        {
+            if (n < 0)
+                continue;
+            const Mat Pn = P.rowRange(0, n), Ln = L.rowRange(0, n);
+            const BatchResult ref = runBatch(poly4::P4P_BATCH_SCALAR, Pn, Ln), got = runBatch(path, Pn, Ln);
+            EXPECT_EQ(got.X.rows, n);
+            EXPECT_EQ(got.count, n) << poly4::p4pBatchPathName(path) << " n=" << n;
+            if (n > 0)
+                expectSameAsScalar(ref, got, std::string(poly4::p4pBatchPathName(path)) + " n=" + std::to_string(n));
+        }
+    }
+}
+
+TEST(Poly4_Batch, threads_do_not_change_the_result)
+{
+    Mat P, L;
+    randomQuads(20000, 1.0, 3, P, L);
+    const int threads = getNumThreads();
+    setNumThreads(1);
+    const BatchResult one = runBatch(poly4::P4P_BATCH_AUTO, P, L);
+    setNumThreads(4);
+    const BatchResult many = runBatch(poly4::P4P_BATCH_AUTO, P, L);
+    setNumThreads(threads);
+    EXPECT_EQ(one.count, many.count);
+    EXPECT_EQ(norm(one.X, many.X, NORM_INF), 0);
+    EXPECT_EQ(norm(one.ok, many.ok, NORM_INF), 0);
+    // +inf residuals compare equal to themselves
+    EXPECT_TRUE(std::equal(one.E.begin<double>(), one.E.end<double>(), many.E.begin<double>()));
+}
+
+TEST(Poly4_Batch, example38_on_every_path)
+{
+    // P = (0,0,0) (1,0,0) (1,1,0) (0,0,3); the paper's depths along L_3 are 1, 5/3, 4/3, 3
+    const double P[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 3};
+    const double L[12] = {2, 1, 1, 17, 9, 13, 11, 12, 15, 8, -11, 16};
+    const Vec3d l3(8, -11, 16), u3 = l3 / norm(l3);
+    const double z[4] = {1, 5.0 / 3, 4.0 / 3, 3};
+    std::vector<int> paths = supportedSimdPaths();
+    paths.push_back(poly4::P4P_BATCH_SCALAR);
+    for (int path : paths)
+    {
+        const BatchResult r = runBatch(path, Mat(1, 12, CV_64F, (void*)P), Mat(1, 12, CV_64F, (void*)L));
+        ASSERT_EQ(r.count, 1) << poly4::p4pBatchPathName(path);
+        for (int i = 0; i < 4; i++)
+        {
+            const Vec3d X(r.X.ptr<double>(0) + 3 * i);
+            EXPECT_NEAR(X.dot(u3), z[i], 1e-12) << poly4::p4pBatchPathName(path) << " point " << i;
+            const Vec3d l(L + 3 * i);
+            EXPECT_NEAR(norm(X.cross(l)) / norm(l), 0, 1e-12) << "point " << i << " is off its ray";
+        }
+        EXPECT_LT(r.E.at<double>(0), 1e-14);
+    }
+}
+
+TEST(Poly4_Batch, layouts_and_float_input)
+{
+    Mat P, L;
+    randomQuads(10, 0.0, 9, P, L);
+    Mat X0, E0;
+    ASSERT_EQ(poly4::solveP4PBatch(P, L, X0, E0), 10);
+    // N x 4 3-channel, and vector<Point3d> of 4N points
+    Mat X1, E1;
+    poly4::solveP4PBatch(P.reshape(3, 10), L.reshape(3, 10), X1, E1);
+    EXPECT_EQ(norm(X0, X1, NORM_INF), 0);
+    const Mat P3 = P.reshape(3, 40), L3 = L.reshape(3, 40);
+    std::vector<Point3d> Pv(P3.begin<Point3d>(), P3.end<Point3d>()), Lv(L3.begin<Point3d>(), L3.end<Point3d>());
+    Mat X2, E2;
+    poly4::solveP4PBatch(Pv, Lv, X2, E2);
+    EXPECT_EQ(norm(X0, X2, NORM_INF), 0);
+    // float input is converted: the points still agree to float precision
+    Mat Pf, Lf, X3, E3;
+    P.convertTo(Pf, CV_32F);
+    L.convertTo(Lf, CV_32F);
+    EXPECT_EQ(poly4::solveP4PBatch(Pf, Lf, X3, E3), 10);
+    EXPECT_LT(norm(X0, X3, NORM_INF), 1e-3);
+}
+
+TEST(Poly4_Batch, degenerate_tuples_are_invalid)
+{
+    Mat P, L;
+    randomQuads(3, 0.0, 13, P, L);
+    P.row(0).colRange(3, 6).copyTo(P.row(0).colRange(0, 3));
+    P.row(0).colRange(3, 6).copyTo(P.row(0).colRange(6, 9));
+    P.row(0).colRange(3, 6).copyTo(P.row(0).colRange(9, 12));  // all four object points equal
+    L.row(1).colRange(0, 3) = Scalar(0);                          // a zero ray
+    std::vector<int> paths = supportedSimdPaths();
+    paths.push_back(poly4::P4P_BATCH_SCALAR);
+    for (int path : paths)
+    {
+        const BatchResult r = runBatch(path, P, L);
+        EXPECT_EQ(r.count, 1) << poly4::p4pBatchPathName(path);
+        EXPECT_EQ(r.ok.at<uchar>(0), 0);
+        EXPECT_EQ(r.ok.at<uchar>(1), 0);
+        EXPECT_EQ(r.ok.at<uchar>(2), 1);
+        EXPECT_TRUE(std::isinf(r.E.at<double>(0)) && std::isinf(r.E.at<double>(1)));
+        EXPECT_EQ(norm(r.X.row(0), NORM_INF), 0);
+    }
+}
+
+TEST(Poly4_Batch, bad_arguments)
+{
+    Mat P, L, X, E;
+    randomQuads(4, 0.0, 1, P, L);
+    expectCvError([&] { poly4::solveP4PBatch(P, L.rowRange(0, 3), X, E); }, "4 object 4-tuples but 3 ray 4-tuples");
+    expectCvError([&] { poly4::solveP4PBatch(P.colRange(0, 10), L, X, E); }, "12 numbers per 4-tuple");
+    Mat Pi;
+    P.convertTo(Pi, CV_32S);
+    expectCvError([&] { poly4::solveP4PBatch(Pi, L, X, E); }, "must be CV_64F or CV_32F");
+    Mat Pn = P.clone();
+    Pn.at<double>(2, 5) = std::numeric_limits<double>::quiet_NaN();
+    expectCvError([&] { poly4::solveP4PBatch(Pn, L, X, E); }, "NaN or Inf");
+    expectCvError([&] { poly4::solveP4PBatch(P, L, X, E, noArray(), 0); }, "solutionsPerTuple must be in 1..16");
+    expectCvError([&] { poly4::setP4PBatchPath(17); }, "unknown path 17");
+    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)
+        if (!poly4::isP4PBatchPathSupported(p))
+            expectCvError([&] { poly4::setP4PBatchPath(p); }, "not supported");
+}
+
+TEST(Poly4_Batch, auto_picks_the_widest_supported_path)
+{
+    PathGuard guard;
+    poly4::setP4PBatchPath(poly4::P4P_BATCH_AUTO);
+    const int chosen = poly4::getP4PBatchPath();
+    EXPECT_NE(chosen, poly4::P4P_BATCH_AUTO);
+    for (int p = chosen + 1; p <= poly4::P4P_BATCH_AVX512; p++)
+        EXPECT_FALSE(poly4::isP4PBatchPathSupported(p)) << poly4::p4pBatchPathName(p);
+    if (checkHardwareSupport(CV_CPU_AVX512_SKX))
+        EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX512);
+    else if (checkHardwareSupport(CV_CPU_AVX2) && checkHardwareSupport(CV_CPU_FMA3))
+        EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX2);
+}
+
+}}  // namespace opencv_test
