@@ -12,6 +12,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(POLY4_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POLY4_BUILD_SAMPLES "Build the samples" ON)
+option(POLY4_BUILD_PERF "Build the benchmarks (perf/)" ON)
 
 include(GNUInstallDirs)
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
@@ -22,6 +23,10 @@ add_subdirectory(modules/poly4)
 
 if(POLY4_BUILD_SAMPLES)
   add_subdirectory(samples)
+endif()
+
+if(POLY4_BUILD_PERF)
+  add_subdirectory(perf)
 endif()
 
 if(POLY4_BUILD_TESTS)

@@ -283,7 +283,7 @@ TEST(Poly4_Batch, bad_arguments)
     expectCvError([&] { poly4::solveP4PBatch(Pi, L, X, E); }, "must be CV_64F or CV_32F");
     Mat Pn = P.clone();
     Pn.at<double>(2, 5) = std::numeric_limits<double>::quiet_NaN();
-    expectCvError([&] { poly4::solveP4PBatch(Pn, L, X, E); }, "NaN or Inf");
+    expectCvError([&] { poly4::solveP4PBatch(Pn, L, X, E); }, "NaN or Inf in 4-tuple 2");
     expectCvError([&] { poly4::solveP4PBatch(P, L, X, E, noArray(), 0); }, "solutionsPerTuple must be in 1..16");
     expectCvError([&] { poly4::setP4PBatchPath(17); }, "unknown path 17");
     for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)

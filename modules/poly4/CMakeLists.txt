@@ -6,7 +6,6 @@ set(POLY4_SOURCES
   src/depths.cpp
   src/p4p_batch.cpp
   src/absolute_orientation.cpp
-  src/p4p_pose.cpp
   src/camera_model.cpp
   src/refine_ceres.cpp
   src/input_checks.cpp

@@ -1,11 +1,63 @@
 // Horn (1987): the rotation is the unit quaternion of the largest eigenvalue of a symmetric 4x4
-// matrix built from the cross-covariance of the centred point sets.
+// matrix N built from the cross-covariance of the centred point sets. The eigenvalue comes from
+// Newton's method on the characteristic polynomial of N, started above the largest root (the
+// "quaternion characteristic polynomial" route of Theobald 2005), the eigenvector from the
+// adjugate of N - lambda I; Eigen's iterative solver is the fallback when that is ill-conditioned.
 #include "precomp.hpp"
 #include "absolute_orientation.hpp"
 
 #include <Eigen/Eigenvalues>
 
 namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+void quaternionToRotation(double w, double x, double y, double z, Matx33d& R)
+{
+    const double s = 1.0 / (w * w + x * x + y * y + z * z);
+    R = Matx33d(w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+                2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+                2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z) * s;
+}
+
+double det3(double a, double b, double c, double d, double e, double f, double g, double h, double i)
+{
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+// the null vector of the singular symmetric 4x4 A: the largest column of its adjugate
+bool nullVector(const double A[4][4], double q[4])
+{
+    double best = 0;
+    for (int col = 0; col < 4; col++)
+    {
+        // column `col` of adj(A): cofactors C(col, r) for r = 0..3
+        double v[4];
+        for (int r = 0; r < 4; r++)
+        {
+            int rows[3], cols[3];
+            for (int k = 0, m = 0; k < 4; k++)
+                if (k != col)
+                    rows[m++] = k;
+            for (int k = 0, m = 0; k < 4; k++)
+                if (k != r)
+                    cols[m++] = k;
+            const double d = det3(A[rows[0]][cols[0]], A[rows[0]][cols[1]], A[rows[0]][cols[2]], A[rows[1]][cols[0]],
+                                  A[rows[1]][cols[1]], A[rows[1]][cols[2]], A[rows[2]][cols[0]], A[rows[2]][cols[1]],
+                                  A[rows[2]][cols[2]]);
+            v[r] = ((r + col) % 2 ? -d : d);
+        }
+        const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
+        if (n2 > best)
+        {
+            best = n2;
+            std::copy(v, v + 4, q);
+        }
+    }
+    return best > 0 && std::isfinite(best);
+}
+
+}  // namespace
 
 bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, Vec3d& t)
 {
@@ -19,33 +71,68 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
     }
     pc *= 1.0 / n;
     xc *= 1.0 / n;
-    Matx33d S;  // S(a, b) = sum (P - pc)_a (X - xc)_b
+    double S[3][3] = {};  // S[a][b] = sum (P - pc)_a (X - xc)_b
+    double G = 0;         // sum of both squared spreads: 2 lambda_max <= G
     for (int i = 0; i < n; i++)
     {
         const Vec3d p = P[i] - pc, x = X[i] - xc;
+        G += p.dot(p) + x.dot(x);
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++)
-                S(a, b) += p[a] * x[b];
+                S[a][b] += p[a] * x[b];
     }
-    Eigen::Matrix4d N;
-    const double Sxx = S(0, 0), Sxy = S(0, 1), Sxz = S(0, 2), Syx = S(1, 0), Syy = S(1, 1), Syz = S(1, 2),
-                 Szx = S(2, 0), Szy = S(2, 1), Szz = S(2, 2);
-    N << Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx,
-         Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz,
-         Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy,
-         Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz;
-    if (!N.allFinite())
+    const double Sxx = S[0][0], Sxy = S[0][1], Sxz = S[0][2], Syx = S[1][0], Syy = S[1][1], Syz = S[1][2],
+                 Szx = S[2][0], Szy = S[2][1], Szz = S[2][2];
+    const double N[4][4] = {{Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx},
+                            {Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz},
+                            {Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy},
+                            {Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz}};
+    if (!(G > 0) || !std::isfinite(G))
         return false;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(N);
-    if (eig.info() != Eigen::Success)
-        return false;
-    const Eigen::Vector4d q = eig.eigenvectors().col(3);  // eigenvalues ascending: the largest is last
-    const double w = q[0], x = q[1], y = q[2], z = q[3];
-    R = Matx33d(w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-                2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-                2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z);
+    // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (N is traceless)
+    double c2 = 0;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            c2 += S[a][b] * S[a][b];
+    c2 *= -2;
+    const double c1 = -8 * det3(Sxx, Sxy, Sxz, Syx, Syy, Syz, Szx, Szy, Szz);
+    const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
+    const double c0 = Ne.determinant();
+    double l = 0.5 * G;
+    for (int it = 0; it < 50; it++)
+    {
+        const double l2 = l * l;
+        const double f = (l2 + c2) * l2 + c1 * l + c0, df = 4 * l2 * l + 2 * c2 * l + c1;
+        if (!(df != 0))
+            break;
+        const double step = f / df;
+        l -= step;
+        if (std::abs(step) <= 1e-14 * std::abs(l))
+            break;
+    }
+    double A[4][4], q[4];
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++)
+            A[a][b] = N[a][b] - (a == b ? l : 0.0);
+    // the adjugate is reliable when lambda_max is well separated; its column norm tells
+    bool ok = std::isfinite(l) && nullVector(A, q);
+    if (ok)
+    {
+        const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        ok = qn > 1e-6 * G * G * G;  // |adj| is the product of the three other eigenvalue gaps, each up to G
+    }
+    if (!ok)
+    {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Ne);
+        if (eig.info() != Eigen::Success)
+            return false;
+        const Eigen::Vector4d e = eig.eigenvectors().col(3);  // eigenvalues ascending: the largest is last
+        for (int k = 0; k < 4; k++)
+            q[k] = e[k];
+    }
+    quaternionToRotation(q[0], q[1], q[2], q[3], R);
     t = xc - R * pc;
-    return true;
+    return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
 }
 
 }}}  // namespace cv::poly4::detail

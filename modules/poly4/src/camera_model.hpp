@@ -19,6 +19,27 @@ struct CameraModel
     void set(const Matx33d& K, const std::vector<double>& dist);
 };
 
+//! OpenCV's distortion of the normalized point (x, y) (a no-op for an undistorted model); T may be a Jet.
+template <typename T>
+inline void distortNormalized(const CameraModel& m, const T& x, const T& y, T& xd, T& yd)
+{
+    const double* k = m.k;
+    const T r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+    const T radial = (T(1.0) + k[0] * r2 + k[1] * r4 + k[4] * r6) / (T(1.0) + k[5] * r2 + k[6] * r4 + k[7] * r6);
+    const T a1 = T(2.0) * x * y, a2 = r2 + T(2.0) * x * x, a3 = r2 + T(2.0) * y * y;
+    xd = x * radial + k[2] * a1 + k[3] * a2 + k[8] * r2 + k[9] * r4;
+    yd = y * radial + k[2] * a3 + k[3] * a1 + k[10] * r2 + k[11] * r4;
+    if (m.tilted)
+    {
+        const Matx33d& t = m.tilt;
+        const T w = T(1.0) / (t(2, 0) * xd + t(2, 1) * yd + T(t(2, 2)));
+        const T xt = (t(0, 0) * xd + t(0, 1) * yd + T(t(0, 2))) * w;
+        const T yt = (t(1, 0) * xd + t(1, 1) * yd + T(t(1, 2))) * w;
+        xd = xt;
+        yd = yt;
+    }
+}
+
 //! Pixel coordinates of the camera-frame point X (X[2] != 0), as cv::projectPoints computes them.
 template <typename T>
 inline void projectCameraPoint(const CameraModel& m, const T X[3], T uv[2])
@@ -27,23 +48,10 @@ inline void projectCameraPoint(const CameraModel& m, const T X[3], T uv[2])
     T x = X[0] * iz, y = X[1] * iz;
     if (m.distorted)
     {
-        const double* k = m.k;
-        const T r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
-        const T radial = (T(1.0) + k[0] * r2 + k[1] * r4 + k[4] * r6) / (T(1.0) + k[5] * r2 + k[6] * r4 + k[7] * r6);
-        const T a1 = T(2.0) * x * y, a2 = r2 + T(2.0) * x * x, a3 = r2 + T(2.0) * y * y;
-        const T xd = x * radial + k[2] * a1 + k[3] * a2 + k[8] * r2 + k[9] * r4;
-        const T yd = y * radial + k[2] * a3 + k[3] * a1 + k[10] * r2 + k[11] * r4;
+        T xd, yd;
+        distortNormalized(m, x, y, xd, yd);
         x = xd;
         y = yd;
-        if (m.tilted)
-        {
-            const Matx33d& t = m.tilt;
-            const T w = T(1.0) / (t(2, 0) * x + t(2, 1) * y + T(t(2, 2)));
-            const T xt = (t(0, 0) * x + t(0, 1) * y + T(t(0, 2))) * w;
-            const T yt = (t(1, 0) * x + t(1, 1) * y + T(t(1, 2))) * w;
-            x = xt;
-            y = yt;
-        }
     }
     uv[0] = m.fx * x + T(m.cx);
     uv[1] = m.fy * y + T(m.cy);

@@ -143,6 +143,18 @@ Mat quadsOf(InputArray a, const char* what)
     return d.reshape(1, static_cast<int>(values / 12));
 }
 
+// the exponent bits of every value (cv::checkRange costs more than the kernel)
+bool allFinite(const Mat& m)
+{
+    const uint64* bits = reinterpret_cast<const uint64*>(m.ptr<double>());
+    const size_t n = m.total();
+    const uint64 exponent = 0x7ff0000000000000ULL;
+    uint64 bad = 0;
+    for (size_t i = 0; i < n; i++)
+        bad |= static_cast<uint64>((bits[i] & exponent) == exponent);
+    return bad == 0;
+}
+
 }  // namespace
 
 void runP4PBatch(const P4PBatchKernelArgs& args)
@@ -226,8 +238,6 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
     const Mat P = detail::quadsOf(objectQuads, "objectQuads"), L = detail::quadsOf(rayQuads, "rayQuads");
     if (P.rows != L.rows)
         CV_Error_(Error::StsUnmatchedSizes, ("poly4::solveP4PBatch: %d object 4-tuples but %d ray 4-tuples", P.rows, L.rows));
-    if (!checkRange(P) || !checkRange(L))
-        CV_Error(Error::StsBadArg, "poly4::solveP4PBatch: NaN or Inf in the input");
     const int n = P.rows, S = solutionsPerTuple;
     cameraPoints.create(n, 12 * S, CV_64F);
     residuals.create(n, S, CV_64F);
@@ -252,6 +262,10 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
                       [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
     else if (n > 0)
         run(0, n);
+    // the kernels mark a tuple with NaN or Inf invalid; only then look for the culprit
+    for (int t = 0; t < n; t++)
+        if (!ok.at<uchar>(t, 0) && (!detail::allFinite(P.row(t)) || !detail::allFinite(L.row(t))))
+            CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
     if (valid.needed())
         ok.copyTo(valid);
     int found = 0;

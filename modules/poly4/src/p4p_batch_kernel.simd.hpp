@@ -41,24 +41,26 @@ inline V sq(const V& a) { return v_mul(a, a); }
 
 struct LaneInvariants
 {
-    V a[3], b[3], c[3], d[3], cosines[3], scale2;
-    V u[4][3];
-    V ok;  // all-ones where the invariants exist
+    V a[3], b[3], c[3], d[3], scale2;
+    V cosSign[3];  // sign of L_i . L_3
+    V along[3];    // |L_3| / (L_i . L_3): camera point i is z_i * sqrt(scale2) * along_i * L_i
+    V along3;      // 1 / |L_3|
+    V ok;          // all-ones where the invariants exist
 };
 
-// computeP4PInvariants, lane-wise
-LaneInvariants invariants(const V P[4][3], const V L[4][3], const V& minCosine)
+// computeP4PInvariants, lane-wise, without normalizing the rays: b and d are ratios of dot products
+// (b_i = (L_i.L_i)(L_3.L_3)/(L_i.L_3)^2, d_i = (L_j.L_k)(L_3.L_3)/((L_j.L_3)(L_k.L_3))), which
+// saves the square roots and most divisions of the unit rays
+LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
 {
     LaneInvariants v;
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     v.ok = v_eq(zero, zero);
+    V n2[4];
     for (int i = 0; i < 4; i++)
     {
-        const V len = v_sqrt(dot3(L[i], L[i]));
-        v.ok = v_and(v.ok, v_and(v_gt(len, zero), v_lt(len, inf)));
-        const V inv = v_div(vset(1.0), len);
-        for (int k = 0; k < 3; k++)
-            v.u[i][k] = v_mul(L[i][k], inv);
+        n2[i] = dot3(L[i], L[i]);
+        v.ok = v_and(v.ok, v_and(v_gt(n2[i], zero), v_lt(n2[i], inf)));
     }
     V scale2 = zero;
     for (int i = 0; i < 3; i++)
@@ -74,22 +76,29 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], const V& minCosine)
         v.c[i] = dot3(di, di);
         scale2 = v_add(scale2, v_add(v.a[i], v.c[i]));
     }
-    scale2 = v_div(scale2, vset(6.0));
+    scale2 = v_mul(scale2, vset(1.0 / 6));
     v.ok = v_and(v.ok, v_and(v_gt(scale2, zero), v_lt(scale2, inf)));
     v.scale2 = scale2;
+    const V invScale2 = v_div(vset(1.0), scale2);
+    const V len3 = v_sqrt(n2[3]);
+    v.along3 = v_div(vset(1.0), len3);
+    V inv3[3];  // 1 / (L_i . L_3)
     for (int i = 0; i < 3; i++)
     {
-        v.a[i] = v_div(v.a[i], scale2);
-        v.c[i] = v_div(v.c[i], scale2);
-        const V s = dot3(v.u[i], v.u[3]);
-        v.ok = v_and(v.ok, v_ge(v_abs(s), minCosine));
-        v.cosines[i] = s;
-        v.b[i] = v_div(vset(1.0), sq(s));
+        v.a[i] = v_mul(v.a[i], invScale2);
+        v.c[i] = v_mul(v.c[i], invScale2);
+        const V s = dot3(L[i], L[3]);
+        // |cos| >= minCosine without a square root
+        v.ok = v_and(v.ok, v_ge(sq(s), v_mul(vset(minCosine * minCosine), v_mul(n2[i], n2[3]))));
+        v.cosSign[i] = v_select(v_lt(s, zero), vset(-1.0), vset(1.0));
+        inv3[i] = v_div(vset(1.0), s);
+        v.b[i] = v_mul(v_mul(n2[i], n2[3]), sq(inv3[i]));
+        v.along[i] = v_mul(len3, inv3[i]);
     }
     for (int i = 0; i < 3; i++)
     {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
-        v.d[i] = v_div(dot3(v.u[j], v.u[k]), v_mul(v.cosines[j], v.cosines[k]));
+        v.d[i] = v_mul(v_mul(dot3(L[j], L[k]), n2[3]), v_mul(inv3[j], inv3[k]));
     }
     return v;
 }
@@ -104,9 +113,13 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
     const V disc = v_max(v_sub(v_mul(X[1], X[1]), v_mul(vset(4.0), v_mul(X[2], X[0]))), zero);
     const V root = v_sqrt(disc);
     const V q = v_mul(vset(-0.5), v_add(X[1], v_select(v_lt(X[1], zero), v_sub(zero, root), root)));
-    const V q0 = v_div(q, X[2]);
-    const V q1 = v_select(v_ne(q, zero), v_div(X[0], q), q0);
-    const V linear = v_select(v_ne(X[1], zero), v_div(v_sub(zero, X[0]), X[1]), zero);
+    // q / X2 and X0 / q from one division by q X2; the linear root -X0 / X1 shares it
+    const V qNonZero = v_ne(q, zero);
+    const V den = v_select(quadratic, v_select(qNonZero, v_mul(q, X[2]), X[2]), X[1]);
+    const V inv = v_div(vset(1.0), den);
+    const V q0 = v_select(qNonZero, v_mul(v_mul(q, q), inv), v_mul(q, inv));
+    const V q1 = v_select(qNonZero, v_mul(v_mul(X[0], X[2]), inv), q0);
+    const V linear = v_select(v_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
     r0 = v_select(quadratic, q0, linear);
     r1 = v_select(quadratic, q1, linear);
 }
@@ -131,15 +144,16 @@ inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 }
 
 // Gauss-Newton on (4) for the depths; a step is kept only where it lowers the cost or is tiny (depths.cpp).
-// Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from them directly.
+// Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from them directly, and
+// solved by LDL^T (four divisions, no square root).
 void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
 {
     const V zero = vx_setzero_f64(), two = vset(2.0);
     active = v_and(active, v_gt(cost, zero));
+    V r[6];
+    equations4(v, z, r);
     for (int it = 0; it < iterations; it++)
     {
-        V r[6];
-        equations4(v, z, r);
         V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
         for (int i = 0; i < 3; i++)
         {
@@ -166,39 +180,39 @@ void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
         const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
         for (int m = 0; m < 4; m++)
             N[m][m] = v_add(N[m][m], damping);
-        // Cholesky N = L L^T, then forward and back substitution
-        V Lm[4][4], inv[4];
+        // N = L D L^T with unit lower L (stored below the diagonal of N), then the two substitutions
+        V invD[4];
         V spd = v_eq(zero, zero);
         for (int m = 0; m < 4; m++)
         {
-            V s = N[m][m];
+            V dm = N[m][m];
             for (int k = 0; k < m; k++)
-                s = v_sub(s, sq(Lm[m][k]));
-            spd = v_and(spd, v_gt(s, zero));
-            Lm[m][m] = v_sqrt(v_max(s, vset(1e-300)));
-            inv[m] = v_div(vset(1.0), Lm[m][m]);
+                dm = v_sub(dm, v_mul(v_mul(N[m][k], N[m][k]), N[k][k]));
+            N[m][m] = dm;  // D_m
+            spd = v_and(spd, v_gt(dm, zero));
+            invD[m] = v_div(vset(1.0), dm);
             for (int n = m + 1; n < 4; n++)
             {
                 V t = N[n][m];
                 for (int k = 0; k < m; k++)
-                    t = v_sub(t, v_mul(Lm[n][k], Lm[m][k]));
-                Lm[n][m] = v_mul(t, inv[m]);
+                    t = v_sub(t, v_mul(v_mul(N[n][k], N[m][k]), N[k][k]));
+                N[n][m] = v_mul(t, invD[m]);
             }
         }
-        V y[4], step[4];
+        V step[4];
         for (int m = 0; m < 4; m++)
         {
             V s = g[m];
             for (int k = 0; k < m; k++)
-                s = v_sub(s, v_mul(Lm[m][k], y[k]));
-            y[m] = v_mul(s, inv[m]);
+                s = v_sub(s, v_mul(N[m][k], step[k]));
+            step[m] = s;
         }
         for (int m = 3; m >= 0; m--)
         {
-            V s = y[m];
+            V s = v_mul(step[m], invD[m]);
             for (int k = m + 1; k < 4; k++)
-                s = v_sub(s, v_mul(Lm[k][m], step[k]));
-            step[m] = v_mul(s, inv[m]);
+                s = v_sub(s, v_mul(N[k][m], step[k]));
+            step[m] = s;
         }
         V znew[4], rnew[6];
         for (int m = 0; m < 4; m++)
@@ -214,24 +228,30 @@ void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
         const V accept = v_and(v_and(active, spd), v_or(v_lt(newCost, cost), tiny));
         for (int m = 0; m < 4; m++)
             z[m] = v_select(accept, znew[m], z[m]);
+        for (int e = 0; e < 6; e++)
+            r[e] = v_select(accept, rnew[e], r[e]);
         cost = v_select(accept, newCost, cost);
         active = v_and(accept, v_gt(cost, zero));
     }
 }
 
 // One block of kLanes tuples: in[k][lane], k < 12 object coordinates, 12..23 ray coordinates.
+// out[s][0..11] are the camera points of solution s, out[s][12] its residual, out[s][13] validity.
 void solveLanes(const double in[24][kLanes], int solutions, int polishIterations, double minCosine,
-                double out[][13][kLanes], double okOut[][kLanes])
+                double out[][14][kLanes])
 {
+    const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     V P[4][3], L[4][3];
+    V finite = v_eq(zero, zero);
     for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++)
         {
             P[i][k] = vx_load(in[3 * i + k]);
             L[i][k] = vx_load(in[12 + 3 * i + k]);
+            finite = v_and(finite, v_and(v_lt(v_abs(P[i][k]), inf), v_lt(v_abs(L[i][k]), inf)));
         }
-    const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
-    const LaneInvariants v = invariants(P, L, vset(minCosine));
+    LaneInvariants v = invariants(P, L, minCosine);
+    v.ok = v_and(v.ok, finite);
 
     V X[4][3];
     quadricQ0Coefficients(v.a[0], v.a[1], v.a[2], v.b[0], v.b[1], v.b[2], v.c[0], v.c[1], v.c[2], v.d[0], v.d[1], v.d[2], X[0]);
@@ -245,23 +265,51 @@ void solveLanes(const double in[24][kLanes], int solutions, int polishIterations
     {
         V r0, r1;
         quadraticRoots(X[i], r0, r1);
-        const V sign = i < 3 ? v_select(v_lt(v.cosines[i], zero), vset(-1.0), vset(1.0)) : vset(1.0);
+        const V sign = i < 3 ? v.cosSign[i] : vset(1.0);
         zr[i][0] = v_mul(sign, v_sqrt(v_max(r0, zero)));
         zr[i][1] = v_mul(sign, v_sqrt(v_max(r1, zero)));
+    }
+    // equation a_i involves only z_j, z_k and equation c_i only z_i, z_3: their squares for the four
+    // root pairs each, then the cost of a combination is a sum of six table entries
+    V ea[3][4], ec[3][4];
+    for (int i = 0; i < 3; i++)
+    {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        for (int sj = 0; sj < 2; sj++)
+            for (int sk = 0; sk < 2; sk++)
+            {
+                const V zj = zr[j][sj], zk = zr[k][sk];
+                const V ra = v_sub(v_sub(v_add(v_mul(v_mul(v.b[j], zj), zj), v_mul(v_mul(v.b[k], zk), zk)),
+                                         v_mul(v_mul(v_mul(vset(2.0), v.d[i]), zj), zk)),
+                                   v.a[i]);
+                ea[i][2 * sj + sk] = sq(ra);
+            }
+        for (int si = 0; si < 2; si++)
+            for (int s3 = 0; s3 < 2; s3++)
+            {
+                const V zi = zr[i][si], z3 = zr[3][s3];
+                const V rc = v_sub(v_sub(v_add(v_mul(z3, z3), v_mul(v_mul(v.b[i], zi), zi)), v_mul(v_mul(vset(2.0), zi), z3)),
+                                   v.c[i]);
+                ec[i][2 * si + s3] = sq(rc);
+            }
     }
     V cost[16];
     for (int m = 0; m < 16; m++)
     {
-        const V z[4] = {zr[0][m & 1], zr[1][(m >> 1) & 1], zr[2][(m >> 2) & 1], zr[3][(m >> 3) & 1]};
-        V r[6];
-        const V c = equations4(v, z, r);
+        const int s[4] = {m & 1, (m >> 1) & 1, (m >> 2) & 1, (m >> 3) & 1};
+        V c = zero;
+        for (int i = 0; i < 3; i++)
+        {
+            const int j = (i + 1) % 3, k = (i + 2) % 3;
+            c = v_add(c, v_add(ea[i][2 * s[j] + s[k]], ec[i][2 * s[i] + s[3]]));
+        }
         cost[m] = v_select(v_lt(c, inf), c, inf);  // NaN ranks last
     }
     const V scale = v_sqrt(v.scale2);
     for (int s = 0; s < solutions; s++)
     {
         // the s-th best combination: the first minimum of the costs not taken yet
-        V best = inf, z[4] = {zero, zero, zero, zero}, taken[16];
+        V best = inf, z[4] = {zero, zero, zero, zero};
         V bestIndex = vset(-1.0);
         for (int m = 0; m < 16; m++)
         {
@@ -273,28 +321,27 @@ void solveLanes(const double in[24][kLanes], int solutions, int polishIterations
             z[2] = v_select(better, zr[2][(m >> 2) & 1], z[2]);
             z[3] = v_select(better, zr[3][(m >> 3) & 1], z[3]);
         }
-        for (int m = 0; m < 16; m++)
-        {
-            taken[m] = v_eq(bestIndex, vset(m));
-            cost[m] = v_select(taken[m], inf, cost[m]);
-        }
+        if (s + 1 < solutions)
+            for (int m = 0; m < 16; m++)
+                cost[m] = v_select(v_eq(bestIndex, vset(m)), inf, cost[m]);
         V ok = v_and(v.ok, v_lt(best, inf));
-        V c = best;
+        V r[6];
+        V c = equations4(v, z, r);  // the table's cost, in the polish's own arithmetic
         polish(v, z, c, ok, polishIterations);
-        // camera-frame points: z_i is the depth along L_3, so the distance along u_i is z_i / cos_i
+        // camera-frame points: z_i is the depth along L_3, X_i = z_i sqrt(scale2) |L_3| / (L_i . L_3) L_i
         ok = v_and(ok, v_gt(z[3], zero));
-        V along[4];
+        V lambda[4];
         for (int i = 0; i < 3; i++)
         {
-            along[i] = v_div(z[i], v.cosines[i]);
-            ok = v_and(ok, v_gt(along[i], zero));
+            ok = v_and(ok, v_gt(v_mul(z[i], v.cosSign[i]), zero));
+            lambda[i] = v_mul(v_mul(z[i], scale), v.along[i]);
         }
-        along[3] = z[3];
+        lambda[3] = v_mul(v_mul(z[3], scale), v.along3);
         for (int i = 0; i < 4; i++)
             for (int k = 0; k < 3; k++)
-                v_store(out[s][3 * i + k], v_select(ok, v_mul(v.u[i][k], v_mul(along[i], scale)), zero));
-        v_store(out[s][12], v_select(ok, v_sqrt(v_div(c, vset(6.0))), inf));
-        v_store(okOut[s], v_select(ok, vset(1.0), zero));
+                v_store(out[s][3 * i + k], v_select(ok, v_mul(L[i][k], lambda[i]), zero));
+        v_store(out[s][12], v_select(ok, v_sqrt(v_mul(c, vset(1.0 / 6))), inf));
+        v_store(out[s][13], v_select(ok, vset(1.0), zero));
     }
 }
 
@@ -304,8 +351,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
 {
     const int S = args.solutions;
     alignas(64) double in[24][kLanes];
-    alignas(64) double out[16][13][kLanes];
-    alignas(64) double ok[16][kLanes];
+    alignas(64) double out[16][14][kLanes];
     for (int start = 0; start < args.count; start += kLanes)
     {
         const int lanes = args.count - start < kLanes ? args.count - start : kLanes;
@@ -319,7 +365,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
                 in[12 + k][l] = args.rayQuads[12 * t + k];
             }
         }
-        solveLanes(in, S, args.polishIterations, args.minCosine, out, ok);
+        solveLanes(in, S, args.polishIterations, args.minCosine, out);
         for (int l = 0; l < lanes; l++)
             for (int s = 0; s < S; s++)
             {
@@ -327,7 +373,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
                 for (int k = 0; k < 12; k++)
                     args.cameraPoints[12 * row + k] = out[s][k][l];
                 args.residuals[row] = out[s][12][l];
-                args.valid[row] = ok[s][l] != 0 ? 1 : 0;
+                args.valid[row] = out[s][13][l] != 0 ? 1 : 0;
             }
     }
 }

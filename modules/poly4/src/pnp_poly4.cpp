@@ -1,13 +1,27 @@
+// SOLVEPNP_POLY4 for n >= 4 points: every seed 4-tuple with each correspondence as L_3 goes through
+// the batch core in one call, Horn turns the depths into poses, the poses are ranked by their
+// reprojection error over all points, and the best few are refined with Ceres.
 #include "precomp.hpp"
 #include "pnp_poly4.hpp"
-#include "p4p_pose.hpp"
+#include "absolute_orientation.hpp"
+#include "p4p_batch.hpp"
 #include "refine.hpp"
+
+#include <ceres/rotation.h>
+#include <Eigen/Eigenvalues>
 
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
 const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
+// Root combinations polished per 4-tuple and choice of L_3: a first pass with the best two; when
+// its refined pose is still off by more than kRetryRms pixels, a second pass with the best eight
+// (more local minima of the 4-point problem; measured in the closing note of issue 3).
+const int kFirstPassSolutions = 2;
+const int kSecondPassSolutions = 8;
+const double kRetryRms = 0.5;
+const double kSeedTolerance = 1e-4;   // seeds closer than this (rotation, translation / size) are one seed
 const int kRefinedCandidates = 4;     // candidates refined for one solution (more for solvePnPGeneric)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
@@ -32,16 +46,34 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
     for (const Vec3d& p : P)
         shape.centre += p;
     shape.centre *= 1.0 / P.size();
-    Matx33d S;
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (const Vec3d& p : P)
-        S += (p - shape.centre) * (p - shape.centre).t();
-    Vec3d w;
-    Matx33d axes;
-    eigen(S, w, axes);  // descending eigenvalues, eigenvectors in rows
-    shape.normal = Vec3d(axes(2, 0), axes(2, 1), axes(2, 2));
-    shape.collinear = !(w[1] > 1e-12 * w[0]);
-    shape.planar = !(w[2] > 1e-10 * w[0]);
+    {
+        const Eigen::Vector3d d(p[0] - shape.centre[0], p[1] - shape.centre[1], p[2] - shape.centre[2]);
+        S += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(S);  // closed form; ascending eigenvalues
+    const Eigen::Vector3d w = eig.eigenvalues();
+    const Eigen::Vector3d normal = eig.eigenvectors().col(0);
+    shape.normal = Vec3d(normal[0], normal[1], normal[2]);
+    shape.collinear = !(w[1] > 1e-12 * w[2]);
+    shape.planar = !(w[0] > 1e-10 * w[2]);
     return shape;
+}
+
+Matx33d rotationOf(const double rvec[3])
+{
+    Matx33d R;
+    ceres::AngleAxisToRotationMatrix(rvec, ceres::RowMajorAdapter3x3(R.val));
+    return R;
+}
+
+void toParams(const Matx33d& R, const Vec3d& t, double params[6])
+{
+    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(R.val), params);
+    for (int k = 0; k < 3; k++)
+        params[3 + k] = t[k];
 }
 
 bool hasCoincidentPoints(const Vec3d P[4])
@@ -120,21 +152,17 @@ std::vector<Vec4i> seedSubsets(const std::vector<Vec3d>& P)
     return subsets;
 }
 
-bool samePose(const double a[6], const double b[6], double scale)
+bool samePose(const double a[6], const double b[6], double scale, double tolerance = 1e-6)
 {
-    Matx33d Ra, Rb;
-    Rodrigues(Vec3d(a[0], a[1], a[2]), Ra);
-    Rodrigues(Vec3d(b[0], b[1], b[2]), Rb);
     const double dt = norm(Vec3d(a[3] - b[3], a[4] - b[4], a[5] - b[5]));
-    return norm(Ra - Rb, NORM_INF) < 1e-6 && dt < 1e-6 * scale;
+    return dt < tolerance * scale && norm(rotationOf(a) - rotationOf(b), NORM_INF) < tolerance;
 }
 
 // The other local minimum of a planar target (the two-fold ambiguity): the plane normal mirrored
 // about the line of sight through the object centre, turned about that centre.
 void flippedPlanarPose(const double params[6], const Vec3d& objectCentre, const Vec3d& objectNormal, double out[6])
 {
-    Matx33d R;
-    Rodrigues(Vec3d(params[0], params[1], params[2]), R);
+    const Matx33d R = rotationOf(params);
     const Vec3d t(params[3], params[4], params[5]);
     const Vec3d c = R * objectCentre + t, v = c * (1.0 / norm(c));
     const Vec3d n = R * objectNormal, n2 = 2 * n.dot(v) * v - n;
@@ -142,16 +170,67 @@ void flippedPlanarPose(const double params[6], const Vec3d& objectCentre, const 
     const double s = norm(axis), angle = std::atan2(s, n.dot(n2));
     Matx33d Q = Matx33d::eye();
     if (s > 1e-12)
-        Rodrigues(axis * (angle / s), Q);
-    const Matx33d R2 = Q * R;
-    const Vec3d t2 = c - R2 * objectCentre;
-    Vec3d r2;
-    Rodrigues(R2, r2);
-    for (int k = 0; k < 3; k++)
     {
-        out[k] = r2[k];
-        out[3 + k] = t2[k];
+        const Vec3d aa = axis * (angle / s);
+        Q = rotationOf(aa.val);
     }
+    const Matx33d R2 = Q * R;
+    toParams(R2, c - R2 * objectCentre, out);
+}
+
+struct PoseCandidate
+{
+    Matx33d R;
+    Vec3d t;
+};
+
+// The seed poses: each 4-subset with each correspondence as L_3 (keeping the cyclic order of the
+// other three) is one tuple of the batch core; Horn turns each valid depth solution into a pose.
+std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy,
+                                     const std::vector<Vec4i>& subsets, int S)
+{
+    const int tuples = 4 * static_cast<int>(subsets.size());
+    std::vector<double> objectQuads(12 * tuples), rayQuads(12 * tuples), X(12 * S * tuples), residuals(S * tuples);
+    std::vector<unsigned char> valid(S * tuples);
+    for (size_t q = 0; q < subsets.size(); q++)
+        for (int axis = 0; axis < 4; axis++)
+        {
+            double* o = &objectQuads[12 * (4 * q + axis)];
+            double* l = &rayQuads[12 * (4 * q + axis)];
+            for (int i = 0; i < 4; i++)
+            {
+                const int src = subsets[q][(axis + 1 + i) % 4];
+                for (int k = 0; k < 3; k++)
+                    o[3 * i + k] = P[src][k];
+                l[3 * i] = xy[src][0];
+                l[3 * i + 1] = xy[src][1];
+                l[3 * i + 2] = 1.0;
+            }
+        }
+    P4PBatchKernelArgs args;
+    args.objectQuads = objectQuads.data();
+    args.rayQuads = rayQuads.data();
+    args.count = tuples;
+    args.solutions = S;
+    args.polishIterations = 4;
+    args.minCosine = 1e-3;
+    args.cameraPoints = X.data();
+    args.residuals = residuals.data();
+    args.valid = valid.data();
+    runP4PBatch(args);
+    std::vector<PoseCandidate> poses;
+    for (int t = 0; t < tuples; t++)
+        for (int s = 0; s < S; s++)
+        {
+            if (!valid[t * S + s])
+                continue;
+            const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * t]);
+            const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * (t * S + s)]);
+            PoseCandidate c;
+            if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
+                poses.push_back(c);
+        }
+    return poses;
 }
 
 struct Scored
@@ -181,70 +260,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-12;
 
-    std::vector<Scored> candidates;
-    if (guess)
-    {
-        Scored s;
-        std::copy(guess, guess + 6, s.params);
-        s.cost = 0;
-        candidates.push_back(s);
-    }
-    else
-    {
-        // normalized rays (x, y, 1) of the undistorted image points
-        std::vector<Vec2d> xy(n);
-        if (cam.distorted)
-            // more iterations than cv::undistortPoints' default 5: strong distortion far off axis
-            undistortPoints(p, xy, in.cameraMatrix, in.distCoeffs, noArray(), noArray(),
-                            TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-15));
-        else
-            for (int i = 0; i < n; i++)
-                xy[i] = Vec2d((p[i][0] - cam.cx) / cam.fx, (p[i][1] - cam.cy) / cam.fy);
-        std::vector<PoseCandidate> poses;
-        for (const Vec4i& s : seedSubsets(P))
-        {
-            Vec3d Ps[4], rays[4];
-            for (int k = 0; k < 4; k++)
-            {
-                Ps[k] = P[s[k]];
-                rays[k] = Vec3d(xy[s[k]][0], xy[s[k]][1], 1.0);
-            }
-            if (n > 4 && hasCoincidentPoints(Ps))
-                continue;
-            p4pPoseCandidates(Ps, rays, poses);
-        }
-        // rank by the reprojection error over all points in undistorted pixels; a pose that puts a
-        // point behind the camera ranks after every pose that does not (the refinement may still
-        // bring it in front: points near the camera plane are at the mercy of small errors)
-        for (const PoseCandidate& c : poses)
-        {
-            double cost = 0;
-            int behind = 0;
-            for (int i = 0; i < n; i++)
-            {
-                const Vec3d X = c.R * P[i] + c.t;
-                behind += X[2] > 0 ? 0 : 1;
-                const double dx = cam.fx * (X[0] / X[2] - xy[i][0]), dy = cam.fy * (X[1] / X[2] - xy[i][1]);
-                cost += dx * dx + dy * dy;
-            }
-            if (!std::isfinite(cost))
-                continue;
-            cost += behind * 1e300;  // lexicographic: fewer points behind first
-            Scored s;
-            Vec3d r;
-            Rodrigues(c.R, r);
-            for (int k = 0; k < 3; k++)
-            {
-                s.params[k] = r[k];
-                s.params[3 + k] = c.t[k];
-            }
-            s.cost = cost;
-            candidates.push_back(s);
-        }
-        std::sort(candidates.begin(), candidates.end(), [](const Scored& a, const Scored& b) { return a.cost < b.cost; });
-    }
-
-    // refine the best distinct candidates on the pixel reprojection error with the full camera model
+    // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
     auto refineAndKeep = [&](const double* start) {
         Poly4Solution sol;
         std::copy(start, start + 6, sol.params);
@@ -263,31 +279,104 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             }
         solutions.push_back(sol);
     };
-    const int toRefine = std::max(kRefinedCandidates, maxSolutions + 1);
-    std::vector<const Scored*> started;
-    for (const Scored& c : candidates)
-    {
-        if (static_cast<int>(started.size()) >= toRefine)
-            break;
-        bool seen = false;
-        for (const Scored* s : started)
-            seen = seen || samePose(s->params, c.params, objectScale);
-        if (seen)
-            continue;
-        started.push_back(&c);
-        refineAndKeep(c.params);
-    }
-    if (shape.planar)
-    {
-        // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
-        const std::vector<Poly4Solution> found = solutions;
-        for (const Poly4Solution& s : found)
+    std::vector<Scored> started;
+    // refine the best distinct candidates not refined yet, then (planar) the mirror of every minimum
+    auto refineBest = [&](std::vector<Scored>& candidates) {
+        std::sort(candidates.begin(), candidates.end(), [](const Scored& a, const Scored& b) { return a.cost < b.cost; });
+        const int toRefine = std::max(kRefinedCandidates, maxSolutions + 1);
+        int refined = 0;
+        const size_t before = solutions.size();
+        for (const Scored& c : candidates)
         {
-            double flipped[6];
-            flippedPlanarPose(s.params, shape.centre, shape.normal, flipped);
-            refineAndKeep(flipped);
+            if (refined >= toRefine)
+                break;
+            bool seen = false;
+            for (const Scored& s : started)
+                seen = seen || samePose(s.params, c.params, objectScale, kSeedTolerance);
+            if (seen)
+                continue;
+            started.push_back(c);
+            refined++;
+            refineAndKeep(c.params);
+        }
+        if (shape.planar)
+        {
+            // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
+            const std::vector<Poly4Solution> found(solutions.begin() + before, solutions.end());
+            for (const Poly4Solution& s : found)
+            {
+                double flipped[6];
+                flippedPlanarPose(s.params, shape.centre, shape.normal, flipped);
+                refineAndKeep(flipped);
+            }
+        }
+    };
+    auto bestRms = [&] {
+        double best = HUGE_VAL;
+        for (const Poly4Solution& s : solutions)
+            best = std::min(best, s.rms);
+        return best;
+    };
+
+    if (guess)
+    {
+        std::vector<Scored> candidates(1);
+        std::copy(guess, guess + 6, candidates[0].params);
+        candidates[0].cost = 0;
+        refineBest(candidates);
+    }
+    else
+    {
+        // normalized rays (x, y, 1) of the undistorted image points
+        std::vector<Vec2d> xy(n);
+        if (cam.distorted)
+            // more iterations than cv::undistortPoints' default 5: strong distortion far off axis
+            undistortPoints(p, xy, in.cameraMatrix, in.distCoeffs, noArray(), noArray(),
+                            TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-15));
+        else
+            for (int i = 0; i < n; i++)
+                xy[i] = Vec2d((p[i][0] - cam.cx) / cam.fx, (p[i][1] - cam.cy) / cam.fy);
+        std::vector<Vec4i> subsets;
+        for (const Vec4i& s : seedSubsets(P))
+        {
+            const Vec3d Ps[4] = {P[s[0]], P[s[1]], P[s[2]], P[s[3]]};
+            if (n == 4 || !hasCoincidentPoints(Ps))
+                subsets.push_back(s);
+        }
+        // rank by the reprojection error over all points in undistorted pixels; a pose that puts a
+        // point behind the camera ranks after every pose that does not (the refinement may still
+        // bring it in front: points near the camera plane are at the mercy of small errors)
+        auto scoreSeeds = [&](int solutionsPerTuple) {
+            std::vector<Scored> candidates;
+            for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple))
+            {
+                double cost = 0;
+                int behind = 0;
+                for (int i = 0; i < n; i++)
+                {
+                    const Vec3d X = c.R * P[i] + c.t;
+                    behind += X[2] > 0 ? 0 : 1;
+                    const double dx = cam.fx * (X[0] / X[2] - xy[i][0]), dy = cam.fy * (X[1] / X[2] - xy[i][1]);
+                    cost += dx * dx + dy * dy;
+                }
+                if (!std::isfinite(cost))
+                    continue;
+                Scored s;
+                toParams(c.R, c.t, s.params);
+                s.cost = cost + behind * 1e300;  // lexicographic: fewer points behind first
+                candidates.push_back(s);
+            }
+            return candidates;
+        };
+        std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions);
+        refineBest(candidates);
+        if (!(bestRms() <= kRetryRms))
+        {
+            candidates = scoreSeeds(kSecondPassSolutions);
+            refineBest(candidates);
         }
     }
+
     std::sort(solutions.begin(), solutions.end(),
               [](const Poly4Solution& a, const Poly4Solution& b) { return a.rms < b.rms; });
     if (solutions.empty())

@@ -5,7 +5,6 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <ceres/tiny_solver.h>
-#include <ceres/tiny_solver_autodiff_function.h>
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -25,21 +24,92 @@ void pointResidual(const CameraModel& cam, const Vec3d& P, const Vec2d& p, const
     r[1] = uv[1] - p[1];
 }
 
-// All points in one functor, for ceres::TinySolver.
-struct AllPointsResidual
+// All points in one functor with an analytic Jacobian, for ceres::TinySolver. The parameters are
+// x = (w, t) with R = exp(w) R0 about the starting rotation R0, so the rotation Jacobian is
+// -[R P]_x J_l(w) (J_l: the left Jacobian of SO(3)); the distortion's 2x2 Jacobian comes from a
+// Jet<double, 2> pass through the same camera model the residual uses.
+template <int NR>
+struct PoseReprojection
 {
-    enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 6 };
+    enum { NUM_RESIDUALS = NR, NUM_PARAMETERS = 6 };
+    typedef double Scalar;
     const Vec3d* P;
     const Vec2d* p;
     int n;
     const CameraModel* cam;
+    Matx33d R0;
 
     int NumResiduals() const { return 2 * n; }
-    template <typename T>
-    bool operator()(const T* params, T* residuals) const
+
+    bool operator()(const double* x, double* residuals, double* jacobian) const
     {
+        Matx33d E;
+        ceres::AngleAxisToRotationMatrix(x, ceres::RowMajorAdapter3x3(E.val));
+        const Matx33d R = E * R0;
+        const Vec3d t(x[3], x[4], x[5]);
+        Matx33d Jl = Matx33d::eye();
+        if (jacobian)
+        {
+            const Vec3d w(x[0], x[1], x[2]);
+            const double th2 = w.dot(w), th = std::sqrt(th2);
+            double a, b;  // (1 - cos th) / th^2, (th - sin th) / th^3
+            if (th < 1e-3)
+            {
+                a = 0.5 - th2 / 24;
+                b = 1.0 / 6 - th2 / 120;
+            }
+            else
+            {
+                a = (1 - std::cos(th)) / th2;
+                b = (th - std::sin(th)) / (th2 * th);
+            }
+            const Matx33d W(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0);
+            Jl += a * W + b * (W * W);
+        }
+        const int rows = 2 * n;
         for (int i = 0; i < n; i++)
-            pointResidual(*cam, P[i], p[i], params, residuals + 2 * i);
+        {
+            const Vec3d RP = R * P[i], Y = RP + t;
+            const double iz = 1.0 / Y[2], xn = Y[0] * iz, yn = Y[1] * iz;
+            double xd = xn, yd = yn, D[2][2] = {{1, 0}, {0, 1}};
+            if (cam->distorted)
+            {
+                typedef ceres::Jet<double, 2> J2;
+                J2 xj(xn, 0), yj(yn, 1), xdj, ydj;
+                distortNormalized(*cam, xj, yj, xdj, ydj);
+                xd = xdj.a;
+                yd = ydj.a;
+                D[0][0] = xdj.v[0];
+                D[0][1] = xdj.v[1];
+                D[1][0] = ydj.v[0];
+                D[1][1] = ydj.v[1];
+            }
+            residuals[2 * i] = cam->fx * xd + cam->cx - p[i][0];
+            residuals[2 * i + 1] = cam->fy * yd + cam->cy - p[i][1];
+            if (!jacobian)
+                continue;
+            // d(normalized)/dY, then d(pixel)/dY = diag(f) D d(normalized)/dY
+            const double dn[2][3] = {{iz, 0, -xn * iz}, {0, iz, -yn * iz}};
+            double dY[2][3];
+            for (int r = 0; r < 2; r++)
+            {
+                const double f = r == 0 ? cam->fx : cam->fy;
+                for (int c = 0; c < 3; c++)
+                    dY[r][c] = f * (D[r][0] * dn[0][c] + D[r][1] * dn[1][c]);
+            }
+            // dY/dw = -[RP]_x Jl
+            const Matx33d K(0, -RP[2], RP[1], RP[2], 0, -RP[0], -RP[1], RP[0], 0);
+            const Matx33d dYdw = -(K * Jl);
+            for (int r = 0; r < 2; r++)
+            {
+                double* col = jacobian + 2 * i + r;  // column-major: entry (row, c) at c * rows + row
+                for (int c = 0; c < 3; c++)
+                {
+                    col[c * rows] = dY[r][0] * dYdw(0, c) + dY[r][1] * dYdw(1, c) + dY[r][2] * dYdw(2, c);
+                    col[(3 + c) * rows] = dY[r][c];
+                }
+            }
+        }
         return true;
     }
 };
@@ -58,11 +128,12 @@ struct PointResidual
     }
 };
 
-int refineTiny(const AllPointsResidual& f, double params[6], const RefineSettings& s)
+template <int NR>
+int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6], const RefineSettings& s)
 {
-    using AutoDiff = ceres::TinySolverAutoDiffFunction<AllPointsResidual, Eigen::Dynamic, 6>;
-    AutoDiff function(f);
-    ceres::TinySolver<AutoDiff> solver;
+    PoseReprojection<NR> f{P, p, n, &cam, Matx33d()};
+    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(f.R0.val));
+    ceres::TinySolver<PoseReprojection<NR>> solver;
     // scale-free stopping: only the relative step size and the iteration count end the run (the
     // absolute cost and gradient thresholds of TinySolver would stop early at tiny focal lengths)
     solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
@@ -71,12 +142,16 @@ int refineTiny(const AllPointsResidual& f, double params[6], const RefineSetting
     solver.options.function_tolerance = 0;
     solver.options.cost_threshold = 0;
     Eigen::Matrix<double, 6, 1> x;
-    for (int i = 0; i < 6; i++)
-        x[i] = params[i];
-    solver.Solve(function, &x);
-    if (x.allFinite())
-        for (int i = 0; i < 6; i++)
-            params[i] = x[i];
+    x << 0, 0, 0, params[3], params[4], params[5];
+    solver.Solve(f, &x);
+    if (!x.allFinite())
+        return solver.summary.iterations;
+    Matx33d E;
+    ceres::AngleAxisToRotationMatrix(x.data(), ceres::RowMajorAdapter3x3(E.val));
+    const Matx33d R = E * f.R0;
+    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(R.val), params);
+    for (int i = 3; i < 6; i++)
+        params[i] = x[i];
     return solver.summary.iterations;
 }
 
@@ -117,7 +192,8 @@ int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, do
                const RefineSettings& s)
 {
     if (s.loss == REFINE_LOSS_TRIVIAL)
-        return refineTiny(AllPointsResidual{P, p, n, &cam}, params, s);
+        // a fixed-size problem for 4 points: no allocation inside the solver
+        return n == 4 ? refineTiny<8>(P, p, n, cam, params, s) : refineTiny<Eigen::Dynamic>(P, p, n, cam, params, s);
     return refineRobust(P, p, n, cam, params, s);
 }
 
@@ -125,7 +201,7 @@ double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const Cam
                                 const double params[6], bool* inFront)
 {
     Matx33d R;
-    Rodrigues(Vec3d(params[0], params[1], params[2]), R);
+    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
     const Vec3d t(params[3], params[4], params[5]);
     double sum = 0;
     bool front = true;

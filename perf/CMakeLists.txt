@@ -1,0 +1,4 @@
+# Benchmarks (Google Benchmark from Debian's libbenchmark-dev): bash scripts/perf.sh runs them.
+find_package(benchmark REQUIRED)
+add_executable(opencv_poly4_perf perf_main.cpp perf_p4p_batch.cpp perf_pnp.cpp)
+target_link_libraries(opencv_poly4_perf PRIVATE opencv_poly4 benchmark::benchmark)

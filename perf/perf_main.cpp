@@ -1,0 +1,56 @@
+// The benchmark binary: single-threaded OpenCV (as OpenCV's perf tests run by default here), then
+// Google Benchmark's own main.
+#include "perf_precomp.hpp"
+
+namespace opencv_perf {
+
+PnPData makePnPData(int n, bool planar, double noise, uint64 seed)
+{
+    RNG rng(seed);
+    PnPData d;
+    d.cameraMatrix = Matx33d(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    for (int i = 0; i < n; i++)
+        d.objectPoints.emplace_back(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), planar ? 0.0 : rng.uniform(-1.0, 1.0));
+    const Vec3d rvec(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    const Vec3d tvec(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(4.0, 8.0));
+    projectPoints(d.objectPoints, rvec, tvec, d.cameraMatrix, d.distCoeffs, d.imagePoints);
+    for (Point2d& p : d.imagePoints)
+        p += Point2d(rng.gaussian(noise), rng.gaussian(noise));
+    return d;
+}
+
+void makeQuads(int n, uint64 seed, Mat& P, Mat& L)
+{
+    RNG rng(seed);
+    P.create(n, 12, CV_64F);
+    L.create(n, 12, CV_64F);
+    for (int t = 0; t < n; t++)
+    {
+        Matx33d R;
+        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
+        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+        for (int i = 0; i < 4; i++)
+        {
+            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+            const Vec3d X = R * p + T;
+            for (int k = 0; k < 3; k++)
+                P.at<double>(t, 3 * i + k) = p[k];
+            L.at<double>(t, 3 * i) = X[0] / X[2] + rng.gaussian(1.0) / 800;
+            L.at<double>(t, 3 * i + 1) = X[1] / X[2] + rng.gaussian(1.0) / 800;
+            L.at<double>(t, 3 * i + 2) = 1;
+        }
+    }
+}
+
+}  // namespace opencv_perf
+
+int main(int argc, char** argv)
+{
+    cv::setNumThreads(1);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

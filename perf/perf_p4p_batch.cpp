@@ -1,0 +1,41 @@
+// The batch core per 4-tuple, per instruction-set path (perf_pnp.cpp style: one benchmark per
+// function, parameters for the path and the batch size N). Counter ns_per_tuple is the figure.
+#include "perf_precomp.hpp"
+
+namespace opencv_perf { namespace {
+
+void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n)
+{
+    Mat P, L, X, E, ok;
+    makeQuads(n, 20261213, P, L);
+    const int saved = poly4::getP4PBatchPath();
+    poly4::setP4PBatchPath(path);
+    X.create(n, 12, CV_64F);
+    E.create(n, 1, CV_64F);
+    for (auto _ : state)
+    {
+        poly4::solveP4PBatch(P, L, X, E, ok);
+        benchmark::DoNotOptimize(E.data);
+    }
+    poly4::setP4PBatchPath(saved);
+    state.counters["ns_per_tuple"] =
+        benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+const int registered = [] {
+    for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
+                     poly4::P4P_BATCH_AUTO})
+    {
+        if (!poly4::isP4PBatchPathSupported(path))
+            continue;
+        for (int n : {1, 16, 1024, 65536})
+        {
+            const std::string name = std::string("P4PBatch/solveP4PBatch/path:") + poly4::p4pBatchPathName(path) +
+                                     "/N:" + std::to_string(n);
+            asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_solveP4PBatch, path, n))->Unit(benchmark::kMicrosecond);
+        }
+    }
+    return 0;
+}();
+
+}}  // namespace opencv_perf

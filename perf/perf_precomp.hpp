@@ -1,0 +1,49 @@
+// Shared set-up of the benchmarks: the data of OpenCV's calib3d perf_pnp.cpp (random points, a
+// random pose, the same camera), Google Benchmark in place of OpenCV's perf framework.
+#ifndef OPENCV_POLY4_PERF_PRECOMP_HPP
+#define OPENCV_POLY4_PERF_PRECOMP_HPP
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/poly4.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace opencv_perf {
+
+using namespace cv;
+
+//! Repetitions of every benchmark; the median of them is what the table reports.
+constexpr int kRepetitions = 9;
+
+//! One pose problem: n object points in [-1,1]^3 (z = 0 for planar), seen by an 800 px camera from 4-8 units.
+struct PnPData
+{
+    std::vector<Point3d> objectPoints;
+    std::vector<Point2d> imagePoints;
+    Matx33d cameraMatrix;
+    Mat distCoeffs = Mat::zeros(5, 1, CV_64F);
+};
+
+PnPData makePnPData(int n, bool planar, double noise, uint64 seed);
+
+//! N 4-tuples for solveP4PBatch (object points and rays (x, y, 1), 12 doubles each).
+void makeQuads(int n, uint64 seed, Mat& objectQuads, Mat& rayQuads);
+
+//! Median of the repetitions only, in microseconds (per call) unless the benchmark says otherwise.
+inline benchmark::internal::Benchmark* asMedian(benchmark::internal::Benchmark* b)
+{
+    return b->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->ComputeStatistics(
+        "median", [](const std::vector<double>& v) {
+            std::vector<double> s(v);
+            std::sort(s.begin(), s.end());
+            return s[s.size() / 2];
+        });
+}
+
+}  // namespace opencv_perf
+
+#endif
