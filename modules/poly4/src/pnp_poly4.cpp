@@ -15,13 +15,15 @@ namespace cv { namespace poly4 { namespace detail {
 namespace {
 
 const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
-// Root combinations polished per 4-tuple and choice of L_3: a first pass with the best two; when
-// its refined pose is still off by more than kRetryRms pixels, a second pass with the best eight
-// (more local minima of the 4-point problem; measured in the closing note of issue 3).
+// The search is staged so that easy cases stop early. Stage 1: the best two root combinations per
+// 4-tuple and choice of L_3, the best seed refined. While the best refined pose is off by more than
+// kRetryRms pixels: stage 2 refines the next best seeds of stage 1, stage 3 polishes the best eight
+// combinations (more local minima of the 4-point problem) and refines their best seeds. Measured
+// in the closing note of issue 3.
 const int kFirstPassSolutions = 2;
 const int kSecondPassSolutions = 8;
 const double kRetryRms = 0.5;
-const double kSeedTolerance = 1e-4;   // seeds closer than this (rotation, translation / size) are one seed
+const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, translation / size) are one seed
 const int kRefinedCandidates = 4;     // candidates refined for one solution (more for solvePnPGeneric)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
@@ -152,18 +154,17 @@ std::vector<Vec4i> seedSubsets(const std::vector<Vec3d>& P)
     return subsets;
 }
 
-bool samePose(const double a[6], const double b[6], double scale, double tolerance = 1e-6)
+bool samePose(const Matx33d& Ra, const Vec3d& ta, const Matx33d& Rb, const Vec3d& tb, double scale,
+              double tolerance = 1e-6)
 {
-    const double dt = norm(Vec3d(a[3] - b[3], a[4] - b[4], a[5] - b[5]));
-    return dt < tolerance * scale && norm(rotationOf(a) - rotationOf(b), NORM_INF) < tolerance;
+    return norm(ta - tb) < tolerance * scale && norm(Ra - Rb, NORM_INF) < tolerance;
 }
 
 // The other local minimum of a planar target (the two-fold ambiguity): the plane normal mirrored
 // about the line of sight through the object centre, turned about that centre.
-void flippedPlanarPose(const double params[6], const Vec3d& objectCentre, const Vec3d& objectNormal, double out[6])
+void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCentre, const Vec3d& objectNormal,
+                       Matx33d& R2, Vec3d& t2)
 {
-    const Matx33d R = rotationOf(params);
-    const Vec3d t(params[3], params[4], params[5]);
     const Vec3d c = R * objectCentre + t, v = c * (1.0 / norm(c));
     const Vec3d n = R * objectNormal, n2 = 2 * n.dot(v) * v - n;
     const Vec3d axis = n.cross(n2);
@@ -174,8 +175,8 @@ void flippedPlanarPose(const double params[6], const Vec3d& objectCentre, const 
         const Vec3d aa = axis * (angle / s);
         Q = rotationOf(aa.val);
     }
-    const Matx33d R2 = Q * R;
-    toParams(R2, c - R2 * objectCentre, out);
+    R2 = Q * R;
+    t2 = c - R2 * objectCentre;
 }
 
 struct PoseCandidate
@@ -235,7 +236,8 @@ std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vec
 
 struct Scored
 {
-    double params[6];
+    Matx33d R;
+    Vec3d t;
     double cost;
 };
 
@@ -258,20 +260,21 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         objectScale = std::max(objectScale, norm(q - P[0]));
     RefineSettings refine;
     refine.maxIterations = 30;
-    refine.parameterTolerance = 1e-12;
+    refine.parameterTolerance = 1e-10;
 
     // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
-    auto refineAndKeep = [&](const double* start) {
+    auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t) {
         Poly4Solution sol;
-        std::copy(start, start + 6, sol.params);
-        refinePose(P.data(), p.data(), n, cam, sol.params, refine);
+        sol.R = R;
+        sol.t = t;
+        refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine);
         bool inFront = false;
-        const double err = reprojectionSquaredError(P.data(), p.data(), n, cam, sol.params, &inFront);
+        const double err = reprojectionSquaredErrorRt(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
         sol.rms = std::sqrt(err / (2 * n));
         if (!inFront || !std::isfinite(sol.rms))
             return;
         for (Poly4Solution& s : solutions)
-            if (samePose(s.params, sol.params, objectScale))
+            if (samePose(s.R, s.t, sol.R, sol.t, objectScale))
             {
                 if (sol.rms < s.rms)
                     s = sol;
@@ -281,9 +284,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     };
     std::vector<Scored> started;
     // refine the best distinct candidates not refined yet, then (planar) the mirror of every minimum
-    auto refineBest = [&](std::vector<Scored>& candidates) {
+    auto refineBest = [&](std::vector<Scored>& candidates, int toRefine) {
         std::sort(candidates.begin(), candidates.end(), [](const Scored& a, const Scored& b) { return a.cost < b.cost; });
-        const int toRefine = std::max(kRefinedCandidates, maxSolutions + 1);
         int refined = 0;
         const size_t before = solutions.size();
         for (const Scored& c : candidates)
@@ -292,12 +294,12 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 break;
             bool seen = false;
             for (const Scored& s : started)
-                seen = seen || samePose(s.params, c.params, objectScale, kSeedTolerance);
+                seen = seen || samePose(s.R, s.t, c.R, c.t, objectScale, kSeedTolerance);
             if (seen)
                 continue;
             started.push_back(c);
             refined++;
-            refineAndKeep(c.params);
+            refineAndKeep(c.R, c.t);
         }
         if (shape.planar)
         {
@@ -305,9 +307,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             const std::vector<Poly4Solution> found(solutions.begin() + before, solutions.end());
             for (const Poly4Solution& s : found)
             {
-                double flipped[6];
-                flippedPlanarPose(s.params, shape.centre, shape.normal, flipped);
-                refineAndKeep(flipped);
+                Matx33d R2;
+                Vec3d t2;
+                flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
+                refineAndKeep(R2, t2);
             }
         }
     };
@@ -321,9 +324,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     if (guess)
     {
         std::vector<Scored> candidates(1);
-        std::copy(guess, guess + 6, candidates[0].params);
+        candidates[0].R = rotationOf(guess);
+        candidates[0].t = Vec3d(guess[3], guess[4], guess[5]);
         candidates[0].cost = 0;
-        refineBest(candidates);
+        refineBest(candidates, 1);
     }
     else
     {
@@ -362,18 +366,23 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 if (!std::isfinite(cost))
                     continue;
                 Scored s;
-                toParams(c.R, c.t, s.params);
+                s.R = c.R;
+                s.t = c.t;
                 s.cost = cost + behind * 1e300;  // lexicographic: fewer points behind first
                 candidates.push_back(s);
             }
             return candidates;
         };
+        // solvePnPGeneric wants several minima: no early stop there
+        const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions);
-        refineBest(candidates);
+        refineBest(candidates, wanted);
+        if (!(bestRms() <= kRetryRms) && wanted < kRefinedCandidates)
+            refineBest(candidates, kRefinedCandidates - wanted);
         if (!(bestRms() <= kRetryRms))
         {
             candidates = scoreSeeds(kSecondPassSolutions);
-            refineBest(candidates);
+            refineBest(candidates, std::max(kRefinedCandidates, wanted));
         }
     }
 
@@ -386,6 +395,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     while (kept < solutions.size() && static_cast<int>(kept) < maxSolutions && solutions[kept].rms <= keep)
         kept++;
     solutions.resize(kept);
+    for (Poly4Solution& s : solutions)
+        toParams(s.R, s.t, s.params);
     return solutions;
 }
 

@@ -8,7 +8,9 @@ namespace cv { namespace poly4 { namespace detail {
 
 struct Poly4Solution
 {
-    double params[6];  //!< rvec, tvec
+    Matx33d R;
+    Vec3d t;
+    double params[6];  //!< rvec, tvec (the same pose as R, t)
     double rms;        //!< RMS pixel reprojection error (per coordinate, as cv::solvePnPGeneric reports it)
 };
 

@@ -20,6 +20,14 @@ with that LossFunction on each point's 2-vector residual. Returns the number of 
 int refinePose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
                double params[6], const RefineSettings& settings);
 
+//! refinePose with the trivial loss on a pose given as R, t (no angle-axis round trip on the way in).
+int refinePoseRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera, Matx33d& R,
+                 Vec3d& t, const RefineSettings& settings);
+
+//! Sum of squared pixel reprojection errors of R, t; `inFront` tells whether every point has camera depth > 0.
+double reprojectionSquaredErrorRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+                                  const Matx33d& R, const Vec3d& t, bool* inFront = nullptr);
+
 //! Sum of squared pixel reprojection errors; `inFront` tells whether every point has camera depth > 0.
 double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n,
                                 const CameraModel& camera, const double params[6], bool* inFront = nullptr);

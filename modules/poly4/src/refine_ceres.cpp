@@ -129,10 +129,9 @@ struct PointResidual
 };
 
 template <int NR>
-int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6], const RefineSettings& s)
+int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s)
 {
-    PoseReprojection<NR> f{P, p, n, &cam, Matx33d()};
-    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(f.R0.val));
+    PoseReprojection<NR> f{P, p, n, &cam, R};
     ceres::TinySolver<PoseReprojection<NR>> solver;
     // scale-free stopping: only the relative step size and the iteration count end the run (the
     // absolute cost and gradient thresholds of TinySolver would stop early at tiny focal lengths)
@@ -142,16 +141,14 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, do
     solver.options.function_tolerance = 0;
     solver.options.cost_threshold = 0;
     Eigen::Matrix<double, 6, 1> x;
-    x << 0, 0, 0, params[3], params[4], params[5];
+    x << 0, 0, 0, t[0], t[1], t[2];
     solver.Solve(f, &x);
     if (!x.allFinite())
         return solver.summary.iterations;
     Matx33d E;
     ceres::AngleAxisToRotationMatrix(x.data(), ceres::RowMajorAdapter3x3(E.val));
-    const Matx33d R = E * f.R0;
-    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(R.val), params);
-    for (int i = 3; i < 6; i++)
-        params[i] = x[i];
+    R = E * f.R0;
+    t = Vec3d(x[3], x[4], x[5]);
     return solver.summary.iterations;
 }
 
@@ -188,21 +185,31 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
 
 }  // namespace
 
+int refinePoseRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
+                 const RefineSettings& s)
+{
+    // a fixed-size problem for 4 points: no allocation inside the solver
+    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s) : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s);
+}
+
 int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
                const RefineSettings& s)
 {
-    if (s.loss == REFINE_LOSS_TRIVIAL)
-        // a fixed-size problem for 4 points: no allocation inside the solver
-        return n == 4 ? refineTiny<8>(P, p, n, cam, params, s) : refineTiny<Eigen::Dynamic>(P, p, n, cam, params, s);
-    return refineRobust(P, p, n, cam, params, s);
-}
-
-double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam,
-                                const double params[6], bool* inFront)
-{
+    if (s.loss != REFINE_LOSS_TRIVIAL)
+        return refineRobust(P, p, n, cam, params, s);
     Matx33d R;
     ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
-    const Vec3d t(params[3], params[4], params[5]);
+    Vec3d t(params[3], params[4], params[5]);
+    const int iterations = refinePoseRt(P, p, n, cam, R, t, s);
+    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(static_cast<const double*>(R.val)), params);
+    for (int k = 0; k < 3; k++)
+        params[3 + k] = t[k];
+    return iterations;
+}
+
+double reprojectionSquaredErrorRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, const Matx33d& R,
+                                  const Vec3d& t, bool* inFront)
+{
     double sum = 0;
     bool front = true;
     for (int i = 0; i < n; i++)
@@ -217,6 +224,14 @@ double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const Cam
     if (inFront)
         *inFront = front;
     return sum;
+}
+
+double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam,
+                                const double params[6], bool* inFront)
+{
+    Matx33d R;
+    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
+    return reprojectionSquaredErrorRt(P, p, n, cam, R, Vec3d(params[3], params[4], params[5]), inFront);
 }
 
 }}}  // namespace cv::poly4::detail
