@@ -15,29 +15,34 @@ std::string describe(const Mat& m)
     error(code, std::string(func) + ": " + what, func, __FILE__, __LINE__);
 }
 
-// N points of `dims` coordinates from any layout cv::solvePnP takes, converted to double.
-Mat readPoints(const char* func, const char* name, InputArray arr, int dims)
+// N points of D coordinates from any layout cv::solvePnP takes, converted to double. Every accepted
+// layout of continuous data is the same run of N * D numbers, so it is read in place.
+template <int D>
+void readPoints(const char* func, const char* name, InputArray arr, std::vector<Vec<double, D>>& out)
 {
     if (arr.empty())
         fail(Error::StsBadArg, func, format("%s is empty", name));
     if (arr.dims() > 2)
         fail(Error::StsBadSize, func, format("%s must be a 2-D array or a vector of points", name));
-    Mat m = arr.getMat();
+    const Mat m = arr.getMat();
     if (m.depth() != CV_32F && m.depth() != CV_64F)
         fail(Error::StsBadArg, func,
              format("%s must be of type CV_32F or CV_64F (got %s)", name, typeToString(m.type()).c_str()));
-    const int n = m.checkVector(dims, -1, false);
+    const int n = m.checkVector(D, -1, false);
     if (n < 0)
         fail(Error::StsBadSize, func,
-             format("%s must be an Nx%d 1-channel or a 1xN / Nx1 %d-channel array (got %s)", name, dims, dims,
+             format("%s must be an Nx%d 1-channel or a 1xN / Nx1 %d-channel array (got %s)", name, D, D,
                     describe(m).c_str()));
-    Mat pts;
-    (m.isContinuous() ? m : m.clone()).reshape(dims, n).convertTo(pts, CV_MAKETYPE(CV_64F, dims));
-    const double* v = pts.ptr<double>();
-    for (int i = 0; i < n * dims; i++)
-        if (!std::isfinite(v[i]))
-            fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / dims));
-    return pts;
+    const Mat c = m.isContinuous() ? m : m.clone();
+    out.resize(n);
+    double* dst = out.empty() ? nullptr : out[0].val;
+    if (c.depth() == CV_64F)
+        std::copy(c.ptr<double>(), c.ptr<double>() + n * D, dst);
+    else
+        std::copy(c.ptr<float>(), c.ptr<float>() + n * D, dst);
+    for (int i = 0; i < n * D; i++)
+        if (!std::isfinite(dst[i]))
+            fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / D));
 }
 
 }  // namespace
@@ -45,16 +50,14 @@ Mat readPoints(const char* func, const char* name, InputArray arr, int dims)
 void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
                   InputArray distCoeffs, int minPoints, PnPInput& out)
 {
-    const Mat obj = readPoints(func, "objectPoints", objectPoints, 3);
-    const Mat img = readPoints(func, "imagePoints", imagePoints, 2);
-    if (obj.rows != img.rows)
+    readPoints<3>(func, "objectPoints", objectPoints, out.objectPoints);
+    readPoints<2>(func, "imagePoints", imagePoints, out.imagePoints);
+    const int nObj = static_cast<int>(out.objectPoints.size()), nImg = static_cast<int>(out.imagePoints.size());
+    if (nObj != nImg)
         fail(Error::StsUnmatchedSizes, func,
-             format("objectPoints and imagePoints must have the same number of points (got %d and %d)", obj.rows,
-                    img.rows));
-    if (obj.rows < minPoints)
-        fail(Error::StsBadSize, func, format("needs at least %d point correspondences (got %d)", minPoints, obj.rows));
-    out.objectPoints.assign(obj.ptr<Vec3d>(), obj.ptr<Vec3d>() + obj.rows);
-    out.imagePoints.assign(img.ptr<Vec2d>(), img.ptr<Vec2d>() + img.rows);
+             format("objectPoints and imagePoints must have the same number of points (got %d and %d)", nObj, nImg));
+    if (nObj < minPoints)
+        fail(Error::StsBadSize, func, format("needs at least %d point correspondences (got %d)", minPoints, nObj));
 
     if (cameraMatrix.empty())
         fail(Error::StsBadArg, func, "cameraMatrix is empty");
@@ -62,9 +65,9 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
     if (K.rows != 3 || K.cols != 3 || K.channels() != 1 || (K.depth() != CV_32F && K.depth() != CV_64F))
         fail(Error::StsBadArg, func,
              format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(K).c_str()));
-    Mat K64;
-    K.convertTo(K64, CV_64F);
-    out.cameraMatrix = Matx33d(K64.ptr<double>());
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            out.cameraMatrix(r, c) = K.depth() == CV_64F ? K.at<double>(r, c) : K.at<float>(r, c);
     for (double v : out.cameraMatrix.val)
         if (!std::isfinite(v))
             fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");

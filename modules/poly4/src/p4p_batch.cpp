@@ -121,6 +121,16 @@ std::atomic<int>& currentPath()
     return path;
 }
 
+// whether the path is the automatic choice (then small batches may take a narrower path)
+std::atomic<bool>& pathIsAuto()
+{
+    static std::atomic<bool> automatic([] {
+        const char* env = std::getenv("POLY4_BATCH_PATH");
+        return !env || !*env || std::strcmp(env, "auto") == 0;
+    }());
+    return automatic;
+}
+
 // a double, continuous, N x 12 view of a batch input (converted from float when needed)
 Mat quadsOf(InputArray a, const char* what)
 {
@@ -159,7 +169,13 @@ bool allFinite(const Mat& m)
 
 void runP4PBatch(const P4PBatchKernelArgs& args)
 {
-    switch (currentPath().load(std::memory_order_relaxed))
+    int path = currentPath().load(std::memory_order_relaxed);
+    // one 8-lane AVX-512 block costs more than one 4-lane AVX2 block (on this machine 8 x 113 ns
+    // against 4 x 170 ns): a batch of up to 4 tuples, solvePnP's case, takes AVX2 when automatic
+    if (path == P4P_BATCH_AVX512 && args.count <= 4 && pathIsAuto().load(std::memory_order_relaxed) &&
+        isP4PBatchPathSupported(P4P_BATCH_AVX2))
+        path = P4P_BATCH_AVX2;
+    switch (path)
     {
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: p4pBatchKernelAvx512(args); break;
@@ -218,6 +234,7 @@ void setP4PBatchPath(int path)
         CV_Error_(Error::StsNotImplemented,
                   ("poly4::setP4PBatchPath: path %s is not supported by this CPU or build", p4pBatchPathName(path)));
     detail::currentPath() = path == P4P_BATCH_AUTO ? detail::bestSupported() : path;
+    detail::pathIsAuto() = path == P4P_BATCH_AUTO;
 }
 
 int getP4PBatchPath()

@@ -1,4 +1,8 @@
 // Pose refinement with Ceres: one templated residual (camera_model.hpp) behind both solvers.
+// Eigen multiplies the 8x6 Jacobian of a 4-point problem through its blocked GEMM (with packing)
+// unless the size sum is below this threshold; coefficient-wise products are several times faster at
+// these sizes. Only this file instantiates TinySolver's products.
+#define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 64
 #include "precomp.hpp"
 #include "refine.hpp"
 
