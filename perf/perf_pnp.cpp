@@ -49,7 +49,7 @@ const int registered = [] {
         for (int n : {4, 10, 100, 1000})
             for (const Method& m : kMethods)
             {
-                if (n < m.minPoints || (m.planarOnly && !planar) || (m.flag == SOLVEPNP_IPPE_SQUARE) || (m.flag == SOLVEPNP_P3P && n != 4))
+                if (n < m.minPoints || (m.planarOnly && !planar) || (m.flag == SOLVEPNP_IPPE_SQUARE) || ((m.flag == SOLVEPNP_P3P || m.flag == SOLVEPNP_AP3P) && n != 4))
                     continue;
                 const std::string name = std::string("PointsNum_Algo/solvePnP/") + (planar ? "planar" : "nonplanar") +
                                          "/n:" + std::to_string(n) + "/algo:" + m.name;

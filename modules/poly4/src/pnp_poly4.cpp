@@ -23,8 +23,10 @@ const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
 const int kFirstPassSolutions = 2;
 const int kSecondPassSolutions = 8;
 const double kRetryRms = 0.5;
+const int kRetryMaxPoints = 6;        // stages 2 and 3 run for at most this many points
+const int kRankingPoints = 64;        // seeds are ranked on at most this many of the points
 const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, translation / size) are one seed
-const int kRefinedCandidates = 4;     // candidates refined for one solution (more for solvePnPGeneric)
+const int kRefinedCandidates = 4;     // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
 
@@ -350,13 +352,15 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // rank by the reprojection error over all points in undistorted pixels; a pose that puts a
         // point behind the camera ranks after every pose that does not (the refinement may still
         // bring it in front: points near the camera plane are at the mercy of small errors)
+        // (on at most kRankingPoints evenly spaced points: the ranking only has to find the basin)
+        const int rankStep = (n + kRankingPoints - 1) / kRankingPoints;
         auto scoreSeeds = [&](int solutionsPerTuple) {
             std::vector<Scored> candidates;
             for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple))
             {
                 double cost = 0;
                 int behind = 0;
-                for (int i = 0; i < n; i++)
+                for (int i = 0; i < n; i += rankStep)
                 {
                     const Vec3d X = c.R * P[i] + c.t;
                     behind += X[2] > 0 ? 0 : 1;
@@ -377,9 +381,11 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions);
         refineBest(candidates, wanted);
-        if (!(bestRms() <= kRetryRms) && wanted < kRefinedCandidates)
+        // more points pin the pose down: the retries are for the few-point ambiguities
+        const bool retry = n <= kRetryMaxPoints;
+        if (retry && !(bestRms() <= kRetryRms) && wanted < kRefinedCandidates)
             refineBest(candidates, kRefinedCandidates - wanted);
-        if (!(bestRms() <= kRetryRms))
+        if (retry && !(bestRms() <= kRetryRms))
         {
             candidates = scoreSeeds(kSecondPassSolutions);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Turns the JSON of build/bin/opencv_poly4_perf into one Markdown table, and optionally a PNG chart.
+
+usage: perf_table.py results.json [--png chart.png]
+
+Every figure is the median of the repetitions of one benchmark. Batch rows give ns per 4-tuple;
+solvePnP rows give microseconds per call and each method's time relative to POLY4 on the same data.
+"""
+import argparse
+import json
+import re
+import sys
+
+
+def medians(path):
+    with open(path) as f:
+        data = json.load(f)
+    out = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        name = b["run_name"]
+        out[name] = b
+    return data.get("context", {}), out
+
+
+def batch_table(rows):
+    paths, sizes, cell = [], [], {}
+    for name, b in rows.items():
+        m = re.match(r"P4PBatch/solveP4PBatch/path:(\w+)/N:(\d+)", name)
+        if not m:
+            continue
+        path, n = m.group(1), int(m.group(2))
+        if path not in paths:
+            paths.append(path)
+        if n not in sizes:
+            sizes.append(n)
+        cell[(path, n)] = b["ns_per_tuple"]
+    sizes.sort()
+    lines = ["| path | " + " | ".join(f"N = {n}" for n in sizes) + " |", "|---" * (len(sizes) + 1) + "|"]
+    for p in paths:
+        lines.append(f"| {p} | " + " | ".join(f"{cell[(p, n)]:.0f}" if (p, n) in cell else "-" for n in sizes) + " |")
+    return lines, paths, sizes, cell
+
+
+def pnp_table(rows):
+    groups = {}
+    for name, b in rows.items():
+        m = re.match(r"PointsNum_Algo/solvePnP/(\w+)/n:(\d+)/algo:(\w+)", name)
+        if not m:
+            continue
+        scene, n, algo = m.group(1), int(m.group(2)), m.group(3)
+        unit = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
+        groups.setdefault((scene, n), {})[algo] = b["real_time"] * unit
+    lines = ["| scene | n | method | us per call | time / POLY4 |", "|---|---|---|---|---|"]
+    for (scene, n), methods in sorted(groups.items(), key=lambda kv: (["nonplanar", "planar", "tag"].index(kv[0][0]), kv[0][1])):
+        base = methods.get("POLY4")
+        for algo, t in sorted(methods.items(), key=lambda kv: kv[1]):
+            ratio = f"{t / base:.2f}" if base else "-"
+            lines.append(f"| {scene} | {n} | {algo} | {t:.2f} | {ratio} |")
+    return lines, groups
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("--png")
+    args = ap.parse_args()
+    context, rows = medians(args.results)
+    print(f"# opencv_poly4 benchmarks ({context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
+          "median of the repetitions)\n")
+    lines, paths, sizes, cell = batch_table(rows)
+    print("## solveP4PBatch, ns per 4-tuple (one 4-tuple, one choice of L_3, 4 polish steps)\n")
+    print("\n".join(lines))
+    plines, groups = pnp_table(rows)
+    print("\n## solvePnP per call (0.5 px noise, no distortion)\n")
+    print("\n".join(plines))
+    if args.png:
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            print(f"\n(matplotlib missing: no chart; apt-get install python3-matplotlib)", file=sys.stderr)
+            return
+        fig, axes = plt.subplots(1, 2, figsize=(14, 5))
+        ax = axes[0]
+        width = 0.8 / max(1, len(paths))
+        for k, p in enumerate(paths):
+            xs = [i + k * width for i in range(len(sizes))]
+            ax.bar(xs, [cell.get((p, n), 0) for n in sizes], width, label=p)
+        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(sizes))])
+        ax.set_xticklabels([f"N={n}" for n in sizes])
+        ax.set_ylabel("ns per 4-tuple")
+        ax.set_yscale("log")
+        ax.set_title("solveP4PBatch")
+        ax.legend()
+        ax = axes[1]
+        keys = [k for k in sorted(groups) if k[1] == 4]
+        algos = sorted({a for k in keys for a in groups[k]})
+        width = 0.8 / max(1, len(algos))
+        for j, a in enumerate(algos):
+            xs = [i + j * width for i in range(len(keys))]
+            ax.bar(xs, [groups[k].get(a, 0) for k in keys], width, label=a)
+        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(keys))])
+        ax.set_xticklabels([f"{k[0]} n={k[1]}" for k in keys])
+        ax.set_ylabel("us per solvePnP call")
+        ax.set_title("solvePnP, 4 points")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(args.png, dpi=100)
+        print(f"\nchart: {args.png}")
+
+
+if __name__ == "__main__":
+    main()
