@@ -13,6 +13,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(POLY4_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POLY4_BUILD_SAMPLES "Build the samples" ON)
 option(POLY4_BUILD_PERF "Build the benchmarks (perf/)" ON)
+option(POLY4_BUILD_PYTHON "Build the Python package (python/)" ON)
 
 include(GNUInstallDirs)
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
@@ -23,6 +24,14 @@ add_subdirectory(modules/poly4)
 
 if(POLY4_BUILD_SAMPLES)
   add_subdirectory(samples)
+endif()
+
+if(POLY4_BUILD_TESTS)
+  enable_testing()
+endif()
+
+if(POLY4_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(POLY4_BUILD_PERF)

@@ -4,6 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 bash scripts/build.sh
+# the Python package into /usr/bin/python3's site directory: import poly4 works from anywhere
+cmake --install build --component python
 # the generated coefficient header must match its generator (needs sympy, a development-time tool)
 if python3 -c "import sympy" 2>/dev/null; then
   python3 tools/gen_quadric_coeffs.py --check

@@ -25,17 +25,24 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp)
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128)
 endif()
-add_library(opencv_poly4 SHARED ${POLY4_SOURCES})
-target_compile_definitions(opencv_poly4 PRIVATE ${POLY4_SIMD_DEFINITIONS})
+# compiled once, linked into the shared library and (statically) into the Python extension
+add_library(opencv_poly4_objects OBJECT ${POLY4_SOURCES})
+target_compile_definitions(opencv_poly4_objects PRIVATE ${POLY4_SIMD_DEFINITIONS} CVAPI_EXPORTS)  # CVAPI_EXPORTS: CV_EXPORTS means "visible"
+target_include_directories(opencv_poly4_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(opencv_poly4_objects PRIVATE src)
+target_link_libraries(opencv_poly4_objects PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres Eigen3::Eigen)
+target_compile_options(opencv_poly4_objects PRIVATE -Wall -Wextra)
+set_target_properties(opencv_poly4_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(opencv_poly4 SHARED $<TARGET_OBJECTS:opencv_poly4_objects>)
 target_include_directories(opencv_poly4 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(opencv_poly4 PRIVATE src)
-target_link_libraries(opencv_poly4 PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres Eigen3::Eigen)
-target_compile_definitions(opencv_poly4 PRIVATE CVAPI_EXPORTS)  # makes CV_EXPORTS mean "visible"
-target_compile_options(opencv_poly4 PRIVATE -Wall -Wextra)
-set_target_properties(opencv_poly4 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(opencv_poly4 PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres)
+set_target_properties(opencv_poly4 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS opencv_poly4 EXPORT opencv_poly4Targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

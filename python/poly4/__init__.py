@@ -1,0 +1,213 @@
+"""poly4: the Lehavi-Osserman perspective-4-point solver as a drop-in for cv2.solvePnP.
+
+Change ``flags=cv2.SOLVEPNP_AP3P`` to ``flags=poly4.SOLVEPNP_POLY4`` and call ``poly4.solvePnP``
+(or ``poly4.patch_cv2()`` once, then keep calling ``cv2.solvePnP``). Every other flag goes to cv2's own
+function unchanged, so results, dtypes and errors are cv2's.
+"""
+import threading
+
+import cv2
+import numpy as np
+
+from . import _poly4
+
+__all__ = [
+    "SOLVEPNP_POLY4", "REFINE_LOSS_TRIVIAL", "REFINE_LOSS_HUBER", "REFINE_LOSS_CAUCHY",
+    "P4P_BATCH_AUTO", "P4P_BATCH_SCALAR", "P4P_BATCH_SIMD128", "P4P_BATCH_AVX2", "P4P_BATCH_AVX512",
+    "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
+    "setP4PBatchPath", "getP4PBatchPath", "isP4PBatchPathSupported", "p4pBatchPathName",
+    "patch_cv2", "unpatch_cv2",
+]
+
+SOLVEPNP_POLY4 = _poly4.SOLVEPNP_POLY4
+REFINE_LOSS_TRIVIAL = _poly4.REFINE_LOSS_TRIVIAL
+REFINE_LOSS_HUBER = _poly4.REFINE_LOSS_HUBER
+REFINE_LOSS_CAUCHY = _poly4.REFINE_LOSS_CAUCHY
+P4P_BATCH_AUTO = _poly4.P4P_BATCH_AUTO
+P4P_BATCH_SCALAR = _poly4.P4P_BATCH_SCALAR
+P4P_BATCH_SIMD128 = _poly4.P4P_BATCH_SIMD128
+P4P_BATCH_AVX2 = _poly4.P4P_BATCH_AVX2
+P4P_BATCH_AVX512 = _poly4.P4P_BATCH_AVX512
+
+setP4PBatchPath = _poly4.setP4PBatchPath
+getP4PBatchPath = _poly4.getP4PBatchPath
+isP4PBatchPathSupported = _poly4.isP4PBatchPathSupported
+p4pBatchPathName = _poly4.p4pBatchPathName
+
+# cv2's functions as they were when poly4 was imported: what every other flag goes to, and what
+# unpatch_cv2 puts back
+_CV2 = {name: getattr(cv2, name) for name in ("solvePnP", "solvePnPGeneric", "solvePnPRansac")}
+
+
+def _error(func, what):
+    e = cv2.error("OpenCV(poly4) error: (-5:Bad argument) %s: %s" % (func, what))
+    e.code, e.err, e.func, e.msg = cv2.Error.StsBadArg, what, func, str(e)
+    return e
+
+
+def _into(out, value, func, name):
+    """cv2's convention for an output argument: a preallocated float array keeps its dtype and is
+    written in place, anything else gets a new (3, 1) float64 array."""
+    if out is None:
+        return value
+    if isinstance(out, np.ndarray) and out.dtype in (np.float32, np.float64) and out.size == 3:
+        out[...] = value.reshape(out.shape).astype(out.dtype)
+        return out
+    if isinstance(out, np.ndarray) and out.size == 0:
+        return value
+    raise _error(func, "%s must be None, empty, or a float32/float64 array of 3 elements" % name)
+
+
+def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tvec=None,
+             useExtrinsicGuess=False, flags=cv2.SOLVEPNP_ITERATIVE):
+    """solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec[, tvec[, useExtrinsicGuess[, flags]]]]) -> retval, rvec, tvec
+.   @brief Finds an object pose from 3D-2D point correspondences; cv2.solvePnP plus SOLVEPNP_POLY4.
+.
+.   With flags=poly4.SOLVEPNP_POLY4 the pose comes from the Lehavi-Osserman formula on 4-point seeds
+.   (each correspondence in turn as the optical axis), Horn's method and Ceres Levenberg-Marquardt on
+.   the reprojection error with OpenCV's distortion model. Any other flag calls cv2.solvePnP.
+.
+.   @param objectPoints Nx3 (or Nx1x3, 1xNx3) float32/float64 object points, N >= 4.
+.   @param imagePoints Nx2 (or Nx1x2, 1xNx2) float32/float64 image points.
+.   @param cameraMatrix 3x3 camera matrix.
+.   @param distCoeffs None, empty, or 4, 5, 8, 12 or 14 distortion coefficients.
+.   @param rvec Output rotation vector (Rodrigues), (3, 1); the initial guess with useExtrinsicGuess.
+.   @param tvec Output translation vector, (3, 1).
+.   @param useExtrinsicGuess Refine from the given rvec, tvec instead of solving.
+.   @param flags poly4.SOLVEPNP_POLY4 or any cv2.SOLVEPNP_* method.
+.   @return retval False for degenerate data (collinear or coincident points, no pose in front of the camera).
+    """
+    if flags != SOLVEPNP_POLY4:
+        return _CV2["solvePnP"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                useExtrinsicGuess, flags)
+    ok, r, t = _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                               bool(useExtrinsicGuess))
+    if not ok:
+        return False, rvec, tvec
+    return True, _into(rvec, r, "poly4.solvePnP", "rvec"), _into(tvec, t, "poly4.solvePnP", "tvec")
+
+
+def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=None, tvecs=None,
+                    useExtrinsicGuess=False, flags=cv2.SOLVEPNP_ITERATIVE, rvec=None, tvec=None,
+                    reprojectionError=None):
+    """solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvecs[, tvecs[, useExtrinsicGuess[, flags[, rvec[, tvec[, reprojectionError]]]]]]]) -> retval, rvecs, tvecs, reprojectionError
+.   @brief Finds all poses close to the best one; cv2.solvePnPGeneric plus SOLVEPNP_POLY4.
+.
+.   With flags=poly4.SOLVEPNP_POLY4: every distinct local minimum whose RMS reprojection error is at
+.   most twice the best one plus 0.1% of the focal length (at most 4; the two poses of a planar
+.   target seen head-on included), best first. Any other flag calls cv2.solvePnPGeneric.
+.
+.   @return retval the number of solutions; rvecs, tvecs tuples of (3, 1) float64 arrays;
+.   reprojectionError (K, 1) float64 RMS errors in pixels.
+    """
+    if flags != SOLVEPNP_POLY4:
+        return _CV2["solvePnPGeneric"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs,
+                                       useExtrinsicGuess, flags, rvec, tvec, reprojectionError)
+    return _poly4.solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                  bool(useExtrinsicGuess))
+
+
+def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tvec=None,
+                   useExtrinsicGuess=False, iterationsCount=100, reprojectionError=8.0, confidence=0.99,
+                   inliers=None, flags=cv2.SOLVEPNP_ITERATIVE):
+    """solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec[, tvec[, useExtrinsicGuess[, iterationsCount[, reprojectionError[, confidence[, inliers[, flags]]]]]]]]) -> retval, rvec, tvec, inliers
+.   @brief cv2.solvePnPRansac; SOLVEPNP_POLY4 is not available here yet.
+.
+.   The POLY4 RANSAC (seed rejection by the residual of equations (4) before any pose) is a later
+.   issue of this project: until it lands, flags=SOLVEPNP_POLY4 raises cv2.error. Any other flag
+.   calls cv2.solvePnPRansac.
+    """
+    if flags != SOLVEPNP_POLY4:
+        return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                      useExtrinsicGuess, iterationsCount, reprojectionError, confidence,
+                                      inliers, flags)
+    e = cv2.error("OpenCV(poly4) error: (-213:The function/feature is not implemented) poly4.solvePnPRansac: "
+                  "SOLVEPNP_POLY4 is not implemented for RANSAC yet; use another flag")
+    e.code = cv2.Error.StsNotImplemented
+    raise e
+
+
+def solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                        criteria=(cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 20, 1.1920928955078125e-07),
+                        loss=REFINE_LOSS_TRIVIAL, lossScale=1.0):
+    """solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec[, criteria[, loss[, lossScale]]]) -> rvec, tvec
+.   @brief Refines a pose with Ceres Levenberg-Marquardt on the pixel reprojection error.
+.
+.   Like cv2.solvePnPRefineLM, with OpenCV's full distortion model and a choice of loss:
+.   REFINE_LOSS_TRIVIAL (ceres::TinySolver, analytic Jacobian), REFINE_LOSS_HUBER or
+.   REFINE_LOSS_CAUCHY (ceres::Solve) with lossScale in pixels. rvec and tvec are refined in place
+.   when they are float arrays of 3 elements, and returned.
+    """
+    t, count, eps = criteria
+    r2, t2 = _poly4.solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                        int(t), int(count), float(eps), int(loss), float(lossScale))
+    func = "poly4.solvePnPRefineCeres"
+    return _into(rvec, r2, func, "rvec"), _into(tvec, t2, func, "tvec")
+
+
+def solveP4PBatch(objectQuads, rayQuads, solutionsPerTuple=1, polishIterations=4, minCosine=1e-3):
+    """solveP4PBatch(objectQuads, rayQuads[, solutionsPerTuple[, polishIterations[, minCosine]]]) -> count, cameraPoints, residuals, valid
+.   @brief The batch core: N 4-tuples at once, vectorized (AVX-512, AVX2 or SSE, chosen at run time).
+.
+.   @param objectQuads (N, 12) or (N, 4, 3) object points P0..P3 of each tuple.
+.   @param rayQuads (N, 12) or (N, 4, 3) viewing rays L0..L3 (e.g. normalized image points (x, y, 1));
+.   L3 plays the optical axis.
+.   @return count the number of valid solutions; cameraPoints (N, 12 S) camera-frame points;
+.   residuals (N, S) the residual of equations (4), inf where invalid; valid (N, S) bool.
+    """
+    P = np.asarray(objectQuads)
+    L = np.asarray(rayQuads)
+    if P.ndim == 3:
+        P = P.reshape(P.shape[0], -1)
+    if L.ndim == 3:
+        L = L.reshape(L.shape[0], -1)
+    return _poly4.solveP4PBatch(P, L, int(solutionsPerTuple), int(polishIterations), float(minCosine))
+
+
+_patch_lock = threading.Lock()
+_patched = False
+
+
+def _dispatching(name, ours):
+    original = _CV2[name]
+
+    def call(*args, **kwargs):
+        return ours(*args, **kwargs)
+
+    call.__name__ = original.__name__
+    call.__doc__ = ours.__doc__
+    call.__wrapped__ = original
+    return call
+
+
+def patch_cv2():
+    """patch_cv2() -> None
+.   @brief Makes cv2.solvePnP, cv2.solvePnPGeneric and cv2.solvePnPRansac accept cv2.SOLVEPNP_POLY4.
+.
+.   Calls with any other flag reach the original cv2 functions untouched. Calling it twice is harmless;
+.   unpatch_cv2() restores cv2 exactly.
+    """
+    global _patched
+    with _patch_lock:
+        if _patched:
+            return
+        cv2.SOLVEPNP_POLY4 = SOLVEPNP_POLY4
+        cv2.solvePnP = _dispatching("solvePnP", solvePnP)
+        cv2.solvePnPGeneric = _dispatching("solvePnPGeneric", solvePnPGeneric)
+        cv2.solvePnPRansac = _dispatching("solvePnPRansac", solvePnPRansac)
+        _patched = True
+
+
+def unpatch_cv2():
+    """unpatch_cv2() -> None
+.   @brief Restores the cv2 functions patch_cv2() replaced and removes cv2.SOLVEPNP_POLY4.
+    """
+    global _patched
+    with _patch_lock:
+        if not _patched:
+            return
+        for name, f in _CV2.items():
+            setattr(cv2, name, f)
+        if hasattr(cv2, "SOLVEPNP_POLY4"):
+            del cv2.SOLVEPNP_POLY4
+        _patched = False

@@ -1,0 +1,272 @@
+// poly4._poly4: the C++ solvers for Python. numpy arrays become cv::Mat headers the way cv2 maps
+// them ((N, 3) -> N x 3 one channel, (N, 1, 3) -> N x 1 three channels, ...), C++ errors become
+// cv2.error, and the GIL is released while C++ works. Flag routing, output dtypes and the
+// cv2-compatible signatures are in the pure-Python layer (poly4/__init__.py).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <opencv2/poly4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace {
+
+py::object& cv2Error()
+{
+    static py::object error;  // set at import, lives as long as the module
+    return error;
+}
+
+// raises cv2.error with the attributes cv2 gives its own (code, err, func, file, line, msg)
+[[noreturn]] void raiseCv2Error(int code, const std::string& err, const std::string& func, const std::string& file,
+                                int line, const std::string& what)
+{
+    py::object e = cv2Error()(what);
+    e.attr("code") = code;
+    e.attr("err") = err;
+    e.attr("func") = func;
+    e.attr("file") = file;
+    e.attr("line") = line;
+    e.attr("msg") = what;
+    PyErr_SetObject(cv2Error().ptr(), e.ptr());
+    throw py::error_already_set();
+}
+
+[[noreturn]] void badArgument(const std::string& func, const std::string& what)
+{
+    const std::string msg = "OpenCV(poly4) error: (-5:Bad argument) " + func + ": " + what;
+    raiseCv2Error(cv::Error::StsBadArg, func + ": " + what, func, __FILE__, __LINE__, msg);
+}
+
+int depthOf(const py::dtype& dt)
+{
+    if (dt.is(py::dtype::of<double>()))
+        return CV_64F;
+    if (dt.is(py::dtype::of<float>()))
+        return CV_32F;
+    if (dt.is(py::dtype::of<int32_t>()))
+        return CV_32S;
+    if (dt.is(py::dtype::of<int16_t>()))
+        return CV_16S;
+    if (dt.is(py::dtype::of<uint16_t>()))
+        return CV_16U;
+    if (dt.is(py::dtype::of<int8_t>()))
+        return CV_8S;
+    if (dt.is(py::dtype::of<uint8_t>()))
+        return CV_8U;
+    return -1;
+}
+
+// A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
+// the contiguous array the header points into.
+cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::array& keep)
+{
+    if (obj.is_none())
+    {
+        if (optional)
+            return cv::Mat();
+        badArgument(func, std::string(name) + " is None");
+    }
+    if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+        badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
+    py::array a;
+    try
+    {
+        a = py::array::ensure(obj, py::array::c_style);
+    }
+    catch (const py::error_already_set&)
+    {
+    }
+    if (!a)
+        badArgument(func, std::string(name) + " is not a numpy array, neither a sequence of numbers");
+    const int depth = depthOf(a.dtype());
+    if (depth < 0)
+        badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
+                              " (expected float32 or float64)");
+    keep = a;
+    const int nd = static_cast<int>(a.ndim());
+    void* data = const_cast<void*>(a.data());
+    if (a.size() == 0)
+        return cv::Mat();
+    switch (nd)
+    {
+    case 0: return cv::Mat(1, 1, CV_MAKETYPE(depth, 1), data);
+    case 1: return cv::Mat(static_cast<int>(a.shape(0)), 1, CV_MAKETYPE(depth, 1), data);
+    case 2: return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_MAKETYPE(depth, 1), data);
+    case 3:
+        if (a.shape(2) <= CV_CN_MAX)
+            return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)),
+                           CV_MAKETYPE(depth, static_cast<int>(a.shape(2))), data);
+        break;
+    default: break;
+    }
+    badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
+}
+
+py::array_t<double> column(const cv::Vec3d& v)
+{
+    py::array_t<double> out({3, 1});
+    for (int i = 0; i < 3; i++)
+        out.mutable_at(i, 0) = v[i];
+    return out;
+}
+
+py::array matToArray(const cv::Mat& m)
+{
+    const cv::Mat c = m.isContinuous() ? m : m.clone();
+    std::vector<py::ssize_t> shape = {c.rows, c.cols};
+    if (c.channels() > 1)
+        shape.push_back(c.channels());
+    py::dtype dt = c.depth() == CV_64F ? py::dtype::of<double>()
+                 : c.depth() == CV_32F ? py::dtype::of<float>()
+                                       : py::dtype::of<uint8_t>();
+    py::array out(dt, shape);
+    std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
+    return out;
+}
+
+// the arrays of one pose problem, held for as long as the C++ call runs
+struct PnPArgs
+{
+    py::array keep[6];
+    cv::Mat obj, img, K, dist, rvec, tvec;
+    PnPArgs(const char* func, py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t,
+            bool needPose)
+    {
+        obj = toMat(o, func, "objectPoints", false, keep[0]);
+        img = toMat(i, func, "imagePoints", false, keep[1]);
+        K = toMat(k, func, "cameraMatrix", false, keep[2]);
+        dist = toMat(d, func, "distCoeffs", true, keep[3]);
+        rvec = toMat(r, func, "rvec", !needPose, keep[4]);
+        tvec = toMat(t, func, "tvec", !needPose, keep[5]);
+    }
+};
+
+template <typename F>
+auto withoutGil(F f) -> decltype(f())
+{
+    py::gil_scoped_release release;
+    return f();
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_poly4, m)
+{
+    m.doc() = "C++ core of the poly4 package (use the poly4 package, not this module)";
+    cv2Error() = py::module_::import("cv2").attr("error");
+    // cv::Exception -> cv2.error, with the C++ message, as cv2 reports its own errors
+    py::register_exception_translator([](std::exception_ptr p) {
+        try
+        {
+            if (p)
+                std::rethrow_exception(p);
+        }
+        catch (const cv::Exception& e)
+        {
+            raiseCv2Error(e.code, e.err, e.func, e.file, e.line, e.what());
+        }
+    });
+
+    m.attr("SOLVEPNP_POLY4") = static_cast<int>(cv::poly4::SOLVEPNP_POLY4);
+    m.attr("REFINE_LOSS_TRIVIAL") = static_cast<int>(cv::poly4::REFINE_LOSS_TRIVIAL);
+    m.attr("REFINE_LOSS_HUBER") = static_cast<int>(cv::poly4::REFINE_LOSS_HUBER);
+    m.attr("REFINE_LOSS_CAUCHY") = static_cast<int>(cv::poly4::REFINE_LOSS_CAUCHY);
+    m.attr("P4P_BATCH_AUTO") = static_cast<int>(cv::poly4::P4P_BATCH_AUTO);
+    m.attr("P4P_BATCH_SCALAR") = static_cast<int>(cv::poly4::P4P_BATCH_SCALAR);
+    m.attr("P4P_BATCH_SIMD128") = static_cast<int>(cv::poly4::P4P_BATCH_SIMD128);
+    m.attr("P4P_BATCH_AVX2") = static_cast<int>(cv::poly4::P4P_BATCH_AVX2);
+    m.attr("P4P_BATCH_AVX512") = static_cast<int>(cv::poly4::P4P_BATCH_AVX512);
+
+    m.def(
+        "solvePnP",
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
+            PnPArgs a("poly4.solvePnP", o, i, k, d, r, t, guess);
+            cv::Mat rv = a.rvec.clone(), tv = a.tvec.clone();
+            cv::Vec3d rout, tout;
+            const bool ok = withoutGil([&] {
+                cv::Mat R = rv, T = tv;
+                const bool found = cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, R, T, guess, cv::poly4::SOLVEPNP_POLY4);
+                if (found)
+                {
+                    cv::Mat rm(3, 1, CV_64F, rout.val), tm(3, 1, CV_64F, tout.val);
+                    R.reshape(1, 3).convertTo(rm, CV_64F);
+                    T.reshape(1, 3).convertTo(tm, CV_64F);
+                }
+                return found;
+            });
+            if (!ok)
+                return py::make_tuple(false, py::none(), py::none());
+            return py::make_tuple(true, column(rout), column(tout));
+        },
+        py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
+        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
+
+    m.def(
+        "solvePnPGeneric",
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
+            PnPArgs a("poly4.solvePnPGeneric", o, i, k, d, r, t, guess);
+            std::vector<cv::Mat> rvecs, tvecs;
+            cv::Mat err;
+            const int n = withoutGil([&] {
+                return cv::poly4::solvePnPGeneric(a.obj, a.img, a.K, a.dist, rvecs, tvecs, guess,
+                                                  cv::poly4::SOLVEPNP_POLY4, a.rvec, a.tvec, err);
+            });
+            py::list rs, ts;
+            for (int s = 0; s < n; s++)
+            {
+                rs.append(matToArray(rvecs[s].reshape(1, 3)));
+                ts.append(matToArray(tvecs[s].reshape(1, 3)));
+            }
+            return py::make_tuple(n, py::tuple(rs), py::tuple(ts), matToArray(err.reshape(1, n)));
+        },
+        py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
+        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
+
+    m.def(
+        "solvePnPRefineCeres",
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, int type, int maxCount,
+           double epsilon, int loss, double lossScale) {
+            PnPArgs a("poly4.solvePnPRefineCeres", o, i, k, d, r, t, true);
+            cv::Mat rv = a.rvec.clone(), tv = a.tvec.clone();
+            withoutGil([&] {
+                cv::poly4::solvePnPRefineCeres(a.obj, a.img, a.K, a.dist, rv, tv, cv::TermCriteria(type, maxCount, epsilon),
+                                               loss, lossScale);
+                return 0;
+            });
+            return py::make_tuple(matToArray(rv), matToArray(tv));
+        });
+
+    m.def(
+        "solveP4PBatch",
+        [](py::handle o, py::handle l, int solutions, int polish, double minCosine) {
+            py::array keep[2];
+            const char* func = "poly4.solveP4PBatch";
+            const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
+            const cv::Mat L = toMat(l, func, "rayQuads", false, keep[1]);
+            cv::Mat X, E, ok;
+            const int count = withoutGil([&] { return cv::poly4::solveP4PBatch(P, L, X, E, ok, solutions, polish, minCosine); });
+            return py::make_tuple(count, matToArray(X), matToArray(E), matToArray(ok).attr("astype")("bool"));
+        });
+
+    // for python/benchmarks: the same C++ call repeated in C++, so that the binding's own cost shows
+    m.def(
+        "_cppSolvePnPSeconds",
+        [](py::handle o, py::handle i, py::handle k, py::handle d, int flags, int repeats) {
+            PnPArgs a("poly4._cppSolvePnPSeconds", o, i, k, d, py::none(), py::none(), false);
+            cv::Mat rv, tv;
+            const int64 start = cv::getTickCount();
+            for (int r = 0; r < repeats; r++)
+                cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, rv, tv, false, flags);
+            return static_cast<double>(cv::getTickCount() - start) / cv::getTickFrequency() / repeats;
+        });
+
+    m.def("setP4PBatchPath", &cv::poly4::setP4PBatchPath);
+    m.def("getP4PBatchPath", &cv::poly4::getP4PBatchPath);
+    m.def("isP4PBatchPathSupported", &cv::poly4::isP4PBatchPathSupported);
+    m.def("p4pBatchPathName", [](int p) { return std::string(cv::poly4::p4pBatchPathName(p)); });
+}

@@ -1,0 +1,225 @@
+"""poly4 from Python: Example 3.8, every input layout cv2 takes, patch_cv2, bad inputs, threads."""
+import concurrent.futures
+
+import cv2
+import numpy as np
+import pytest
+
+import poly4
+
+K = np.array([[800.0, 0, 320], [0, 800.0, 240], [0, 0, 1]])
+
+
+def make_case(n=4, seed=0, planar=False):
+    rng = np.random.default_rng(seed)
+    obj = rng.uniform(-1, 1, (n, 3))
+    if planar:
+        obj[:, 2] = 0
+    rvec = rng.uniform(-1, 1, (3, 1))
+    tvec = np.array([[rng.uniform(-0.5, 0.5)], [rng.uniform(-0.5, 0.5)], [rng.uniform(4, 8)]])
+    img, _ = cv2.projectPoints(obj, rvec, tvec, K, None)
+    return obj, img.reshape(-1, 2), rvec, tvec
+
+
+def pose_error(rvec, tvec, rtrue, ttrue):
+    return max(np.linalg.norm(np.asarray(rvec, float).ravel() - rtrue.ravel()),
+               np.linalg.norm(np.asarray(tvec, float).ravel() - ttrue.ravel()))
+
+
+def test_example_38():
+    # P = (0,0,0) (1,0,0) (1,1,0) (0,0,3); the depths along L_3 are 1, 5/3, 4/3, 3 (Lehavi-Osserman)
+    P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 3]], float)
+    L = np.array([[2, 1, 1], [17, 9, 13], [11, 12, 15], [8, -11, 16]], float)
+    count, X, E, valid = poly4.solveP4PBatch(P.reshape(1, 12), L.reshape(1, 12))
+    assert count == 1 and valid.shape == (1, 1) and valid[0, 0]
+    u3 = L[3] / np.linalg.norm(L[3])
+    depths = X.reshape(4, 3) @ u3
+    np.testing.assert_allclose(depths, [1, 5 / 3, 4 / 3, 3], rtol=0, atol=1e-12)
+    assert E[0, 0] < 1e-14
+    # the same through solvePnP: the camera points are R P + t
+    ok, rvec, tvec = poly4.solvePnP(P, L[:, :2] / L[:, 2:], np.eye(3), None, flags=poly4.SOLVEPNP_POLY4)
+    assert ok
+    R, _ = cv2.Rodrigues(rvec)
+    np.testing.assert_allclose((R @ P.T + tvec).T, X.reshape(4, 3), atol=1e-9)
+
+
+def layouts(a):
+    """The layouts cv2.solvePnP takes for an (N, k) point array."""
+    n, k = a.shape
+    rev = np.ascontiguousarray(a[::-1])[::-1]  # a reversed view of a reversed copy: negative strides
+    wide = np.zeros((n, 2 * k))
+    wide[:, ::2] = a  # a non-contiguous view
+    return {
+        "Nxk": a, "Nx1xk": a.reshape(n, 1, k), "1xNxk": a.reshape(1, n, k), "list": a.tolist(),
+        "reversed_view": rev, "strided_view": wide[:, ::2],
+    }
+
+
+@pytest.mark.parametrize("layout", ["Nxk", "Nx1xk", "1xNxk", "list", "reversed_view", "strided_view"])
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_layouts_and_dtypes_match_cv2(layout, dtype):
+    obj, img, rtrue, ttrue = make_case(4, seed=3)
+    o = layouts(obj.astype(dtype))[layout]
+    i = layouts(img.astype(dtype))[layout]
+    ours = poly4.solvePnP(o, i, K.astype(dtype), None, flags=poly4.SOLVEPNP_POLY4)
+    ref = cv2.solvePnP(o if layout != "list" else np.array(o), i if layout != "list" else np.array(i),
+                       K.astype(dtype), None, flags=cv2.SOLVEPNP_AP3P)
+    assert type(ours[0]) is type(ref[0]) and ours[0]
+    for a, b in zip(ours[1:], ref[1:]):
+        assert type(a) is type(b) and a.shape == b.shape == (3, 1) and a.dtype == b.dtype
+    # perfect data: float64 is exact; float32 storage rounds the image points by ~1e-5 px
+    tol = 1e-6 if dtype == np.float64 else 1e-4
+    assert pose_error(ours[1], ours[2], rtrue, ttrue) < tol
+
+
+@pytest.mark.parametrize("ncoef", [0, 4, 5, 8, 12, 14, None])
+def test_distortion_coefficient_counts(ncoef):
+    obj, _, rtrue, ttrue = make_case(6, seed=5)
+    if ncoef is None:
+        dist = None
+    else:
+        dist = np.zeros(ncoef)
+        dist[: min(ncoef, 5)] = [0.05, -0.02, 1e-3, -1e-3, 0.01][: min(ncoef, 5)]
+    img, _ = cv2.projectPoints(obj, rtrue, ttrue, K, dist)
+    ok, rvec, tvec = poly4.solvePnP(obj, img, K, dist, flags=poly4.SOLVEPNP_POLY4)
+    assert ok and pose_error(rvec, tvec, rtrue, ttrue) < 1e-6
+
+
+def test_preallocated_outputs_keep_their_dtype():
+    obj, img, rtrue, ttrue = make_case(4, seed=1)
+    rv = np.zeros((3, 1), np.float32)
+    tv = np.zeros((3, 1), np.float32)
+    ok, r, t = poly4.solvePnP(obj, img, K, None, rv, tv, flags=poly4.SOLVEPNP_POLY4)
+    assert ok and r is rv and t is tv and r.dtype == np.float32
+    assert pose_error(r, t, rtrue, ttrue) < 1e-5
+
+
+def test_extrinsic_guess():
+    obj, img, rtrue, ttrue = make_case(8, seed=2)
+    ok, r, t = poly4.solvePnP(obj, img, K, None, rtrue + 0.05, ttrue + 0.1, True, poly4.SOLVEPNP_POLY4)
+    assert ok and pose_error(r, t, rtrue, ttrue) < 1e-6
+
+
+def test_generic_returns_cv2_kinds():
+    obj, img, rtrue, ttrue = make_case(4, seed=4)
+    n, rvecs, tvecs, err = poly4.solvePnPGeneric(obj, img, K, None, flags=poly4.SOLVEPNP_POLY4)
+    rn, rr, rt, re = cv2.solvePnPGeneric(obj, img, K, None, flags=cv2.SOLVEPNP_AP3P)
+    assert isinstance(n, int) and n >= 1
+    assert type(rvecs) is type(rr) is tuple and len(rvecs) == len(tvecs) == n
+    assert all(r.shape == (3, 1) and r.dtype == np.float64 for r in rvecs + tvecs)
+    assert err.shape == (n, 1) and err.dtype == re.dtype == np.float64
+    assert np.all(np.diff(err.ravel()) >= 0)
+    assert pose_error(rvecs[0], tvecs[0], rtrue, ttrue) < 1e-6
+
+
+def test_refine_ceres_matches_refine_lm():
+    obj, img, rtrue, ttrue = make_case(10, seed=6)
+    img = img + np.random.default_rng(0).normal(0, 0.5, img.shape)
+    r0, t0 = rtrue + 0.02, ttrue + 0.05
+    r1, t1 = poly4.solvePnPRefineCeres(obj, img, K, None, r0.copy(), t0.copy(),
+                                       (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 50, 1e-12))
+    r2, t2 = cv2.solvePnPRefineLM(obj, img, K, None, r0.copy(), t0.copy(),
+                                  (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 50, 1e-12))
+    assert pose_error(r1, t1, r2, t2) < 1e-6
+
+
+def test_batch_is_vectorized_over_many_tuples():
+    rng = np.random.default_rng(7)
+    P = rng.uniform(-1, 1, (1000, 4, 3))
+    X = P + np.array([0, 0, 6.0])
+    L = X / X[:, :, 2:]
+    count, Xout, E, valid = poly4.solveP4PBatch(P, L)
+    assert Xout.shape == (1000, 12) and E.shape == (1000, 1) and valid.dtype == bool
+    assert count == valid.sum() > 990
+    ok = valid[:, 0]
+    np.testing.assert_allclose(Xout[ok].reshape(-1, 4, 3), X[ok], atol=1e-8)
+
+
+def test_other_flags_reach_cv2_unchanged():
+    obj, img, _, _ = make_case(6, seed=8)
+    for flag in (cv2.SOLVEPNP_ITERATIVE, cv2.SOLVEPNP_EPNP, cv2.SOLVEPNP_SQPNP):
+        a = poly4.solvePnP(obj, img, K, None, flags=flag)
+        b = cv2.solvePnP(obj, img, K, None, flags=flag)
+        assert a[0] == b[0] and np.array_equal(a[1], b[1]) and np.array_equal(a[2], b[2])
+    with pytest.raises(cv2.error) as ours:
+        poly4.solvePnP(obj[:3], img[:3], K, None, flags=cv2.SOLVEPNP_EPNP)
+    with pytest.raises(cv2.error) as theirs:
+        cv2.solvePnP(obj[:3], img[:3], K, None, flags=cv2.SOLVEPNP_EPNP)
+    assert str(ours.value) == str(theirs.value)
+    a = poly4.solvePnPRansac(obj, img, K, None, flags=cv2.SOLVEPNP_EPNP)
+    b = cv2.solvePnPRansac(obj, img, K, None, flags=cv2.SOLVEPNP_EPNP)
+    assert a[0] == b[0] and np.array_equal(a[3], b[3])
+
+
+def test_patch_and_unpatch_cv2():
+    originals = (cv2.solvePnP, cv2.solvePnPGeneric, cv2.solvePnPRansac)
+    obj, img, rtrue, ttrue = make_case(4, seed=9)
+    before = cv2.solvePnP(obj, img, K, None, flags=cv2.SOLVEPNP_AP3P)
+    try:
+        poly4.patch_cv2()
+        poly4.patch_cv2()  # harmless twice
+        assert cv2.SOLVEPNP_POLY4 == poly4.SOLVEPNP_POLY4
+        ok, r, t = cv2.solvePnP(obj, img, K, None, flags=cv2.SOLVEPNP_POLY4)
+        assert ok and pose_error(r, t, rtrue, ttrue) < 1e-6
+        n, rs, ts, e = cv2.solvePnPGeneric(obj, img, K, None, flags=cv2.SOLVEPNP_POLY4)
+        assert n >= 1
+        after = cv2.solvePnP(obj, img, K, None, flags=cv2.SOLVEPNP_AP3P)
+        assert all(np.array_equal(x, y) for x, y in zip(before[1:], after[1:]))
+        with pytest.raises(cv2.error, match="not implemented for RANSAC"):
+            cv2.solvePnPRansac(obj, img, K, None, flags=cv2.SOLVEPNP_POLY4)
+    finally:
+        poly4.unpatch_cv2()
+    assert (cv2.solvePnP, cv2.solvePnPGeneric, cv2.solvePnPRansac) == originals
+    assert not hasattr(cv2, "SOLVEPNP_POLY4")
+    poly4.unpatch_cv2()  # harmless when not patched
+
+
+BAD = {
+    "too few points": (lambda o, i: (o[:3], i[:3], K, None), "at least 4 point correspondences"),
+    "mismatched counts": (lambda o, i: (o, i[:4], K, None), "same number of points"),
+    "NaN": (lambda o, i: (np.where(np.arange(o.size).reshape(o.shape) == 4, np.nan, o), i, K, None), "NaN or Inf"),
+    "Inf": (lambda o, i: (o, np.where(np.arange(i.size).reshape(i.shape) == 1, np.inf, i), K, None), "NaN or Inf"),
+    "int points": (lambda o, i: (o.astype(np.int32), i, K, None), "must be of type CV_32F or CV_64F"),
+    "string": (lambda o, i: ("points", i, K, None), "not a string"),
+    "None objectPoints": (lambda o, i: (None, i, K, None), "objectPoints is None"),
+    "None cameraMatrix": (lambda o, i: (o, i, None, None), "cameraMatrix is None"),
+    "wrong shape": (lambda o, i: (o[:, :2], i, K, None), "objectPoints must be an Nx3"),
+    "bad camera": (lambda o, i: (o, i, np.eye(2), None), "cameraMatrix must be a 3x3"),
+    "bad distortion": (lambda o, i: (o, i, K, np.zeros(3)), "distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14"),
+    "int64 points": (lambda o, i: (o.astype(np.int64), i, K, None), "unsupported dtype int64"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input_raises_cv2_error(case):
+    obj, img, _, _ = make_case(6, seed=10)
+    make, needle = BAD[case]
+    with pytest.raises(cv2.error) as e:
+        poly4.solvePnP(*make(obj, img), flags=poly4.SOLVEPNP_POLY4)
+    assert needle in str(e.value)
+    assert isinstance(e.value.code, int)
+
+
+def test_degenerate_input_returns_false():
+    obj = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], float)  # collinear
+    img = np.array([[100, 100], [200, 100], [300, 100], [400, 100]], float)
+    ok, r, t = poly4.solvePnP(obj, img, K, None, flags=poly4.SOLVEPNP_POLY4)
+    assert ok is False
+
+
+def test_threads_get_correct_results():
+    cases = [make_case(4 + k % 5, seed=100 + k) for k in range(64)]
+
+    def solve(c):
+        obj, img, rtrue, ttrue = c
+        ok, r, t = poly4.solvePnP(obj, img, K, None, flags=poly4.SOLVEPNP_POLY4)
+        return ok and pose_error(r, t, rtrue, ttrue) < 1e-6
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(solve, cases * 4))
+    assert all(results)
+
+
+def test_docstrings_read_like_cv2():
+    assert poly4.solvePnP.__doc__.startswith("solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec")
+    assert "-> retval, rvecs, tvecs, reprojectionError" in poly4.solvePnPGeneric.__doc__
