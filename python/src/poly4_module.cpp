@@ -44,21 +44,18 @@ py::object& cv2Error()
 
 int depthOf(const py::dtype& dt)
 {
-    if (dt.is(py::dtype::of<double>()))
-        return CV_64F;
-    if (dt.is(py::dtype::of<float>()))
-        return CV_32F;
-    if (dt.is(py::dtype::of<int32_t>()))
-        return CV_32S;
-    if (dt.is(py::dtype::of<int16_t>()))
-        return CV_16S;
-    if (dt.is(py::dtype::of<uint16_t>()))
-        return CV_16U;
-    if (dt.is(py::dtype::of<int8_t>()))
-        return CV_8S;
-    if (dt.is(py::dtype::of<uint8_t>()))
-        return CV_8U;
-    return -1;
+    switch (dt.num())  // numpy's type numbers (NPY_DOUBLE, ...): no dtype objects made per call
+    {
+    case 12: return CV_64F;  // NPY_DOUBLE
+    case 11: return CV_32F;  // NPY_FLOAT
+    case 5: return dt.itemsize() == 4 ? CV_32S : -1;  // NPY_INT
+    case 7: return dt.itemsize() == 4 ? CV_32S : -1;  // NPY_LONG (4 bytes on some platforms)
+    case 3: return CV_16S;   // NPY_SHORT
+    case 4: return CV_16U;   // NPY_USHORT
+    case 1: return CV_8S;    // NPY_BYTE
+    case 2: return CV_8U;    // NPY_UBYTE
+    default: return -1;
+    }
 }
 
 // A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
