@@ -133,16 +133,15 @@ TEST_P(Poly4_SolvePnP_Accuracy, opencv_protocol)
               << " returned false); ITERATIVE " << 100.0 * iterative.passed / iterative.cases << "%; "
               << poly4.behindCamera << " cases with points behind the camera, " << poly4.behindAccepted
               << " of them solved by POLY4, " << iterative.behindAccepted << " by ITERATIVE" << std::endl;
-    if (floatPoints || distortion)
+    if (floatPoints)
     {
         // Float storage rounds a pixel to ~6e-8 of (|u| + cx): at fx = 1e-3..1 that is a normalized error
-        // of 1e-5 and more, a pose error above 1e-6 for every method. With distortion the planar and tag
-        // cases miss 99% too (not yet understood; OpenCV's ITERATIVE misses more). There POLY4 must do
-        // as well as OpenCV's own iterative refinement on the same data (one case in 200 of slack).
+        // of 1e-5 and more, a pose error above 1e-6 for every method. There POLY4 must do as well as
+        // OpenCV's own iterative refinement on the same data (one case in 200 of slack).
         EXPECT_GE(poly4.passed, iterative.passed - 5);
     }
     else
-        EXPECT_GE(poly4.passed, 0.99 * poly4.cases);
+        EXPECT_GE(poly4.passed, 0.99 * poly4.cases);  // distortion included (undistortion by Newton)
     EXPECT_GE(poly4.cases, 700);
     EXPECT_EQ(poly4.acceptedWithPointsBehind, 0);
 }

@@ -40,6 +40,10 @@ inline void distortNormalized(const CameraModel& m, const T& x, const T& y, T& x
     }
 }
 
+/** The normalized point (x, y) that distortNormalized maps to (xd, yd), by Newton's method. Returns
+false where it does not converge (the model folds there, or the point is beyond its range). */
+bool undistortNormalized(const CameraModel& m, double xd, double yd, double& x, double& y);
+
 //! Pixel coordinates of the camera-frame point X (X[2] != 0), as cv::projectPoints computes them.
 template <typename T>
 inline void projectCameraPoint(const CameraModel& m, const T X[3], T uv[2])

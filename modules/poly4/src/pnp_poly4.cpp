@@ -333,18 +333,37 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     }
     else
     {
-        // normalized rays (x, y, 1) of the undistorted image points
+        // normalized rays (x, y, 1) of the undistorted image points; a point whose undistortion
+        // does not converge (far off axis the model can fold) seeds nothing and ranks nothing, but
+        // the refinement, in distorted pixels, still uses it
         std::vector<Vec2d> xy(n);
-        if (cam.distorted)
-            // more iterations than cv::undistortPoints' default 5: strong distortion far off axis
-            undistortPoints(p, xy, in.cameraMatrix, in.distCoeffs, noArray(), noArray(),
-                            TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-15));
-        else
-            for (int i = 0; i < n; i++)
-                xy[i] = Vec2d((p[i][0] - cam.cx) / cam.fx, (p[i][1] - cam.cy) / cam.fy);
-        std::vector<Vec4i> subsets;
-        for (const Vec4i& s : seedSubsets(P))
+        std::vector<int> reliable;
+        for (int i = 0; i < n; i++)
         {
+            const double xd = (p[i][0] - cam.cx) / cam.fx, yd = (p[i][1] - cam.cy) / cam.fy;
+            bool ok = true;
+            if (cam.distorted)
+                ok = undistortNormalized(cam, xd, yd, xy[i][0], xy[i][1]);
+            else
+                xy[i] = Vec2d(xd, yd);
+            if (ok)
+                reliable.push_back(i);
+        }
+        if (reliable.size() < 4)
+        {
+            reliable.resize(n);
+            for (int i = 0; i < n; i++)
+                reliable[i] = i;
+        }
+        const int nr = static_cast<int>(reliable.size());
+        std::vector<Vec3d> Pr(nr);
+        for (int k = 0; k < nr; k++)
+            Pr[k] = P[reliable[k]];
+        std::vector<Vec4i> subsets;
+        for (Vec4i s : seedSubsets(Pr))
+        {
+            for (int k = 0; k < 4; k++)
+                s[k] = reliable[s[k]];
             const Vec3d Ps[4] = {P[s[0]], P[s[1]], P[s[2]], P[s[3]]};
             if (n == 4 || !hasCoincidentPoints(Ps))
                 subsets.push_back(s);
@@ -353,15 +372,16 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // point behind the camera ranks after every pose that does not (the refinement may still
         // bring it in front: points near the camera plane are at the mercy of small errors)
         // (on at most kRankingPoints evenly spaced points: the ranking only has to find the basin)
-        const int rankStep = (n + kRankingPoints - 1) / kRankingPoints;
+        const int rankStep = (nr + kRankingPoints - 1) / kRankingPoints;
         auto scoreSeeds = [&](int solutionsPerTuple) {
             std::vector<Scored> candidates;
             for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple))
             {
                 double cost = 0;
                 int behind = 0;
-                for (int i = 0; i < n; i += rankStep)
+                for (int k = 0; k < nr; k += rankStep)
                 {
+                    const int i = reliable[k];
                     const Vec3d X = c.R * P[i] + c.t;
                     behind += X[2] > 0 ? 0 : 1;
                     const double dx = cam.fx * (X[0] / X[2] - xy[i][0]), dy = cam.fy * (X[1] / X[2] - xy[i][1]);
