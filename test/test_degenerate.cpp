@@ -77,6 +77,34 @@ TEST(Poly4_Degenerate, points_behind_the_camera)
     std::cout << returnedFalse << " of 100 returned false" << std::endl;
 }
 
+TEST(Poly4_Degenerate, planar_object_across_the_camera_plane)
+{
+    // Some points in front, some behind: cv::projectPoints mirrors the ones behind, and no pose with
+    // every point in front explains the image (the plane-to-image homography gives depths of both signs).
+    RNG rng(11);
+    vector<Point3d> obj;
+    for (int i = 0; i < 12; i++)
+        obj.push_back(Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0));
+    int refused = 0, cases = 0;
+    for (int c = 0; c < 50; c++)
+    {
+        // tilt the plane steeply and put its centre at a small depth: some points end up behind
+        const Vec3d r(rng.uniform(1.2, 1.5), rng.uniform(-0.2, 0.2), 0);
+        const Vec3d t(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.05, 0.3));
+        Matx33d R;
+        Rodrigues(r, R);
+        int behind = 0;
+        for (const Point3d& p : obj)
+            behind += (R * Vec3d(p) + t)[2] < -0.05 ? 1 : 0;
+        if (behind == 0 || behind == static_cast<int>(obj.size()))
+            continue;
+        cases++;
+        refused += solveKeeps(obj, project(obj, r, t)) ? 0 : 1;
+    }
+    ASSERT_GE(cases, 20);
+    EXPECT_EQ(refused, cases);
+}
+
 TEST(Poly4_Degenerate, rays_orthogonal_to_every_axis)
 {
     // four rays at 90 degrees from each neighbour (image points far out along +-x, +-y): every choice

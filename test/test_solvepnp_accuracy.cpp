@@ -4,8 +4,10 @@
 // and without distortion. A case passes when the L2 distances of rvec and tvec to the truth are both
 // below eps. OpenCV asks 70% of its methods at their own eps; POLY4 must pass 99% at eps = 1e-6.
 // OpenCV's pose generator gives up after 10 draws and then keeps a pose that puts some points behind
-// the camera (about a quarter of the planar cases): POLY4 only returns poses with every point in
-// front, so those cases are counted apart, and the 99% is over the other cases.
+// the camera (about a quarter of the planar cases). Those are counted apart, and the 99% is over the
+// other cases: for them POLY4 must return false (it refuses a planar image whose homography puts
+// points behind the camera; a few with points only just behind get through) and never a pose with a
+// point behind the camera.
 #include "test_precomp.hpp"
 
 namespace opencv_test { namespace {
@@ -144,6 +146,7 @@ TEST_P(Poly4_SolvePnP_Accuracy, opencv_protocol)
         EXPECT_GE(poly4.passed, 0.99 * poly4.cases);  // distortion included (undistortion by Newton)
     EXPECT_GE(poly4.cases, 700);
     EXPECT_EQ(poly4.acceptedWithPointsBehind, 0);
+    EXPECT_LE(poly4.behindAccepted, 0.02 * poly4.behindCamera);  // measured: 1 of 236, 3 of 256
 }
 
 INSTANTIATE_TEST_CASE_P(Poly4, Poly4_SolvePnP_Accuracy,

@@ -25,6 +25,11 @@ const int kSecondPassSolutions = 8;
 const double kRetryRms = 0.5;
 const int kRetryMaxPoints = 6;        // stages 2 and 3 run for at most this many points
 const int kRankingPoints = 64;        // seeds are ranked on at most this many of the points
+// A planar image whose homography puts a point behind the camera (by more than kStraddleDepth of the
+// deepest point's depth) is refused, from kStraddleMinPoints points on: with 4 or 5 points the
+// homography of a nearly collinear set swings with the noise (7.5% false refusals at 1 px, 4 points).
+const double kStraddleDepth = 1e-2;
+const int kStraddleMinPoints = 6;
 const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, translation / size) are one seed
 const int kRefinedCandidates = 4;     // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
@@ -40,7 +45,7 @@ double sqNorm(const V& v)
 // rotation about their line, so no unique pose; planar points have a two-fold ambiguity.
 struct ObjectShape
 {
-    Vec3d centre, normal;
+    Vec3d centre, normal, axis1, axis2;  // axis1, axis2 span the best-fitting plane
     bool collinear, planar;
 };
 
@@ -59,11 +64,72 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
     eig.computeDirect(S);  // closed form; ascending eigenvalues
     const Eigen::Vector3d w = eig.eigenvalues();
-    const Eigen::Vector3d normal = eig.eigenvectors().col(0);
-    shape.normal = Vec3d(normal[0], normal[1], normal[2]);
+    const Eigen::Matrix3d V = eig.eigenvectors();
+    shape.normal = Vec3d(V(0, 0), V(1, 0), V(2, 0));
+    shape.axis1 = Vec3d(V(0, 2), V(1, 2), V(2, 2));
+    shape.axis2 = Vec3d(V(0, 1), V(1, 1), V(2, 1));
     shape.collinear = !(w[1] > 1e-12 * w[2]);
     shape.planar = !(w[0] > 1e-10 * w[2]);
     return shape;
+}
+
+// Whether the image of a planar object needs the plane to cross the camera plane z = 0: the
+// homography from the object plane to the normalized image, H ~ [r1 r2 t], gives each point's camera
+// depth up to one common factor, (H (a, b, 1))_3. Mixed signs mean that no pose with every point in
+// front of the camera explains the image (cv::projectPoints mirrors points behind the camera).
+bool straddlesCameraPlane(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<int>& used,
+                          const ObjectShape& shape)
+{
+    const int n = static_cast<int>(used.size());
+    std::vector<Vec2d> ab(n), uv(n);
+    Vec2d ca, cu;
+    for (int k = 0; k < n; k++)
+    {
+        const Vec3d d = P[used[k]] - shape.centre;
+        ab[k] = Vec2d(d.dot(shape.axis1), d.dot(shape.axis2));
+        uv[k] = xy[used[k]];
+        ca += ab[k];
+        cu += uv[k];
+    }
+    ca *= 1.0 / n;
+    cu *= 1.0 / n;
+    double sa = 0, su = 0;
+    for (int k = 0; k < n; k++)
+    {
+        sa += norm(ab[k] - ca);
+        su += norm(uv[k] - cu);
+    }
+    if (!(sa > 0) || !(su > 0))
+        return false;
+    sa = n / sa;
+    su = n / su;
+    // DLT on Hartley-normalized coordinates: H is the null vector of A^T A
+    Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int k = 0; k < n; k++)
+    {
+        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
+        const double u = (uv[k][0] - cu[0]) * su, v = (uv[k][1] - cu[1]) * su;
+        Eigen::Matrix<double, 9, 1> r1, r2;
+        r1 << a, b, 1, 0, 0, 0, -u * a, -u * b, -u;
+        r2 << 0, 0, 0, a, b, 1, -v * a, -v * b, -v;
+        AtA += r1 * r1.transpose() + r2 * r2.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(AtA);
+    const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
+    // the third row of H in normalized coordinates is the depth's: w = h6 a + h7 b + h8
+    std::vector<double> w(n);
+    double largest = 0;
+    for (int k = 0; k < n; k++)
+    {
+        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
+        w[k] = h[6] * a + h[7] * b + h[8];
+        if (std::abs(w[k]) > std::abs(largest))
+            largest = w[k];
+    }
+    for (int k = 0; k < n; k++)
+        if (w[k] * largest < -kStraddleDepth * largest * largest)
+            return true;
+    return false;
 }
 
 Matx33d rotationOf(const double rvec[3])
@@ -355,6 +421,9 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             for (int i = 0; i < n; i++)
                 reliable[i] = i;
         }
+        if (shape.planar && static_cast<int>(reliable.size()) >= kStraddleMinPoints &&
+            straddlesCameraPlane(P, xy, reliable, shape))
+            return solutions;  // some points are behind the camera: no valid pose
         const int nr = static_cast<int>(reliable.size());
         std::vector<Vec3d> Pr(nr);
         for (int k = 0; k < nr; k++)
