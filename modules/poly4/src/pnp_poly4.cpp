@@ -15,12 +15,12 @@ namespace cv { namespace poly4 { namespace detail {
 namespace {
 
 const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
-// The search is staged so that easy cases stop early. Stage 1: the best two root combinations per
+// The search is staged so that easy cases stop early. Stage 1: the best root combination per
 // 4-tuple and choice of L_3, the best seed refined. While the best refined pose is off by more than
 // kRetryRms pixels: stage 2 refines the next best seeds of stage 1, stage 3 polishes the best eight
 // combinations (more local minima of the 4-point problem) and refines their best seeds. Measured
 // in the closing note of issue 3.
-const int kFirstPassSolutions = 2;
+const int kFirstPassSolutions = 1;
 const int kSecondPassSolutions = 8;
 const double kRetryRms = 0.5;
 const int kRetryMaxPoints = 6;        // stages 2 and 3 run for at most this many points
