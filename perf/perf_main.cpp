@@ -19,29 +19,6 @@ PnPData makePnPData(int n, bool planar, double noise, uint64 seed)
     return d;
 }
 
-void makeQuads(int n, uint64 seed, Mat& P, Mat& L)
-{
-    RNG rng(seed);
-    P.create(n, 12, CV_64F);
-    L.create(n, 12, CV_64F);
-    for (int t = 0; t < n; t++)
-    {
-        Matx33d R;
-        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
-        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
-        for (int i = 0; i < 4; i++)
-        {
-            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-            const Vec3d X = R * p + T;
-            for (int k = 0; k < 3; k++)
-                P.at<double>(t, 3 * i + k) = p[k];
-            L.at<double>(t, 3 * i) = X[0] / X[2] + rng.gaussian(1.0) / 800;
-            L.at<double>(t, 3 * i + 1) = X[1] / X[2] + rng.gaussian(1.0) / 800;
-            L.at<double>(t, 3 * i + 2) = 1;
-        }
-    }
-}
-
 }  // namespace opencv_perf
 
 int main(int argc, char** argv)

@@ -20,26 +20,16 @@ const Method kMethods[] = {
     {"IPPE", SOLVEPNP_IPPE, 4, true},           {"IPPE_SQUARE", SOLVEPNP_IPPE_SQUARE, 4, true},
 };
 
+// poly4::solvePnP hands every flag but POLY4 to cv::solvePnP unchanged; the peers are timed through
+// cv::solvePnP itself, the call their users make
 void PointsNum_Algo_solvePnP(benchmark::State& state, Method m, int n, bool planar)
 {
     const PnPData d = makePnPData(n, planar, 0.5, 1000 + n);
+    auto solve = m.flag == poly4::SOLVEPNP_POLY4 ? &poly4::solvePnP : &cv::solvePnP;
     Mat rvec, tvec;
     for (auto _ : state)
     {
-        // poly4::solvePnP hands every flag but POLY4 to cv::solvePnP unchanged, so this is the
-        // same call a user of either would make
-        const bool ok = poly4::solvePnP(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvec, tvec, false, m.flag);
-        benchmark::DoNotOptimize(ok);
-    }
-}
-
-void PointsNum_Algo_cvSolvePnP(benchmark::State& state, Method m, int n, bool planar)
-{
-    const PnPData d = makePnPData(n, planar, 0.5, 1000 + n);
-    Mat rvec, tvec;
-    for (auto _ : state)
-    {
-        const bool ok = cv::solvePnP(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvec, tvec, false, m.flag);
+        const bool ok = solve(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvec, tvec, false, m.flag);
         benchmark::DoNotOptimize(ok);
     }
 }
@@ -53,10 +43,7 @@ const int registered = [] {
                     continue;
                 const std::string name = std::string("PointsNum_Algo/solvePnP/") + (planar ? "planar" : "nonplanar") +
                                          "/n:" + std::to_string(n) + "/algo:" + m.name;
-                if (m.flag == poly4::SOLVEPNP_POLY4)
-                    asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_solvePnP, m, n, planar));
-                else
-                    asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_cvSolvePnP, m, n, planar));
+                asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_solvePnP, m, n, planar));
             }
     return 0;
 }();

@@ -9,6 +9,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "random_quads.hpp"
+
 #include <string>
 #include <vector>
 
@@ -30,8 +32,11 @@ struct PnPData
 
 PnPData makePnPData(int n, bool planar, double noise, uint64 seed);
 
-//! N 4-tuples for solveP4PBatch (object points and rays (x, y, 1), 12 doubles each).
-void makeQuads(int n, uint64 seed, Mat& objectQuads, Mat& rayQuads);
+//! N 4-tuples for solveP4PBatch, 1 px of noise (the generator of the batch tests).
+inline void makeQuads(int n, uint64 seed, Mat& objectQuads, Mat& rayQuads)
+{
+    poly4_data::randomQuads(n, 1.0, seed, objectQuads, rayQuads);
+}
 
 //! Median of the repetitions only, in microseconds (per call) unless the benchmark says otherwise.
 inline benchmark::internal::Benchmark* asMedian(benchmark::internal::Benchmark* b)

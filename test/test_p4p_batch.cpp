@@ -1,33 +1,11 @@
 // The batch core: every instruction-set path against the scalar reference, odd sizes, threads,
 // Example 3.8, and bad arguments.
 #include "test_precomp.hpp"
+#include "random_quads.hpp"
 
 namespace opencv_test { namespace {
 
-// N random non-planar 4-tuples seen by a camera at depth 4-8, rays (x, y, 1) with `noise` px at f = 800
-void randomQuads(int n, double noise, uint64 seed, Mat& P, Mat& L)
-{
-    RNG rng(seed);
-    P.create(n, 12, CV_64F);
-    L.create(n, 12, CV_64F);
-    for (int t = 0; t < n; t++)
-    {
-        Matx33d R;
-        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
-        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
-        for (int i = 0; i < 4; i++)
-        {
-            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-            const Vec3d X = R * p + T;
-            const double x = X[0] / X[2] + rng.gaussian(noise) / 800, y = X[1] / X[2] + rng.gaussian(noise) / 800;
-            for (int k = 0; k < 3; k++)
-                P.at<double>(t, 3 * i + k) = p[k];
-            L.at<double>(t, 3 * i) = x;
-            L.at<double>(t, 3 * i + 1) = y;
-            L.at<double>(t, 3 * i + 2) = 1;
-        }
-    }
-}
+using poly4_data::randomQuads;
 
 std::vector<int> supportedSimdPaths()
 {
