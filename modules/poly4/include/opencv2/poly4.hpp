@@ -15,17 +15,22 @@ four points problem" (2025), behind the calling conventions of cv::solvePnP, cv:
 Ceres Levenberg-Marquardt refinement.
 
 How a pose is computed for SOLVEPNP_POLY4:
- 1. image points are undistorted to normalized rays (cv::undistortPoints when distortion is given);
- 2. for a 4-tuple, each correspondence plays L_3 in turn; for each choice the invariants of §2.4 give
-    the quadrics Q_0..Q_3 (Appendix A), whose roots give 16 depth combinations ranked by the residual
-    of equations (4); the best 8 are polished by Gauss-Newton on equations (4);
+ 1. image points are undistorted to normalized rays (by Newton's method on OpenCV's distortion model;
+    a point where that does not converge takes no part in seeding, only in the refinement). A planar
+    object whose image needs points behind the camera (the plane-to-image homography gives depths of
+    both signs, checked from 6 points on) returns false;
+ 2. for a 4-tuple, each correspondence plays L_3 in turn: four tuples of the batch core
+    (solveP4PBatch). For each, the invariants of §2.4 give the quadrics Q_0..Q_3 (Appendix A), whose
+    roots give 16 depth combinations ranked by the residual of equations (4); the best is polished by
+    Gauss-Newton on equations (4);
  3. the depths give camera-frame points, Horn's absolute orientation gives R, t;
- 4. the candidate poses are ranked by reprojection error over all points and the best few are refined
-    by Levenberg-Marquardt (ceres::TinySolver) on the pixel reprojection error with the full
-    distortion model; for a planar object each refined pose also seeds its mirror image (the two-fold
-    ambiguity).
-With more than 4 points (no outliers assumed, as for cv::solvePnP), several well-spread 4-subsets seed
-step 4, scored and refined on all points.
+ 4. the candidate poses are ranked by reprojection error and the best is refined by Levenberg-Marquardt
+    (ceres::TinySolver, analytic Jacobian) on the pixel reprojection error with the full distortion
+    model; for a planar object each refined pose also seeds its mirror image (the two-fold ambiguity);
+ 5. while the best refined pose is off by more than 0.5 px (and n <= 6), the next seeds are refined,
+    then the best 8 root combinations of every tuple are tried: the local minima of few-point problems.
+With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
+step 4, ranked on up to 64 of the points and refined on all of them.
 
 cv::solvePnP cannot be given a new flag from outside (its dispatcher rejects unknown flags), so this
 module has its own functions with the same signatures: SOLVEPNP_POLY4 is solved here and every other

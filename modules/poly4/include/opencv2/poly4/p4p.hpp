@@ -71,7 +71,9 @@ Gauss-Newton on equations (4).
 @param depths output, up to maxSolutions rows of (z_0, z_1, z_2, z_3), best first.
 @param residuals output, p4pResidual of each row.
 @param maxSolutions how many combinations to polish and return (1..16).
-@param polishIterations Gauss-Newton steps per combination (0 gives the paper's procedure as stated).
+@param polishIterations Gauss-Newton steps per combination (0 gives the paper's procedure as stated); a
+step is kept when it lowers the sum of squares of (4), or when it is below 1e-6 of the depths (near the
+minimum the cost cannot rank such steps).
 @return the number of rows written.
 */
 CV_EXPORTS int solveP4PDepths(const P4PInvariants& inv, double depths[][4], double residuals[],
