@@ -146,7 +146,7 @@ TEST_P(Poly4_SolvePnP_Accuracy, opencv_protocol)
         EXPECT_GE(poly4.passed, 0.99 * poly4.cases);  // distortion included (undistortion by Newton)
     EXPECT_GE(poly4.cases, 700);
     EXPECT_EQ(poly4.acceptedWithPointsBehind, 0);
-    EXPECT_LE(poly4.behindAccepted, 0.02 * poly4.behindCamera);  // measured: 1 of 236, 3 of 256
+    EXPECT_LE(poly4.behindAccepted, 0.02 * poly4.behindCamera);  // measured: 0 of 236 and 0 of 256
 }
 
 INSTANTIATE_TEST_CASE_P(Poly4, Poly4_SolvePnP_Accuracy,

@@ -350,6 +350,12 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             }
         solutions.push_back(sol);
     };
+    auto bestRms = [&] {
+        double best = HUGE_VAL;
+        for (const Poly4Solution& s : solutions)
+            best = std::min(best, s.rms);
+        return best;
+    };
     std::vector<Scored> started;
     // refine the best distinct candidates not refined yet, then (planar) the mirror of every minimum
     auto refineBest = [&](std::vector<Scored>& candidates, int toRefine) {
@@ -369,7 +375,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             refined++;
             refineAndKeep(c.R, c.t);
         }
-        if (shape.planar)
+        // many points pin a planar pose down too (the two-fold ambiguity is a few-point, weak-perspective
+        // effect): beyond kRetryMaxPoints only solvePnPGeneric, which reports both minima, tries mirrors
+        const bool mirror = n <= kRetryMaxPoints || maxSolutions > 1;
+        if (shape.planar && mirror)
         {
             // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
             const std::vector<Poly4Solution> found(solutions.begin() + before, solutions.end());
@@ -381,12 +390,6 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 refineAndKeep(R2, t2);
             }
         }
-    };
-    auto bestRms = [&] {
-        double best = HUGE_VAL;
-        for (const Poly4Solution& s : solutions)
-            best = std::min(best, s.rms);
-        return best;
     };
 
     if (guess)
