@@ -9,6 +9,7 @@ set(POLY4_SOURCES
   src/camera_model.cpp
   src/refine_ceres.cpp
   src/input_checks.cpp
+  src/object_shape.cpp
   src/pnp_poly4.cpp
   src/solvepnp.cpp
 )

@@ -1,0 +1,126 @@
+// The geometry of the object points: principal axes, the camera-plane test for planar images, and
+// the mirror pose of a planar target.
+#include "precomp.hpp"
+#include "object_shape.hpp"
+#include "rotation.hpp"
+
+#include <Eigen/Eigenvalues>
+
+namespace cv { namespace poly4 { namespace detail {
+
+ObjectShape objectShape(const std::vector<Vec3d>& P)
+{
+    ObjectShape shape;
+    for (const Vec3d& p : P)
+        shape.centre += p;
+    shape.centre *= 1.0 / P.size();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (const Vec3d& p : P)
+    {
+        const Eigen::Vector3d d(p[0] - shape.centre[0], p[1] - shape.centre[1], p[2] - shape.centre[2]);
+        S += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(S);  // closed form; ascending eigenvalues
+    const Eigen::Vector3d w = eig.eigenvalues();
+    const Eigen::Matrix3d V = eig.eigenvectors();
+    shape.normal = Vec3d(V(0, 0), V(1, 0), V(2, 0));
+    shape.axis1 = Vec3d(V(0, 2), V(1, 2), V(2, 2));
+    shape.axis2 = Vec3d(V(0, 1), V(1, 1), V(2, 1));
+    shape.collinear = !(w[1] > 1e-12 * w[2]);
+    shape.planar = !(w[0] > 1e-10 * w[2]);
+    return shape;
+}
+
+// Whether the image of a planar object needs the plane to cross the camera plane z = 0: the
+// homography from the object plane to the normalized image, H ~ [r1 r2 t], gives each point's camera
+// depth up to one common factor, (H (a, b, 1))_3. Mixed signs mean that no pose with every point in
+// front of the camera explains the image (cv::projectPoints mirrors points behind the camera).
+bool straddlesCameraPlane(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<int>& used,
+                          const ObjectShape& shape, double minDepth)
+{
+    const int n = static_cast<int>(used.size());
+    std::vector<Vec2d> ab(n), uv(n);
+    Vec2d ca, cu;
+    for (int k = 0; k < n; k++)
+    {
+        const Vec3d d = P[used[k]] - shape.centre;
+        ab[k] = Vec2d(d.dot(shape.axis1), d.dot(shape.axis2));
+        uv[k] = xy[used[k]];
+        ca += ab[k];
+        cu += uv[k];
+    }
+    ca *= 1.0 / n;
+    cu *= 1.0 / n;
+    double sa = 0, su = 0;
+    for (int k = 0; k < n; k++)
+    {
+        sa += norm(ab[k] - ca);
+        su += norm(uv[k] - cu);
+    }
+    if (!(sa > 0) || !(su > 0))
+        return false;
+    sa = n / sa;
+    su = n / su;
+    // DLT on Hartley-normalized coordinates: H is the null vector of A^T A
+    Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int k = 0; k < n; k++)
+    {
+        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
+        const double u = (uv[k][0] - cu[0]) * su, v = (uv[k][1] - cu[1]) * su;
+        Eigen::Matrix<double, 9, 1> r1, r2;
+        r1 << a, b, 1, 0, 0, 0, -u * a, -u * b, -u;
+        r2 << 0, 0, 0, a, b, 1, -v * a, -v * b, -v;
+        AtA += r1 * r1.transpose() + r2 * r2.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(AtA);
+    const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
+    // the third row of H in normalized coordinates is the depth's: w = h6 a + h7 b + h8
+    std::vector<double> w(n);
+    double largest = 0;
+    for (int k = 0; k < n; k++)
+    {
+        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
+        w[k] = h[6] * a + h[7] * b + h[8];
+        if (std::abs(w[k]) > std::abs(largest))
+            largest = w[k];
+    }
+    for (int k = 0; k < n; k++)
+        if (w[k] * largest < -minDepth * largest * largest)
+            return true;
+    return false;
+}
+
+bool hasCoincidentPoints(const Vec3d P[4])
+{
+    double scale = 0, smallest = DBL_MAX;
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++)
+        {
+            const double d = (P[i] - P[j]).dot(P[i] - P[j]);
+            scale = std::max(scale, d);
+            smallest = std::min(smallest, d);
+        }
+    return !(smallest > 1e-12 * scale);
+}
+
+// The other local minimum of a planar target (the two-fold ambiguity): the plane normal mirrored
+// about the line of sight through the object centre, turned about that centre.
+void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCentre, const Vec3d& objectNormal,
+                       Matx33d& R2, Vec3d& t2)
+{
+    const Vec3d c = R * objectCentre + t, v = c * (1.0 / norm(c));
+    const Vec3d n = R * objectNormal, n2 = 2 * n.dot(v) * v - n;
+    const Vec3d axis = n.cross(n2);
+    const double s = norm(axis), angle = std::atan2(s, n.dot(n2));
+    Matx33d Q = Matx33d::eye();
+    if (s > 1e-12)
+    {
+        const Vec3d aa = axis * (angle / s);
+        Q = rotationOf(aa.val);
+    }
+    R2 = Q * R;
+    t2 = c - R2 * objectCentre;
+}
+
+}}}  // namespace cv::poly4::detail

@@ -1,0 +1,37 @@
+// Internal: the geometry of the object points that decides what is solvable and how (collinear,
+// planar, a planar image that needs points behind the camera, the mirror pose of a planar target).
+#ifndef OPENCV_POLY4_OBJECT_SHAPE_HPP
+#define OPENCV_POLY4_OBJECT_SHAPE_HPP
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace cv { namespace poly4 { namespace detail {
+
+// Centre, principal axes and spread of the object points: collinear points (or all equal) admit a
+// rotation about their line, so no unique pose; planar points have a two-fold ambiguity.
+struct ObjectShape
+{
+    Vec3d centre, normal, axis1, axis2;  // axis1, axis2 span the best-fitting plane
+    bool collinear, planar;
+};
+
+ObjectShape objectShape(const std::vector<Vec3d>& P);
+
+//! Whether two of the four points (nearly) coincide, relative to the largest distance.
+bool hasCoincidentPoints(const Vec3d P[4]);
+
+/** Whether the image of a planar object needs the plane to cross the camera plane z = 0 (checked on
+the points `used`, normalized rays xy): some point's depth from the plane-to-image homography has the
+other sign than the deepest point's, by more than minDepth of it. */
+bool straddlesCameraPlane(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<int>& used,
+                          const ObjectShape& shape, double minDepth);
+
+//! The other local minimum of a planar target's pose (the two-fold ambiguity), from R, t.
+void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCentre, const Vec3d& objectNormal,
+                       Matx33d& R2, Vec3d& t2);
+
+}}}  // namespace cv::poly4::detail
+
+#endif
