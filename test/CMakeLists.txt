@@ -17,6 +17,13 @@ target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
 include(GoogleTest)
 gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60)
 
+# the environment variable that forces a path of the batch core, read once per process
+foreach(path scalar simd128 avx2 avx512)
+  add_test(NAME batch_path_env_${path}
+    COMMAND opencv_poly4_test --gtest_filter=Poly4_Batch.environment_variable_chooses_the_path)
+  set_tests_properties(batch_path_env_${path} PROPERTIES ENVIRONMENT "POLY4_BATCH_PATH=${path}")
+endforeach()
+
 # prints the side-by-side table of issue 2 (method x noise x median / p90 / p99)
 add_executable(poly4_accuracy_table accuracy_table.cpp noise_study.cpp)
 target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)

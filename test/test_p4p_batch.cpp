@@ -283,4 +283,26 @@ TEST(Poly4_Batch, auto_picks_the_widest_supported_path)
         EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX2);
 }
 
+// CTest runs this with POLY4_BATCH_PATH set (test/CMakeLists.txt); alone it has nothing to check
+TEST(Poly4_Batch, environment_variable_chooses_the_path)
+{
+    const char* env = std::getenv("POLY4_BATCH_PATH");
+    if (!env)
+        GTEST_SKIP() << "POLY4_BATCH_PATH is not set";
+    int expected = -1;
+    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)
+        if (std::string(env) == poly4::p4pBatchPathName(p))
+            expected = p;
+    ASSERT_GE(expected, 0) << env;
+    if (!poly4::isP4PBatchPathSupported(expected))
+    {
+        expectCvError([] { poly4::getP4PBatchPath(); }, "not supported by this CPU or build");
+        return;
+    }
+    EXPECT_EQ(poly4::getP4PBatchPath(), expected);
+    Mat P, L, X, E;
+    randomQuads(50, 0.0, 21, P, L);
+    EXPECT_EQ(poly4::solveP4PBatch(P, L, X, E), 50);
+}
+
 }}  // namespace opencv_test
