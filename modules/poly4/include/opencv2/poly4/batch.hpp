@@ -12,7 +12,7 @@ namespace cv { namespace poly4 {
 //! Implementations of the batch core. All compute the same thing; they differ in lanes per instruction.
 enum P4PBatchPath
 {
-    P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default)
+    P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default); up to 4 tuples take AVX2, whose 4-lane block costs less than an 8-lane AVX-512 one
     P4P_BATCH_SCALAR = 1,   //!< the scalar reference: computeP4PInvariants + solveP4PDepths per tuple
     P4P_BATCH_SIMD128 = 2,  //!< 2 lanes: SSE2..SSE4.2 (x86-64), NEON (AArch64)
     P4P_BATCH_AVX2 = 3,     //!< 4 lanes: AVX2 + FMA
