@@ -84,6 +84,8 @@ def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tve
                                bool(useExtrinsicGuess))
     if not ok:
         return False, rvec, tvec
+    if rvec is None and tvec is None:
+        return True, r, t
     return True, _into(rvec, r, "poly4.solvePnP", "rvec"), _into(tvec, t, "poly4.solvePnP", "tvec")
 
 

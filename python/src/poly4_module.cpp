@@ -104,14 +104,6 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
     badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
 }
 
-py::array_t<double> column(const cv::Vec3d& v)
-{
-    py::array_t<double> out({3, 1});
-    for (int i = 0; i < 3; i++)
-        out.mutable_at(i, 0) = v[i];
-    return out;
-}
-
 py::array matToArray(const cv::Mat& m)
 {
     const cv::Mat c = m.isContinuous() ? m : m.clone();
@@ -183,22 +175,20 @@ PYBIND11_MODULE(_poly4, m)
         "solvePnP",
         [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
             PnPArgs a("poly4.solvePnP", o, i, k, d, r, t, guess);
-            cv::Mat rv = a.rvec.clone(), tv = a.tvec.clone();
-            cv::Vec3d rout, tout;
+            // the results are written straight into the (3, 1) float64 arrays returned
+            py::array_t<double> rout({3, 1}), tout({3, 1});
+            cv::Mat R(3, 1, CV_64F, rout.mutable_data()), T(3, 1, CV_64F, tout.mutable_data());
+            if (guess)
+            {
+                a.rvec.reshape(1, 3).convertTo(R, CV_64F);
+                a.tvec.reshape(1, 3).convertTo(T, CV_64F);
+            }
             const bool ok = withoutGil([&] {
-                cv::Mat R = rv, T = tv;
-                const bool found = cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, R, T, guess, cv::poly4::SOLVEPNP_POLY4);
-                if (found)
-                {
-                    cv::Mat rm(3, 1, CV_64F, rout.val), tm(3, 1, CV_64F, tout.val);
-                    R.reshape(1, 3).convertTo(rm, CV_64F);
-                    T.reshape(1, 3).convertTo(tm, CV_64F);
-                }
-                return found;
+                return cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, R, T, guess, cv::poly4::SOLVEPNP_POLY4);
             });
             if (!ok)
                 return py::make_tuple(false, py::none(), py::none());
-            return py::make_tuple(true, column(rout), column(tout));
+            return py::make_tuple(true, rout, tout);
         },
         py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
         py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
