@@ -70,15 +70,26 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
     }
     if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
         badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
+    // (a default py::array is an empty array, not a null handle: track the conversion explicitly)
     py::array a;
-    try
+    bool converted = false;
+    if (py::isinstance<py::array>(obj))
     {
-        a = py::array::ensure(obj, py::array::c_style);
+        a = py::reinterpret_borrow<py::array>(obj);  // the common case: no conversion call into numpy
+        converted = (a.flags() & py::array::c_style) != 0;
     }
-    catch (const py::error_already_set&)
+    if (!converted)
     {
+        try
+        {
+            a = py::array::ensure(obj, py::array::c_style);
+            converted = static_cast<bool>(a);
+        }
+        catch (const py::error_already_set&)
+        {
+        }
     }
-    if (!a)
+    if (!converted)
         badArgument(func, std::string(name) + " is not a numpy array, neither a sequence of numbers");
     const int depth = depthOf(a.dtype());
     if (depth < 0)
