@@ -245,7 +245,8 @@ int getP4PBatchPath()
 int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray cameraPoints, OutputArray residuals,
                   OutputArray valid, int solutionsPerTuple, int polishIterations, double minCosine)
 {
-    CV_Assert(cameraPoints.needed() && residuals.needed());
+    if (!cameraPoints.needed() || !residuals.needed())
+        CV_Error(Error::StsNullPtr, "poly4::solveP4PBatch: cameraPoints and residuals are required outputs");
     if (solutionsPerTuple < 1 || solutionsPerTuple > 16)
         CV_Error_(Error::StsOutOfRange, ("poly4::solveP4PBatch: solutionsPerTuple must be in 1..16, got %d", solutionsPerTuple));
     if (polishIterations < 0 || polishIterations > 100)
@@ -259,7 +260,8 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
     cameraPoints.create(n, 12 * S, CV_64F);
     residuals.create(n, S, CV_64F);
     Mat X = cameraPoints.getMat(), E = residuals.getMat(), ok(n, S, CV_8U);
-    CV_Assert(X.isContinuous() && E.isContinuous());
+    if (!X.isContinuous() || !E.isContinuous())
+        CV_Error(Error::StsBadArg, "poly4::solveP4PBatch: preallocated cameraPoints and residuals must be continuous");
     auto run = [&](int begin, int end) {
         detail::P4PBatchKernelArgs a;
         a.objectQuads = P.ptr<double>(begin);
