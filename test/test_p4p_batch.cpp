@@ -263,6 +263,9 @@ TEST(Poly4_Batch, bad_arguments)
     Pn.at<double>(2, 5) = std::numeric_limits<double>::quiet_NaN();
     expectCvError([&] { poly4::solveP4PBatch(Pn, L, X, E); }, "NaN or Inf in 4-tuple 2");
     expectCvError([&] { poly4::solveP4PBatch(P, L, X, E, noArray(), 0); }, "solutionsPerTuple must be in 1..16");
+    expectCvError([&] { poly4::solveP4PBatch(P, L, noArray(), E); }, "required outputs");
+    Mat wide(4, 24, CV_64F), roi = wide.colRange(0, 12);  // preallocated but not continuous
+    expectCvError([&] { poly4::solveP4PBatch(P, L, roi, E); }, "must be continuous");
     expectCvError([&] { poly4::setP4PBatchPath(17); }, "unknown path 17");
     for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)
         if (!poly4::isP4PBatchPathSupported(p))
