@@ -25,36 +25,41 @@ double det3(double a, double b, double c, double d, double e, double f, double g
     return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
-// the null vector of the singular symmetric 4x4 A: the largest column of its adjugate
+// the minor of the symmetric 4x4 A without row i and column j
+double minor3(const double A[4][4], int i, int j)
+{
+    int r[3], c[3];
+    for (int k = 0, m = 0; k < 4; k++)
+        if (k != i)
+            r[m++] = k;
+    for (int k = 0, m = 0; k < 4; k++)
+        if (k != j)
+            c[m++] = k;
+    return det3(A[r[0]][c[0]], A[r[0]][c[1]], A[r[0]][c[2]], A[r[1]][c[0]], A[r[1]][c[1]], A[r[1]][c[2]],
+                A[r[2]][c[0]], A[r[2]][c[1]], A[r[2]][c[2]]);
+}
+
+// The null vector of the singular symmetric 4x4 A: a column of its adjugate. For rank 3,
+// adj(A) = c q q^T, so the column with the largest diagonal cofactor c q_j^2 is the largest column:
+// 4 diagonal minors pick it, 3 more complete it (7 3x3 determinants instead of 16).
 bool nullVector(const double A[4][4], double q[4])
 {
-    double best = 0;
-    for (int col = 0; col < 4; col++)
+    int best = 0;
+    double diag = 0;
+    for (int j = 0; j < 4; j++)
     {
-        // column `col` of adj(A): cofactors C(col, r) for r = 0..3
-        double v[4];
-        for (int r = 0; r < 4; r++)
+        const double d = std::abs(minor3(A, j, j));
+        if (d > diag)
         {
-            int rows[3], cols[3];
-            for (int k = 0, m = 0; k < 4; k++)
-                if (k != col)
-                    rows[m++] = k;
-            for (int k = 0, m = 0; k < 4; k++)
-                if (k != r)
-                    cols[m++] = k;
-            const double d = det3(A[rows[0]][cols[0]], A[rows[0]][cols[1]], A[rows[0]][cols[2]], A[rows[1]][cols[0]],
-                                  A[rows[1]][cols[1]], A[rows[1]][cols[2]], A[rows[2]][cols[0]], A[rows[2]][cols[1]],
-                                  A[rows[2]][cols[2]]);
-            v[r] = ((r + col) % 2 ? -d : d);
-        }
-        const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
-        if (n2 > best)
-        {
-            best = n2;
-            std::copy(v, v + 4, q);
+            diag = d;
+            best = j;
         }
     }
-    return best > 0 && std::isfinite(best);
+    if (!(diag > 0) || !std::isfinite(diag))
+        return false;
+    for (int r = 0; r < 4; r++)
+        q[r] = r == best ? minor3(A, best, best) : (((r + best) % 2) ? -1.0 : 1.0) * minor3(A, best, r);
+    return true;
 }
 
 }  // namespace
