@@ -4,7 +4,7 @@
 
 namespace opencv_perf { namespace {
 
-void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n)
+void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n, int polish)
 {
     Mat P, L, X, E, ok;
     makeQuads(n, 20261213, P, L);
@@ -14,7 +14,7 @@ void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n)
     E.create(n, 1, CV_64F);
     for (auto _ : state)
     {
-        poly4::solveP4PBatch(P, L, X, E, ok);
+        poly4::solveP4PBatch(P, L, X, E, ok, 1, polish);
         benchmark::DoNotOptimize(E.data);
     }
     poly4::setP4PBatchPath(saved);
@@ -32,8 +32,15 @@ const int registered = [] {
         {
             const std::string name = std::string("P4PBatch/solveP4PBatch/path:") + poly4::p4pBatchPathName(path) +
                                      "/N:" + std::to_string(n);
-            asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_solveP4PBatch, path, n))->Unit(benchmark::kMicrosecond);
+            asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_solveP4PBatch, path, n, 4))->Unit(benchmark::kMicrosecond);
         }
+    }
+    // the cost of the polish: the dispatched path with 0, 1 and 2 Gauss-Newton steps instead of 4
+    for (int polish : {0, 1, 2})
+    {
+        const std::string name = "P4PBatch/solveP4PBatch_polish/path:auto/N:1024/polish:" + std::to_string(polish);
+        asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_solveP4PBatch, poly4::P4P_BATCH_AUTO, 1024, polish))
+            ->Unit(benchmark::kMicrosecond);
     }
     return 0;
 }();

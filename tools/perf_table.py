@@ -72,6 +72,11 @@ def main():
     lines, paths, sizes, cell = batch_table(rows)
     print("## solveP4PBatch, ns per 4-tuple (one 4-tuple, one choice of L_3, 4 polish steps)\n")
     print("\n".join(lines))
+    polish = sorted((int(re.search(r"polish:(\d+)", n).group(1)), b["ns_per_tuple"]) for n, b in rows.items()
+                    if "solveP4PBatch_polish" in n)
+    if polish:
+        print("\ndispatched path, N = 1024, with fewer polish steps: " +
+              ", ".join(f"{k} steps {v:.0f} ns" for k, v in polish))
     plines, groups = pnp_table(rows)
     print("\n## solvePnP per call (0.5 px noise, no distortion)\n")
     print("\n".join(plines))
