@@ -4,6 +4,7 @@
 #include "p4p_batch.hpp"
 
 #include <atomic>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 
@@ -100,35 +101,38 @@ int pathFromName(const char* name)
     return -1;
 }
 
+// POLY4_BATCH_PATH, read once: P4P_BATCH_AUTO when unset
 int initialPath()
 {
     const char* env = std::getenv("POLY4_BATCH_PATH");
     if (!env || !*env)
-        return bestSupported();
+        return P4P_BATCH_AUTO;
     const int p = pathFromName(env);
     if (p < 0)
         CV_Error_(Error::StsBadArg, ("POLY4_BATCH_PATH=%s: expected auto, scalar, simd128, avx2 or avx512", env));
-    if (p == P4P_BATCH_AUTO)
-        return bestSupported();
     if (!isP4PBatchPathSupported(p))
         CV_Error_(Error::StsNotImplemented, ("POLY4_BATCH_PATH=%s: not supported by this CPU or build", env));
     return p;
 }
 
-std::atomic<int>& currentPath()
+// the path asked for: P4P_BATCH_AUTO, or one forced by setP4PBatchPath or POLY4_BATCH_PATH
+std::atomic<int>& requestedPath()
 {
     static std::atomic<int> path(initialPath());
     return path;
 }
 
-// whether the path is the automatic choice (then small batches may take a narrower path)
-std::atomic<bool>& pathIsAuto()
+// The path a batch of `count` tuples runs on. One 8-lane AVX-512 block costs more than one 4-lane
+// AVX2 block (on this machine 8 x 113 ns against 4 x 170 ns): under AUTO a batch of up to 4
+// tuples, solvePnP's case, takes AVX2.
+int pathFor(int count)
 {
-    static std::atomic<bool> automatic([] {
-        const char* env = std::getenv("POLY4_BATCH_PATH");
-        return !env || !*env || std::strcmp(env, "auto") == 0;
-    }());
-    return automatic;
+    const int requested = requestedPath().load(std::memory_order_relaxed);
+    if (requested != P4P_BATCH_AUTO)
+        return requested;
+    static const int best = bestSupported();
+    static const bool avx2 = compiled(P4P_BATCH_AVX2) && cpuHas(P4P_BATCH_AVX2);
+    return best == P4P_BATCH_AVX512 && count <= 4 && avx2 ? P4P_BATCH_AVX2 : best;
 }
 
 // a double, continuous, N x 12 view of a batch input (converted from float when needed)
@@ -169,13 +173,7 @@ bool allFinite(const Mat& m)
 
 void runP4PBatch(const P4PBatchKernelArgs& args)
 {
-    int path = currentPath().load(std::memory_order_relaxed);
-    // one 8-lane AVX-512 block costs more than one 4-lane AVX2 block (on this machine 8 x 113 ns
-    // against 4 x 170 ns): a batch of up to 4 tuples, solvePnP's case, takes AVX2 when automatic
-    if (path == P4P_BATCH_AVX512 && args.count <= 4 && pathIsAuto().load(std::memory_order_relaxed) &&
-        isP4PBatchPathSupported(P4P_BATCH_AVX2))
-        path = P4P_BATCH_AVX2;
-    switch (path)
+    switch (pathFor(args.count))
     {
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: p4pBatchKernelAvx512(args); break;
@@ -233,13 +231,12 @@ void setP4PBatchPath(int path)
     if (!isP4PBatchPathSupported(path))
         CV_Error_(Error::StsNotImplemented,
                   ("poly4::setP4PBatchPath: path %s is not supported by this CPU or build", p4pBatchPathName(path)));
-    detail::currentPath() = path == P4P_BATCH_AUTO ? detail::bestSupported() : path;
-    detail::pathIsAuto() = path == P4P_BATCH_AUTO;
+    detail::requestedPath() = path;
 }
 
 int getP4PBatchPath()
 {
-    return detail::currentPath().load();
+    return detail::pathFor(INT_MAX);  // what a large batch runs on
 }
 
 int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray cameraPoints, OutputArray residuals,

@@ -199,7 +199,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         sol.t = t;
         refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine);
         bool inFront = false;
-        const double err = reprojectionSquaredErrorRt(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
+        const double err = reprojectionSquaredError(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
         sol.rms = std::sqrt(err / (2 * n));
         if (!inFront || !std::isfinite(sol.rms))
             return;

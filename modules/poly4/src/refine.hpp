@@ -25,12 +25,8 @@ int refinePoseRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, con
                  Vec3d& t, const RefineSettings& settings);
 
 //! Sum of squared pixel reprojection errors of R, t; `inFront` tells whether every point has camera depth > 0.
-double reprojectionSquaredErrorRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
                                   const Matx33d& R, const Vec3d& t, bool* inFront = nullptr);
-
-//! Sum of squared pixel reprojection errors; `inFront` tells whether every point has camera depth > 0.
-double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n,
-                                const CameraModel& camera, const double params[6], bool* inFront = nullptr);
 
 }}}  // namespace cv::poly4::detail
 

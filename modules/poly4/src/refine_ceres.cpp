@@ -211,7 +211,7 @@ int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, do
     return iterations;
 }
 
-double reprojectionSquaredErrorRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, const Matx33d& R,
+double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, const Matx33d& R,
                                   const Vec3d& t, bool* inFront)
 {
     double sum = 0;
@@ -228,14 +228,6 @@ double reprojectionSquaredErrorRt(const Vec3d* P, const Vec2d* p, int n, const C
     if (inFront)
         *inFront = front;
     return sum;
-}
-
-double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam,
-                                const double params[6], bool* inFront)
-{
-    Matx33d R;
-    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
-    return reprojectionSquaredErrorRt(P, p, n, cam, R, Vec3d(params[3], params[4], params[5]), inFront);
 }
 
 }}}  // namespace cv::poly4::detail
