@@ -124,19 +124,28 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
     r1 = v_select(quadratic, q1, linear);
 }
 
+// the two kinds of equation (4), lane-wise: a_i involves only z_j, z_k; c_i only z_i, z_3
+inline V residualA(const LaneInvariants& v, int i, const V& zj, const V& zk)
+{
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    return v_sub(v_sub(v_add(v_mul(v_mul(v.b[j], zj), zj), v_mul(v_mul(v.b[k], zk), zk)),
+                       v_mul(v_mul(v_mul(vset(2.0), v.d[i]), zj), zk)),
+                 v.a[i]);
+}
+
+inline V residualC(const LaneInvariants& v, int i, const V& zi, const V& z3)
+{
+    return v_sub(v_sub(v_add(v_mul(z3, z3), v_mul(v_mul(v.b[i], zi), zi)), v_mul(v_mul(vset(2.0), zi), z3)), v.c[i]);
+}
+
 // the six residuals of equations (4) (p4pEquationResiduals) and their sum of squares
 inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 {
     V sum = vx_setzero_f64();
     for (int i = 0; i < 3; i++)
     {
-        const int j = (i + 1) % 3, k = (i + 2) % 3;
-        r[i] = v_sub(v_sub(v_add(v_mul(v_mul(v.b[j], z[j]), z[j]), v_mul(v_mul(v.b[k], z[k]), z[k])),
-                           v_mul(v_mul(v_mul(vset(2.0), v.d[i]), z[j]), z[k])),
-                     v.a[i]);
-        r[3 + i] = v_sub(v_sub(v_add(v_mul(z[3], z[3]), v_mul(v_mul(v.b[i], z[i]), z[i])),
-                               v_mul(v_mul(vset(2.0), z[i]), z[3])),
-                         v.c[i]);
+        r[i] = residualA(v, i, z[(i + 1) % 3], z[(i + 2) % 3]);
+        r[3 + i] = residualC(v, i, z[i], z[3]);
     }
     for (int e = 0; e < 6; e++)
         sum = v_fma(r[e], r[e], sum);
@@ -277,21 +286,10 @@ void solveLanes(const double in[24][kLanes], int solutions, int polishIterations
         const int j = (i + 1) % 3, k = (i + 2) % 3;
         for (int sj = 0; sj < 2; sj++)
             for (int sk = 0; sk < 2; sk++)
-            {
-                const V zj = zr[j][sj], zk = zr[k][sk];
-                const V ra = v_sub(v_sub(v_add(v_mul(v_mul(v.b[j], zj), zj), v_mul(v_mul(v.b[k], zk), zk)),
-                                         v_mul(v_mul(v_mul(vset(2.0), v.d[i]), zj), zk)),
-                                   v.a[i]);
-                ea[i][2 * sj + sk] = sq(ra);
-            }
+                ea[i][2 * sj + sk] = sq(residualA(v, i, zr[j][sj], zr[k][sk]));
         for (int si = 0; si < 2; si++)
             for (int s3 = 0; s3 < 2; s3++)
-            {
-                const V zi = zr[i][si], z3 = zr[3][s3];
-                const V rc = v_sub(v_sub(v_add(v_mul(z3, z3), v_mul(v_mul(v.b[i], zi), zi)), v_mul(v_mul(vset(2.0), zi), z3)),
-                                   v.c[i]);
-                ec[i][2 * si + s3] = sq(rc);
-            }
+                ec[i][2 * si + s3] = sq(residualC(v, i, zr[i][si], zr[3][s3]));
     }
     V cost[16];
     for (int m = 0; m < 16; m++)
