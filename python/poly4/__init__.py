@@ -157,13 +157,9 @@ def solveP4PBatch(objectQuads, rayQuads, solutionsPerTuple=1, polishIterations=4
 .   @return count the number of valid solutions; cameraPoints (N, 12 S) camera-frame points;
 .   residuals (N, S) the residual of equations (4), inf where invalid; valid (N, S) bool.
     """
-    P = np.asarray(objectQuads)
-    L = np.asarray(rayQuads)
-    if P.ndim == 3:
-        P = P.reshape(P.shape[0], -1)
-    if L.ndim == 3:
-        L = L.reshape(L.shape[0], -1)
-    return _poly4.solveP4PBatch(P, L, int(solutionsPerTuple), int(polishIterations), float(minCosine))
+    # (N, 4, 3) reaches C++ as N x 4 three-channel, a layout solveP4PBatch takes as it is
+    return _poly4.solveP4PBatch(objectQuads, rayQuads, int(solutionsPerTuple), int(polishIterations),
+                                float(minCosine))
 
 
 _patch_lock = threading.Lock()
