@@ -141,36 +141,74 @@ inline V residualC(const LaneInvariants& v, int i, const V& zi, const V& z3)
 // the six residuals of equations (4) (p4pEquationResiduals) and their sum of squares
 inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 {
-    V sum = vx_setzero_f64();
     for (int i = 0; i < 3; i++)
     {
         r[i] = residualA(v, i, z[(i + 1) % 3], z[(i + 2) % 3]);
         r[3 + i] = residualC(v, i, z[i], z[3]);
     }
-    for (int e = 0; e < 6; e++)
-        sum = v_fma(r[e], r[e], sum);
-    return sum;
+    // a tree, not a chain: the polish waits for this sum
+    return v_add(v_add(v_fma(r[0], r[0], sq(r[1])), v_fma(r[2], r[2], sq(r[3]))), v_fma(r[4], r[4], sq(r[5])));
+}
+
+// N x = g for a symmetric 4x4 N by its adjugate (Laplace expansion in complementary 2x2 minors):
+// one division and a short dependency chain, where LDL^T chains four divisions one after the other
+// (the polish is latency-bound). `ok`: det N > 0 and finite, as for the positive definite N of the
+// polish; the step is inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
+inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], V& ok)
+{
+    const V s0 = v_sub(v_mul(N[0][0], N[1][1]), v_mul(N[1][0], N[0][1]));
+    const V s1 = v_sub(v_mul(N[0][0], N[1][2]), v_mul(N[1][0], N[0][2]));
+    const V s2 = v_sub(v_mul(N[0][0], N[1][3]), v_mul(N[1][0], N[0][3]));
+    const V s3 = v_sub(v_mul(N[0][1], N[1][2]), v_mul(N[1][1], N[0][2]));
+    const V s4 = v_sub(v_mul(N[0][1], N[1][3]), v_mul(N[1][1], N[0][3]));
+    const V s5 = v_sub(v_mul(N[0][2], N[1][3]), v_mul(N[1][2], N[0][3]));
+    const V c5 = v_sub(v_mul(N[2][2], N[3][3]), v_mul(N[3][2], N[2][3]));
+    const V c4 = v_sub(v_mul(N[2][1], N[3][3]), v_mul(N[3][1], N[2][3]));
+    const V c3 = v_sub(v_mul(N[2][1], N[3][2]), v_mul(N[3][1], N[2][2]));
+    const V c2 = v_sub(v_mul(N[2][0], N[3][3]), v_mul(N[3][0], N[2][3]));
+    const V c1 = v_sub(v_mul(N[2][0], N[3][2]), v_mul(N[3][0], N[2][2]));
+    const V c0 = v_sub(v_mul(N[2][0], N[3][1]), v_mul(N[3][0], N[2][1]));
+    const V det = v_add(v_add(v_sub(v_mul(s0, c5), v_mul(s1, c4)), v_add(v_mul(s2, c3), v_mul(s3, c2))),
+                        v_sub(v_mul(s5, c0), v_mul(s4, c1)));
+    const V inv = v_div(vset(1.0), det);  // off the chain of the adjugate products below
+    ok = v_and(v_gt(det, vx_setzero_f64()), v_lt(det, vset(HUGE_VAL)));
+    // the upper triangle of adj N (symmetric as N is)
+    const V a00 = v_add(v_sub(v_mul(N[1][1], c5), v_mul(N[1][2], c4)), v_mul(N[1][3], c3));
+    const V a01 = v_sub(v_sub(v_mul(N[0][2], c4), v_mul(N[0][1], c5)), v_mul(N[0][3], c3));
+    const V a02 = v_add(v_sub(v_mul(N[3][1], s5), v_mul(N[3][2], s4)), v_mul(N[3][3], s3));
+    const V a03 = v_sub(v_sub(v_mul(N[2][2], s4), v_mul(N[2][1], s5)), v_mul(N[2][3], s3));
+    const V a11 = v_add(v_sub(v_mul(N[0][0], c5), v_mul(N[0][2], c2)), v_mul(N[0][3], c1));
+    const V a12 = v_sub(v_sub(v_mul(N[3][2], s2), v_mul(N[3][0], s5)), v_mul(N[3][3], s1));
+    const V a13 = v_add(v_sub(v_mul(N[2][0], s5), v_mul(N[2][2], s2)), v_mul(N[2][3], s1));
+    const V a22 = v_add(v_sub(v_mul(N[3][0], s4), v_mul(N[3][1], s2)), v_mul(N[3][3], s0));
+    const V a23 = v_sub(v_sub(v_mul(N[2][1], s2), v_mul(N[2][0], s4)), v_mul(N[2][3], s0));
+    const V a33 = v_add(v_sub(v_mul(N[2][0], s3), v_mul(N[2][1], s1)), v_mul(N[2][2], s0));
+    x[0] = v_mul(v_add(v_add(v_mul(a00, g[0]), v_mul(a01, g[1])), v_add(v_mul(a02, g[2]), v_mul(a03, g[3]))), inv);
+    x[1] = v_mul(v_add(v_add(v_mul(a01, g[0]), v_mul(a11, g[1])), v_add(v_mul(a12, g[2]), v_mul(a13, g[3]))), inv);
+    x[2] = v_mul(v_add(v_add(v_mul(a02, g[0]), v_mul(a12, g[1])), v_add(v_mul(a22, g[2]), v_mul(a23, g[3]))), inv);
+    x[3] = v_mul(v_add(v_add(v_mul(a03, g[0]), v_mul(a13, g[1])), v_add(v_mul(a23, g[2]), v_mul(a33, g[3]))), inv);
 }
 
 // Gauss-Newton on (4) for the depths; a step is kept only where it lowers the cost or is tiny (depths.cpp).
-// Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from them directly, and
-// solved by LDL^T (four divisions, no square root).
+// Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from them directly.
 void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
 {
-    const V zero = vx_setzero_f64(), two = vset(2.0);
+    const V zero = vx_setzero_f64();
     active = v_and(active, v_gt(cost, zero));
     V r[6];
     equations4(v, z, r);
     for (int it = 0; it < iterations; it++)
     {
+        // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
+        // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
         V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
         for (int i = 0; i < 3; i++)
         {
             const int j = (i + 1) % 3, k = (i + 2) % 3;
-            A[i] = v_mul(two, v_sub(v_mul(v.b[j], z[j]), v_mul(v.d[i], z[k])));
-            B[i] = v_mul(two, v_sub(v_mul(v.b[k], z[k]), v_mul(v.d[i], z[j])));
-            C[i] = v_mul(two, v_sub(v_mul(v.b[i], z[i]), z[3]));
-            D[i] = v_mul(two, v_sub(z[3], z[i]));
+            A[i] = v_sub(v_mul(v.b[j], z[j]), v_mul(v.d[i], z[k]));
+            B[i] = v_sub(v_mul(v.b[k], z[k]), v_mul(v.d[i], z[j]));
+            C[i] = v_sub(v_mul(v.b[i], z[i]), z[3]);
+            D[i] = v_sub(z[3], z[i]);
         }
         // column m < 3 gets A from row (m+2)%3, B from row (m+1)%3, C from row 3+m
         V N[4][4], g[4];
@@ -189,51 +227,19 @@ void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
         const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
         for (int m = 0; m < 4; m++)
             N[m][m] = v_add(N[m][m], damping);
-        // N = L D L^T with unit lower L (stored below the diagonal of N), then the two substitutions
-        V invD[4];
-        V spd = v_eq(zero, zero);
-        for (int m = 0; m < 4; m++)
-        {
-            V dm = N[m][m];
-            for (int k = 0; k < m; k++)
-                dm = v_sub(dm, v_mul(v_mul(N[m][k], N[m][k]), N[k][k]));
-            N[m][m] = dm;  // D_m
-            spd = v_and(spd, v_gt(dm, zero));
-            invD[m] = v_div(vset(1.0), dm);
-            for (int n = m + 1; n < 4; n++)
-            {
-                V t = N[n][m];
-                for (int k = 0; k < m; k++)
-                    t = v_sub(t, v_mul(v_mul(N[n][k], N[m][k]), N[k][k]));
-                N[n][m] = v_mul(t, invD[m]);
-            }
-        }
-        V step[4];
-        for (int m = 0; m < 4; m++)
-        {
-            V s = g[m];
-            for (int k = 0; k < m; k++)
-                s = v_sub(s, v_mul(N[m][k], step[k]));
-            step[m] = s;
-        }
-        for (int m = 3; m >= 0; m--)
-        {
-            V s = v_mul(step[m], invD[m]);
-            for (int k = m + 1; k < 4; k++)
-                s = v_sub(s, v_mul(N[k][m], step[k]));
-            step[m] = s;
-        }
+        V step[4], spd;
+        solveSymmetric4(N, g, step, spd);
         V znew[4], rnew[6];
         for (int m = 0; m < 4; m++)
-            znew[m] = v_sub(z[m], step[m]);
+            znew[m] = v_fma(vset(-0.5), step[m], z[m]);
         const V newCost = equations4(v, znew, rnew);
-        V stepNorm = v_abs(step[0]), zNorm = v_abs(z[0]);
+        V stepNorm = v_abs(step[0]), zNorm = v_abs(z[0]);  // stepNorm: twice the step's
         for (int m = 1; m < 4; m++)
         {
             stepNorm = v_max(stepNorm, v_abs(step[m]));
             zNorm = v_max(zNorm, v_abs(z[m]));
         }
-        const V tiny = v_and(v_le(stepNorm, v_mul(vset(1e-6), zNorm)), v_lt(newCost, vset(HUGE_VAL)));
+        const V tiny = v_and(v_le(stepNorm, v_mul(vset(2e-6), zNorm)), v_lt(newCost, vset(HUGE_VAL)));
         const V accept = v_and(v_and(active, spd), v_or(v_lt(newCost, cost), tiny));
         for (int m = 0; m < 4; m++)
             z[m] = v_select(accept, znew[m], z[m]);
@@ -244,23 +250,19 @@ void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
     }
 }
 
-// One block of kLanes tuples: in[k][lane], k < 12 object coordinates, 12..23 ray coordinates.
-// out[s][0..11] are the camera points of solution s, out[s][12] its residual, out[s][13] validity.
-void solveLanes(const double in[24][kLanes], int solutions, int polishIterations, double minCosine,
+// One block of kLanes tuples, lane-wise: P[i][k] and L[i][k] are coordinate k of object point i and
+// of ray i. out[s][0..11] are the camera points of solution s, out[s][12] its residual, out[s][13]
+// validity.
+void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishIterations, double minCosine,
                 double out[][14][kLanes])
 {
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
-    V P[4][3], L[4][3];
-    V finite = v_eq(zero, zero);
+    V nanIfNotFinite = zero;  // x * 0 is 0 for finite x, NaN for an infinity or a NaN
     for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++)
-        {
-            P[i][k] = vx_load(in[3 * i + k]);
-            L[i][k] = vx_load(in[12 + 3 * i + k]);
-            finite = v_and(finite, v_and(v_lt(v_abs(P[i][k]), inf), v_lt(v_abs(L[i][k]), inf)));
-        }
+            nanIfNotFinite = v_fma(P[i][k], zero, v_fma(L[i][k], zero, nanIfNotFinite));
     LaneInvariants v = invariants(P, L, minCosine);
-    v.ok = v_and(v.ok, finite);
+    v.ok = v_and(v.ok, v_eq(nanIfNotFinite, zero));
 
     V X[4][3];
     quadricQ0Coefficients(v.a[0], v.a[1], v.a[2], v.b[0], v.b[1], v.b[2], v.c[0], v.c[1], v.c[2], v.d[0], v.d[1], v.d[2], X[0]);
@@ -279,45 +281,67 @@ void solveLanes(const double in[24][kLanes], int solutions, int polishIterations
         zr[i][1] = v_mul(sign, v_sqrt(v_max(r1, zero)));
     }
     // equation a_i involves only z_j, z_k and equation c_i only z_i, z_3: their squares for the four
-    // root pairs each, then the cost of a combination is a sum of six table entries
+    // root pairs each, from the square terms b_i z_i^2 and z_3^2 shared among them; then the cost of
+    // a combination is a sum of six table entries
+    V bz2[3][2], z3sq[2] = {sq(zr[3][0]), sq(zr[3][1])};
+    for (int i = 0; i < 3; i++)
+        for (int r = 0; r < 2; r++)
+            bz2[i][r] = v_mul(v.b[i], sq(zr[i][r]));
     V ea[3][4], ec[3][4];
     for (int i = 0; i < 3; i++)
     {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
+        const V minus2d = v_mul(vset(-2.0), v.d[i]);
         for (int sj = 0; sj < 2; sj++)
+        {
+            const V base = v_sub(bz2[j][sj], v.a[i]), cross = v_mul(minus2d, zr[j][sj]);
             for (int sk = 0; sk < 2; sk++)
-                ea[i][2 * sj + sk] = sq(residualA(v, i, zr[j][sj], zr[k][sk]));
+                ea[i][2 * sj + sk] = sq(v_fma(cross, zr[k][sk], v_add(base, bz2[k][sk])));  // residualA
+        }
         for (int si = 0; si < 2; si++)
+        {
+            const V base = v_sub(bz2[i][si], v.c[i]), cross = v_mul(vset(-2.0), zr[i][si]);
             for (int s3 = 0; s3 < 2; s3++)
-                ec[i][2 * si + s3] = sq(residualC(v, i, zr[i][si], zr[3][s3]));
+                ec[i][2 * si + s3] = sq(v_fma(cross, zr[3][s3], v_add(base, z3sq[s3])));  // residualC
+        }
     }
+    // cost[m], bit i of m the root of z_i: partial sums shared along the bits (a NaN cost never wins
+    // the strict comparisons below, so it ranks last without a check)
+    V costA[8], costC[16];
+    for (int m = 0; m < 8; m++)
+    {
+        const int s0 = m & 1, s1 = (m >> 1) & 1, s2 = (m >> 2) & 1;
+        costA[m] = v_add(v_add(ea[2][2 * s0 + s1], ea[0][2 * s1 + s2]), ea[1][2 * s2 + s0]);
+    }
+    for (int s3 = 0; s3 < 2; s3++)
+        for (int m = 0; m < 4; m++)
+        {
+            const int s0 = m & 1, s1 = (m >> 1) & 1;
+            const V c01 = v_add(ec[0][2 * s0 + s3], ec[1][2 * s1 + s3]);
+            costC[8 * s3 + m] = v_add(c01, ec[2][s3]);
+            costC[8 * s3 + 4 + m] = v_add(c01, ec[2][2 + s3]);
+        }
     V cost[16];
     for (int m = 0; m < 16; m++)
-    {
-        const int s[4] = {m & 1, (m >> 1) & 1, (m >> 2) & 1, (m >> 3) & 1};
-        V c = zero;
-        for (int i = 0; i < 3; i++)
-        {
-            const int j = (i + 1) % 3, k = (i + 2) % 3;
-            c = v_add(c, v_add(ea[i][2 * s[j] + s[k]], ec[i][2 * s[i] + s[3]]));
-        }
-        cost[m] = v_select(v_lt(c, inf), c, inf);  // NaN ranks last
-    }
+        cost[m] = v_add(costA[m & 7], costC[m]);
     const V scale = v_sqrt(v.scale2);
     for (int s = 0; s < solutions; s++)
     {
-        // the s-th best combination: the first minimum of the costs not taken yet
-        V best = inf, z[4] = {zero, zero, zero, zero};
-        V bestIndex = vset(-1.0);
+        // the s-th best combination: the first minimum of the costs not taken yet; its index's bits
+        // pick the roots
+        V best = inf, bestIndex = vset(-1.0);
         for (int m = 0; m < 16; m++)
         {
             const V better = v_lt(cost[m], best);
             best = v_select(better, cost[m], best);
             bestIndex = v_select(better, vset(m), bestIndex);
-            z[0] = v_select(better, zr[0][m & 1], z[0]);
-            z[1] = v_select(better, zr[1][(m >> 1) & 1], z[1]);
-            z[2] = v_select(better, zr[2][(m >> 2) & 1], z[2]);
-            z[3] = v_select(better, zr[3][(m >> 3) & 1], z[3]);
+        }
+        V z[4], rest = bestIndex;
+        for (int i = 3; i >= 0; i--)
+        {
+            const V bit = v_ge(rest, vset(1 << i));
+            rest = v_sub(rest, v_select(bit, vset(1 << i), zero));
+            z[i] = v_select(bit, zr[i][1], zr[i][0]);
         }
         if (s + 1 < solutions)
             for (int m = 0; m < 16; m++)
@@ -350,10 +374,23 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
     const int S = args.solutions;
     alignas(64) double in[24][kLanes];
     alignas(64) double out[16][14][kLanes];
-    for (int start = 0; start < args.count; start += kLanes)
-    {
-        const int lanes = args.count - start < kLanes ? args.count - start : kLanes;
-        // structure of arrays; a short tail repeats its last tuple in the unused lanes
+    // structure of arrays: a full block gathers coordinate k of its kLanes tuples (stride 12) straight
+    // into registers, a short tail goes through `in` and repeats its last tuple in the unused lanes
+    alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
+    for (int l = 0; l < CV_SIMD_WIDTH / 4; l++)
+        rowOffsets[l] = 12 * (l < kLanes ? l : 0);
+    const v_int32 rows = vx_load(rowOffsets);
+    auto load = [&](int start, V P[4][3], V L[4][3]) {
+        const int lanes = std::min(args.count - start, kLanes);
+        if (lanes == kLanes)
+        {
+            for (int k = 0; k < 12; k++)
+            {
+                P[k / 3][k % 3] = v_lut(args.objectQuads + 12 * start + k, rows);
+                L[k / 3][k % 3] = v_lut(args.rayQuads + 12 * start + k, rows);
+            }
+            return;
+        }
         for (int l = 0; l < kLanes; l++)
         {
             const int t = start + (l < lanes ? l : lanes - 1);
@@ -363,7 +400,18 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
                 in[12 + k][l] = args.rayQuads[12 * t + k];
             }
         }
-        solveLanes(in, S, args.polishIterations, args.minCosine, out);
+        for (int k = 0; k < 12; k++)
+        {
+            P[k / 3][k % 3] = vx_load(in[k]);
+            L[k / 3][k % 3] = vx_load(in[12 + k]);
+        }
+    };
+    for (int start = 0; start < args.count;)
+    {
+        const int lanes = std::min(args.count - start, kLanes);
+        V P[4][3], L[4][3];
+        load(start, P, L);
+        solveLanes(P, L, S, args.polishIterations, args.minCosine, out);
         for (int l = 0; l < lanes; l++)
             for (int s = 0; s < S; s++)
             {
@@ -373,6 +421,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
                 args.residuals[row] = out[s][12][l];
                 args.valid[row] = out[s][13][l] != 0 ? 1 : 0;
             }
+        start += lanes;
     }
 }
 

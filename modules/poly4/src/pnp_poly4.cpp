@@ -2,6 +2,9 @@
 // the batch core in one call, Horn turns the depths into poses, the poses are ranked by their
 // reprojection error over all points, and the best few are refined with Ceres.
 #include "precomp.hpp"
+
+#include <climits>
+
 #include "pnp_poly4.hpp"
 #include "absolute_orientation.hpp"
 #include "object_shape.hpp"
@@ -15,13 +18,20 @@ namespace {
 
 const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
 // The search is staged so that easy cases stop early. Stage 1: the best root combination per
-// 4-tuple and choice of L_3, the best seed refined. While the best refined pose is off by more than
-// kRetryRms pixels: stage 2 refines the next best seeds of stage 1, stage 3 polishes the best eight
-// combinations (more local minima of the 4-point problem) and refines their best seeds. Measured
-// in the closing note of issue 3.
+// 4-tuple and choice of L_3; only the depth solutions of least residual of (4) become poses (one of
+// the four choices of L_3 for 4 points, kFirstPassPoses of the 32 for more), the best of them by
+// reprojection error is refined. While the pixel noise that the best refined pose implies (its RMS
+// error over the 2n - 6 degrees of freedom left) is above kRetrySigma, stage 2 refines the next
+// best seeds of stage 1 (all of them made poses now); above kDeepRetrySigma, stage 3 polishes the best eight combinations (more local minima of the 4-point
+// problem) and refines their best seeds. Seeds close to a minimum already found are skipped.
+// Measured in the closing notes of issue 3.
 const int kFirstPassSolutions = 1;
+const int kFirstPassPoses4 = 1;
+const int kFirstPassPoses = 8;
 const int kSecondPassSolutions = 8;
-const double kRetryRms = 0.5;
+const int kSecondPassPoses = 32;     // of the 8 x 4 x (subsets) depth solutions of stage 3
+const double kRetrySigma = 1.0;
+const double kDeepRetrySigma = 2.0;
 const int kRetryMaxPoints = 6;        // stages 2 and 3 run for at most this many points
 const int kRankingPoints = 64;        // seeds are ranked on at most this many of the points
 // A planar image whose homography puts a point behind the camera (by more than kStraddleDepth of the
@@ -30,6 +40,7 @@ const int kRankingPoints = 64;        // seeds are ranked on at most this many o
 const double kStraddleDepth = 1e-2;
 const int kStraddleMinPoints = 6;
 const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, translation / size) are one seed
+const int kMirrorProbeIterations = 3;  // LM iterations before a planar mirror start is compared with the minima found
 const int kRefinedCandidates = 4;     // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
@@ -116,9 +127,10 @@ struct PoseCandidate
 };
 
 // The seed poses: each 4-subset with each correspondence as L_3 (keeping the cyclic order of the
-// other three) is one tuple of the batch core; Horn turns each valid depth solution into a pose.
+// other three) is one tuple of the batch core; Horn turns the maxPoses valid depth solutions of
+// least residual into poses.
 std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy,
-                                     const std::vector<Vec4i>& subsets, int S)
+                                     const std::vector<Vec4i>& subsets, int S, int maxPoses)
 {
     const int tuples = 4 * static_cast<int>(subsets.size());
     std::vector<double> objectQuads(12 * tuples), rayQuads(12 * tuples), X(12 * S * tuples), residuals(S * tuples);
@@ -149,18 +161,27 @@ std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vec
     args.residuals = residuals.data();
     args.valid = valid.data();
     runP4PBatch(args);
+    // the residual of (4) ranks the depth solutions before any pose is computed (§4: a configuration
+    // with a large error is dropped without solving the absolute orientation)
+    std::vector<int> order;
+    for (int row = 0; row < tuples * S; row++)
+        if (valid[row])
+            order.push_back(row);
+    if (static_cast<int>(order.size()) > maxPoses)
+    {
+        std::partial_sort(order.begin(), order.begin() + maxPoses, order.end(),
+                          [&](int a, int b) { return residuals[a] < residuals[b]; });
+        order.resize(maxPoses);
+    }
     std::vector<PoseCandidate> poses;
-    for (int t = 0; t < tuples; t++)
-        for (int s = 0; s < S; s++)
-        {
-            if (!valid[t * S + s])
-                continue;
-            const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * t]);
-            const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * (t * S + s)]);
-            PoseCandidate c;
-            if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
-                poses.push_back(c);
-        }
+    for (int row : order)
+    {
+        const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S)]);
+        const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * row]);
+        PoseCandidate c;
+        if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
+            poses.push_back(c);
+    }
     return poses;
 }
 
@@ -191,6 +212,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     RefineSettings refine;
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-10;
+    RefineSettings probe = refine;
+    probe.maxIterations = kMirrorProbeIterations;
 
     // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
     auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t) {
@@ -228,8 +251,11 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         {
             if (refined >= toRefine)
                 break;
+            // a seed close to one refined before, or to a minimum found, leads to that minimum again
             bool seen = false;
             for (const Scored& s : started)
+                seen = seen || samePose(s.R, s.t, c.R, c.t, objectScale, kSeedTolerance);
+            for (const Poly4Solution& s : solutions)
                 seen = seen || samePose(s.R, s.t, c.R, c.t, objectScale, kSeedTolerance);
             if (seen)
                 continue;
@@ -243,13 +269,20 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         if (shape.planar && mirror)
         {
             // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
+            // (often there is no second minimum: a few probe iterations show the mirror heading for a
+            // minimum already found, and it is dropped there)
             const std::vector<Poly4Solution> found(solutions.begin() + before, solutions.end());
             for (const Poly4Solution& s : found)
             {
                 Matx33d R2;
                 Vec3d t2;
                 flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
-                refineAndKeep(R2, t2);
+                refinePoseRt(P.data(), p.data(), n, cam, R2, t2, probe);
+                bool known = false;
+                for (const Poly4Solution& k : solutions)
+                    known = known || samePose(k.R, k.t, R2, t2, objectScale, kSeedTolerance);
+                if (!known)
+                    refineAndKeep(R2, t2);
             }
         }
     };
@@ -307,9 +340,9 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // bring it in front: points near the camera plane are at the mercy of small errors)
         // (on at most kRankingPoints evenly spaced points: the ranking only has to find the basin)
         const int rankStep = (nr + kRankingPoints - 1) / kRankingPoints;
-        auto scoreSeeds = [&](int solutionsPerTuple) {
+        auto scoreSeeds = [&](int solutionsPerTuple, int maxPoses) {
             std::vector<Scored> candidates;
-            for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple))
+            for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple, maxPoses))
             {
                 double cost = 0;
                 int behind = 0;
@@ -333,15 +366,23 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         };
         // solvePnPGeneric wants several minima: no early stop there
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
-        std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions);
+        const int all = INT_MAX;
+        const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
+        std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions, firstPoses);
         refineBest(candidates, wanted);
         // more points pin the pose down: the retries are for the few-point ambiguities
         const bool retry = n <= kRetryMaxPoints;
-        if (retry && !(bestRms() <= kRetryRms) && wanted < kRefinedCandidates)
-            refineBest(candidates, kRefinedCandidates - wanted);
-        if (retry && !(bestRms() <= kRetryRms))
+        // the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
+        auto bestSigma = [&] { return bestRms() * std::sqrt(2.0 * n / (2.0 * n - 6)); };
+        if (retry && !(bestSigma() <= kRetrySigma) && wanted < kRefinedCandidates)
         {
-            candidates = scoreSeeds(kSecondPassSolutions);
+            if (firstPoses != all)
+                candidates = scoreSeeds(kFirstPassSolutions, all);
+            refineBest(candidates, kRefinedCandidates - wanted);
+        }
+        if (retry && !(bestSigma() <= kDeepRetrySigma))
+        {
+            candidates = scoreSeeds(kSecondPassSolutions, maxSolutions > 1 ? all : kSecondPassPoses);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));
         }
     }

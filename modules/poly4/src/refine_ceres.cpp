@@ -8,7 +8,12 @@
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+// GCC 12 cannot see that TinySolver::Update sets cost_ whenever the functor succeeds (ours always
+// does) and warns inside tiny_solver.h
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <ceres/tiny_solver.h>
+#pragma GCC diagnostic pop
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -132,11 +137,69 @@ struct PointResidual
     }
 };
 
+// TinySolver's linear solver for its damped 6x6 normal equations, which are symmetric positive
+// definite: LDL^T without pivoting, one division per pivot and no square root (Eigen's default, LDLT
+// with pivoting, and LLT both chain a division or a square root through every pivot and cost more
+// here; see the closing note of issue 3). A non-positive pivot gives a NaN step, which TinySolver
+// rejects, raising the damping.
+class NormalEquationsLDLT
+{
+public:
+    typedef Eigen::Matrix<double, 6, 6> Matrix;
+    typedef Eigen::Matrix<double, 6, 1> Vector;
+    void compute(const Matrix& A)
+    {
+        for (int j = 0; j < 6; j++)
+        {
+            double w[6];  // w_k = L_jk D_k
+            double d = A(j, j);
+            for (int k = 0; k < j; k++)
+            {
+                w[k] = L_[j][k] * D_[k];
+                d -= L_[j][k] * w[k];
+            }
+            D_[j] = d;
+            invD_[j] = d > 0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
+            for (int i = j + 1; i < 6; i++)
+            {
+                double v = A(i, j);
+                for (int k = 0; k < j; k++)
+                    v -= L_[i][k] * w[k];
+                L_[i][j] = v * invD_[j];
+            }
+        }
+    }
+    Vector solve(const Vector& b) const
+    {
+        double y[6];
+        for (int i = 0; i < 6; i++)
+        {
+            double v = b[i];
+            for (int k = 0; k < i; k++)
+                v -= L_[i][k] * y[k];
+            y[i] = v;
+        }
+        Vector x;
+        for (int i = 5; i >= 0; i--)
+        {
+            double v = y[i] * invD_[i];
+            for (int k = i + 1; k < 6; k++)
+                v -= L_[k][i] * x[k];
+            x[i] = v;
+        }
+        return x;
+    }
+
+private:
+    double L_[6][6];
+    double D_[6], invD_[6];
+};
+
 template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s)
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
-    ceres::TinySolver<PoseReprojection<NR>> solver;
+    ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT> solver;
     // scale-free stopping: only the relative step size and the iteration count end the run (the
     // absolute cost and gradient thresholds of TinySolver would stop early at tiny focal lengths)
     solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
