@@ -79,4 +79,43 @@ const int registeredTag = [] {
     return 0;
 }();
 
+// The mean per call over kCases random problems at a given pixel noise, cycled through: the one
+// problem above shows the fast path, these show what the staged search costs on average (POLY4
+// retries where the refined pose leaves more error than the noise level allows; see pnp_poly4.cpp)
+constexpr int kCases = 64;
+
+void PointsNum_Algo_solvePnP_cases(benchmark::State& state, Method m, int n, bool planar, double noise)
+{
+    std::vector<PnPData> cases;
+    for (int c = 0; c < kCases; c++)
+        cases.push_back(makePnPData(n, planar, noise, 5000 + 97 * c + n));
+    auto solve = m.flag == poly4::SOLVEPNP_POLY4 ? &poly4::solvePnP : &cv::solvePnP;
+    Mat rvec, tvec;
+    int c = 0;
+    for (auto _ : state)
+    {
+        const PnPData& d = cases[c];
+        c = (c + 1) % kCases;
+        const bool ok = solve(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvec, tvec, false, m.flag);
+        benchmark::DoNotOptimize(ok);
+    }
+}
+
+const int registeredCases = [] {
+    for (bool planar : {false, true})
+        for (int n : {4, 10})
+            for (double noise : {0.5, 1.0, 2.0})
+                for (const Method& m : kMethods)
+                {
+                    if (n < m.minPoints || (m.planarOnly && !planar) || m.flag == SOLVEPNP_IPPE_SQUARE ||
+                        m.flag == SOLVEPNP_P3P || (m.flag == SOLVEPNP_AP3P && n != 4) || m.flag == SOLVEPNP_ITERATIVE)
+                        continue;
+                    const std::string name = std::string("PointsNum_Algo/solvePnP_cases/") + (planar ? "planar" : "nonplanar") +
+                                             "/n:" + std::to_string(n) + "/noise:" + std::to_string(noise).substr(0, 3) +
+                                             "/algo:" + m.name;
+                    asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_solvePnP_cases, m, n, planar, noise));
+                }
+    return 0;
+}();
+
 }}  // namespace opencv_perf

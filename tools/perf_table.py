@@ -61,6 +61,35 @@ def pnp_table(rows):
     return lines, groups
 
 
+def cases_table(rows):
+    """The solvePnP_cases family: mean per call over 64 random problems, by scene, n and noise."""
+    groups = {}
+    for name, b in rows.items():
+        m = re.match(r"PointsNum_Algo/solvePnP_cases/(\w+)/n:(\d+)/noise:([\d.]+)/algo:(\w+)", name)
+        if not m:
+            continue
+        scene, n, noise, algo = m.group(1), int(m.group(2)), m.group(3), m.group(4)
+        unit = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
+        groups.setdefault((scene, n, noise), {})[algo] = b["real_time"] * unit
+    if not groups:
+        return []
+    algos = [a for a in ["POLY4", "AP3P", "EPNP", "SQPNP", "IPPE"] if any(a in g for g in groups.values())]
+    lines = ["| scene | n | noise px | " + " | ".join(algos) + " |", "|---" * (3 + len(algos)) + "|"]
+    for key in sorted(groups, key=lambda k: (["nonplanar", "planar"].index(k[0]), k[1], float(k[2]))):
+        g = groups[key]
+        base = g.get("POLY4")
+        cells = []
+        for a in algos:
+            if a not in g:
+                cells.append("-")
+            elif a == "POLY4" or not base:
+                cells.append(f"{g[a]:.2f}")
+            else:
+                cells.append(f"{g[a]:.2f} ({g[a] / base:.2f}x)")
+        lines.append(f"| {key[0]} | {key[1]} | {key[2]} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results")
@@ -80,6 +109,10 @@ def main():
     plines, groups = pnp_table(rows)
     print("\n## solvePnP per call (0.5 px noise, no distortion)\n")
     print("\n".join(plines))
+    clines = cases_table(rows)
+    if clines:
+        print("\n## solvePnP, mean per call over 64 random problems (us; in brackets: time / POLY4)\n")
+        print("\n".join(clines))
     if args.png:
         try:
             import matplotlib
