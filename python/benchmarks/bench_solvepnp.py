@@ -15,20 +15,21 @@ import numpy as np
 import poly4
 
 
-def best_of(f, repeats, rounds=7):
-    """Median over `rounds` of the mean time of `repeats` calls, in microseconds."""
+def best_of(f, repeats, rounds=25):
+    """The least, over `rounds`, of the mean time of `repeats` calls, in microseconds (the minimum, as
+    timeit advises: on a shared machine the slower rounds measure the neighbours, not the code)."""
     times = []
     for _ in range(rounds):
         t0 = time.perf_counter()
         for _ in range(repeats):
             f()
         times.append((time.perf_counter() - t0) / repeats * 1e6)
-    return sorted(times)[len(times) // 2]
+    return min(times)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=2000)
+    ap.add_argument("--repeats", type=int, default=500)
     args = ap.parse_args()
     cv2.setNumThreads(1)
     s = 0.5
@@ -45,8 +46,8 @@ def main():
         rows.append(("cv2.solvePnP(SOLVEPNP_%s)" % name, best_of(lambda: cv2.solvePnP(obj, img, K, None, flags=flag), args.repeats)))
     wrapped = best_of(lambda: poly4.solvePnP(obj, img, K, None, flags=cv2.SOLVEPNP_AP3P), args.repeats)
     rows.append(("poly4.solvePnP(SOLVEPNP_AP3P) (forwarded to cv2)", wrapped))
-    cpp = sorted(poly4._poly4._cppSolvePnPSeconds(obj, img, K, None, poly4.SOLVEPNP_POLY4, args.repeats) * 1e6
-                 for _ in range(7))[3]
+    cpp = min(poly4._poly4._cppSolvePnPSeconds(obj, img, K, None, poly4.SOLVEPNP_POLY4, args.repeats) * 1e6
+              for _ in range(25))
     rows.append(("C++ cv::poly4::solvePnP(POLY4), same data", cpp))
 
     print("| call (tag corners, 0.5 px) | us per call | time / poly4.solvePnP(POLY4) |")
