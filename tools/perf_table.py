@@ -43,15 +43,23 @@ def batch_table(rows):
     return lines, paths, sizes, cell
 
 
-def pnp_table(rows):
+def per_call_us(rows, pattern):
+    """{key: {algo: microseconds per call}} for the benchmarks whose name matches `pattern`, whose
+    groups are the key's parts and then the method."""
     groups = {}
     for name, b in rows.items():
-        m = re.match(r"PointsNum_Algo/solvePnP/(\w+)/n:(\d+)/algo:(\w+)", name)
+        m = re.match(pattern, name)
         if not m:
             continue
-        scene, n, algo = m.group(1), int(m.group(2)), m.group(3)
+        *key, algo = m.groups()
         unit = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
-        groups.setdefault((scene, n), {})[algo] = b["real_time"] * unit
+        groups.setdefault(tuple(key), {})[algo] = b["real_time"] * unit
+    return groups
+
+
+def pnp_table(rows):
+    groups = {(scene, int(n)): v for (scene, n), v in
+              per_call_us(rows, r"PointsNum_Algo/solvePnP/(\w+)/n:(\d+)/algo:(\w+)").items()}
     lines = ["| scene | n | method | us per call | time / POLY4 |", "|---|---|---|---|---|"]
     for (scene, n), methods in sorted(groups.items(), key=lambda kv: (["nonplanar", "planar", "tag"].index(kv[0][0]), kv[0][1])):
         base = methods.get("POLY4")
@@ -63,14 +71,8 @@ def pnp_table(rows):
 
 def cases_table(rows):
     """The solvePnP_cases family: mean per call over 64 random problems, by scene, n and noise."""
-    groups = {}
-    for name, b in rows.items():
-        m = re.match(r"PointsNum_Algo/solvePnP_cases/(\w+)/n:(\d+)/noise:([\d.]+)/algo:(\w+)", name)
-        if not m:
-            continue
-        scene, n, noise, algo = m.group(1), int(m.group(2)), m.group(3), m.group(4)
-        unit = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
-        groups.setdefault((scene, n, noise), {})[algo] = b["real_time"] * unit
+    groups = {(scene, int(n), noise): v for (scene, n, noise), v in
+              per_call_us(rows, r"PointsNum_Algo/solvePnP_cases/(\w+)/n:(\d+)/noise:([\d.]+)/algo:(\w+)").items()}
     if not groups:
         return []
     algos = [a for a in ["POLY4", "AP3P", "EPNP", "SQPNP", "IPPE"] if any(a in g for g in groups.values())]

@@ -17,14 +17,16 @@ namespace cv { namespace poly4 { namespace detail {
 namespace {
 
 const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
-// The search is staged so that easy cases stop early. Stage 1: the best root combination per
-// 4-tuple and choice of L_3; only the depth solutions of least residual of (4) become poses (one of
-// the four choices of L_3 for 4 points, kFirstPassPoses of the 32 for more), the best of them by
-// reprojection error is refined. While the pixel noise that the best refined pose implies (its RMS
-// error over the 2n - 6 degrees of freedom left) is above kRetrySigma, stage 2 refines the next
-// best seeds of stage 1 (all of them made poses now); above kDeepRetrySigma, stage 3 polishes the best eight combinations (more local minima of the 4-point
-// problem) and refines their best seeds. Seeds close to a minimum already found are skipped.
-// Measured in the closing notes of issue 3.
+// The search is staged so that easy cases stop early.
+// Stage 1: the best root combination per 4-tuple and choice of L_3; only the depth solutions of
+// least residual of (4) become poses (one of the four choices of L_3 for 4 points, kFirstPassPoses
+// of the 32 for more, all of them for planar objects of more than 4 points and for solvePnPGeneric),
+// and the best of those by reprojection error is refined. Stages 2 and 3 run for n <= kRetryMaxPoints.
+// Stage 2, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
+// degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined.
+// Stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
+// 4-point problem) are polished and their best seeds refined.
+// Seeds close to a minimum already found are skipped. Measured in the closing notes of issue 3.
 const int kFirstPassSolutions = 1;
 const int kFirstPassPoses4 = 1;
 const int kFirstPassPoses = 8;

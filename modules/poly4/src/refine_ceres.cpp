@@ -138,10 +138,9 @@ struct PointResidual
 };
 
 // TinySolver's linear solver for its damped 6x6 normal equations, which are symmetric positive
-// definite: LDL^T without pivoting, one division per pivot and no square root (Eigen's default, LDLT
-// with pivoting, and LLT both chain a division or a square root through every pivot and cost more
-// here; see the closing note of issue 3). A non-positive pivot gives a NaN step, which TinySolver
-// rejects, raising the damping.
+// definite: LDL^T without pivoting, one division per pivot and no square root. (Eigen's default, LDLT
+// with pivoting, and LLT cost more: a 4-point tag solvePnP took 5.3 and 5.2 us against 5.0.) A
+// non-positive pivot gives a NaN step, which TinySolver rejects, raising the damping.
 class NormalEquationsLDLT
 {
 public:
