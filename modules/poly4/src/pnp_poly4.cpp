@@ -59,6 +59,7 @@ std::vector<Vec4i> seedSubsets(const std::vector<Vec3d>& P)
 {
     const int n = static_cast<int>(P.size());
     std::vector<Vec4i> subsets;
+    subsets.reserve(kSeedSubsets);
     if (n == 4)
     {
         subsets.push_back(Vec4i(0, 1, 2, 3));
@@ -135,8 +136,14 @@ std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vec
                                      const std::vector<Vec4i>& subsets, int S, int maxPoses)
 {
     const int tuples = 4 * static_cast<int>(subsets.size());
-    std::vector<double> objectQuads(12 * tuples), rayQuads(12 * tuples), X(12 * S * tuples), residuals(S * tuples);
-    std::vector<unsigned char> valid(S * tuples);
+    // one buffer, on the stack up to the 4-point case with 8 solutions per tuple: a 4-point call
+    // allocates almost nothing (allocations were a tenth of its time)
+    AutoBuffer<double, 4 * (24 + 13 * kSecondPassSolutions)> buffer((24 + 13 * S) * tuples);
+    double* objectQuads = buffer.data();
+    double* rayQuads = objectQuads + 12 * tuples;
+    double* X = rayQuads + 12 * tuples;
+    double* residuals = X + 12 * S * tuples;
+    AutoBuffer<unsigned char, 4 * kSecondPassSolutions> valid(S * tuples);
     for (size_t q = 0; q < subsets.size(); q++)
         for (int axis = 0; axis < 4; axis++)
         {
@@ -153,19 +160,20 @@ std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vec
             }
         }
     P4PBatchKernelArgs args;
-    args.objectQuads = objectQuads.data();
-    args.rayQuads = rayQuads.data();
+    args.objectQuads = objectQuads;
+    args.rayQuads = rayQuads;
     args.count = tuples;
     args.solutions = S;
     args.polishIterations = 4;
     args.minCosine = 1e-3;
-    args.cameraPoints = X.data();
-    args.residuals = residuals.data();
+    args.cameraPoints = X;
+    args.residuals = residuals;
     args.valid = valid.data();
     runP4PBatch(args);
     // the residual of (4) ranks the depth solutions before any pose is computed (§4: a configuration
     // with a large error is dropped without solving the absolute orientation)
     std::vector<int> order;
+    order.reserve(tuples * S);
     for (int row = 0; row < tuples * S; row++)
         if (valid[row])
             order.push_back(row);
@@ -176,6 +184,7 @@ std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vec
         order.resize(maxPoses);
     }
     std::vector<PoseCandidate> poses;
+    poses.reserve(order.size());
     for (int row : order)
     {
         const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S)]);
@@ -204,6 +213,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     CameraModel cam;
     cam.set(in.cameraMatrix, in.distCoeffs);
     std::vector<Poly4Solution> solutions;
+    solutions.reserve(2 * kRefinedCandidates + 2);
     const ObjectShape shape = objectShape(P);
     if (shape.collinear || (n == 4 && hasCoincidentPoints(P.data())))
         return solutions;
@@ -244,6 +254,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         return best;
     };
     std::vector<Scored> started;
+    started.reserve(2 * kRefinedCandidates + 1);
     // refine the best distinct candidates not refined yet, then (planar) the mirror of every minimum
     auto refineBest = [&](std::vector<Scored>& candidates, int toRefine) {
         std::sort(candidates.begin(), candidates.end(), [](const Scored& a, const Scored& b) { return a.cost < b.cost; });
@@ -304,6 +315,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // the refinement, in distorted pixels, still uses it
         std::vector<Vec2d> xy(n);
         std::vector<int> reliable;
+        reliable.reserve(n);
         for (int i = 0; i < n; i++)
         {
             const double xd = (p[i][0] - cam.cx) / cam.fx, yd = (p[i][1] - cam.cy) / cam.fy;
@@ -329,6 +341,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         for (int k = 0; k < nr; k++)
             Pr[k] = P[reliable[k]];
         std::vector<Vec4i> subsets;
+        subsets.reserve(kSeedSubsets);
         for (Vec4i s : seedSubsets(Pr))
         {
             for (int k = 0; k < 4; k++)
@@ -344,6 +357,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         const int rankStep = (nr + kRankingPoints - 1) / kRankingPoints;
         auto scoreSeeds = [&](int solutionsPerTuple, int maxPoses) {
             std::vector<Scored> candidates;
+            candidates.reserve(4 * kSeedSubsets * solutionsPerTuple);
             for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple, maxPoses))
             {
                 double cost = 0;

@@ -77,9 +77,11 @@ bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray camera
     if (solutions.empty())
         return false;
     // cv::solvePnP's convention: keep the depth of a preallocated output, CV_64F otherwise
-    const double* x = solutions[0].params;
-    Mat(Vec3d(x[0], x[1], x[2])).convertTo(rvec, rvec.empty() ? CV_64F : rvec.depth());
-    Mat(Vec3d(x[3], x[4], x[5])).convertTo(tvec, tvec.empty() ? CV_64F : tvec.depth());
+    // (headers on the solution's parameters: no temporary allocation)
+    double x[6];
+    std::copy(solutions[0].params, solutions[0].params + 6, x);
+    Mat(3, 1, CV_64F, x).convertTo(rvec, rvec.empty() ? CV_64F : rvec.depth());
+    Mat(3, 1, CV_64F, x + 3).convertTo(tvec, tvec.empty() ? CV_64F : tvec.depth());
     return true;
 }
 
