@@ -48,14 +48,14 @@ double percentile(std::vector<double> v, double q)
 
 std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, unsigned long long seed)
 {
-    std::vector<MethodStats> methods = {{"POLY4", poly4::SOLVEPNP_POLY4, {}, {}},
-                                        {"AP3P", SOLVEPNP_AP3P, {}, {}},
-                                        {"SQPNP", SOLVEPNP_SQPNP, {}, {}},
-                                        {"EPNP", SOLVEPNP_EPNP, {}, {}}};
+    std::vector<MethodStats> methods = {{"POLY4", poly4::SOLVEPNP_POLY4, {}, {}, 0},
+                                        {"AP3P", SOLVEPNP_AP3P, {}, {}, 0},
+                                        {"SQPNP", SOLVEPNP_SQPNP, {}, {}, 0},
+                                        {"EPNP", SOLVEPNP_EPNP, {}, {}, 0}};
     if (scene != SCENE_NONPLANAR)
-        methods.push_back({"IPPE", SOLVEPNP_IPPE, {}, {}});
+        methods.push_back({"IPPE", SOLVEPNP_IPPE, {}, {}, 0});
     if (scene == SCENE_TAG)
-        methods.push_back({"IPPE_SQUARE", SOLVEPNP_IPPE_SQUARE, {}, {}});
+        methods.push_back({"IPPE_SQUARE", SOLVEPNP_IPPE_SQUARE, {}, {}, 0});
     const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
     RNG rng(seed);
     const double inf = std::numeric_limits<double>::infinity();
@@ -81,6 +81,7 @@ std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, u
         {
             Mat rvec, tvec;
             bool ok = false;
+            const int64 start = getTickCount();
             try
             {
                 ok = poly4::solvePnP(obj, img, K, noArray(), rvec, tvec, false, m.flag);
@@ -89,6 +90,7 @@ std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, u
             {
                 ok = false;
             }
+            m.seconds += static_cast<double>(getTickCount() - start) / getTickFrequency();
             if (!ok)
             {
                 m.rms.push_back(inf);

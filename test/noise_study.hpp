@@ -20,6 +20,7 @@ struct MethodStats
     int flag;
     std::vector<double> rms;       //!< RMS pixel reprojection error per case (inf where the method failed)
     std::vector<double> rotation;  //!< rotation error in degrees per case (inf where the method failed)
+    double seconds = 0;            //!< time spent in solvePnP over all cases (for the table only, never asserted)
 };
 
 /** Runs `cases` random cases: f = 800 px, cx = 320, cy = 240, a uniformly random rotation, the object
