@@ -59,8 +59,9 @@ int depthOf(const py::dtype& dt)
 }
 
 // A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
-// the contiguous array the header points into.
-cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::array& keep)
+// the contiguous array the header points into. (Handles are py::object, not py::array: a default
+// py::array is a new empty numpy array, which cost 0.25 us per argument.)
+cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::object& keep)
 {
     if (obj.is_none())
     {
@@ -70,32 +71,27 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
     }
     if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
         badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
-    // (a default py::array is an empty array, not a null handle: track the conversion explicitly)
-    py::array a;
-    bool converted = false;
-    if (py::isinstance<py::array>(obj))
-    {
-        a = py::reinterpret_borrow<py::array>(obj);  // the common case: no conversion call into numpy
-        converted = (a.flags() & py::array::c_style) != 0;
-    }
-    if (!converted)
+    py::object contiguous;
+    if (py::isinstance<py::array>(obj) && (py::reinterpret_borrow<py::array>(obj).flags() & py::array::c_style))
+        contiguous = py::reinterpret_borrow<py::object>(obj);  // the common case: no conversion call into numpy
+    else
     {
         try
         {
-            a = py::array::ensure(obj, py::array::c_style);
-            converted = static_cast<bool>(a);
+            contiguous = py::array::ensure(obj, py::array::c_style);
         }
         catch (const py::error_already_set&)
         {
         }
     }
-    if (!converted)
+    if (!contiguous)
         badArgument(func, std::string(name) + " is not a numpy array, neither a sequence of numbers");
+    const py::array a = py::reinterpret_borrow<py::array>(contiguous);
     const int depth = depthOf(a.dtype());
     if (depth < 0)
         badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
                               " (expected float32 or float64)");
-    keep = a;
+    keep = contiguous;
     const int nd = static_cast<int>(a.ndim());
     void* data = const_cast<void*>(a.data());
     if (a.size() == 0)
@@ -132,7 +128,7 @@ py::array matToArray(const cv::Mat& m)
 // the arrays of one pose problem, held for as long as the C++ call runs
 struct PnPArgs
 {
-    py::array keep[6];
+    py::object keep[6];
     cv::Mat obj, img, K, dist, rvec, tvec;
     PnPArgs(const char* func, py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t,
             bool needPose)
@@ -242,7 +238,7 @@ PYBIND11_MODULE(_poly4, m)
     m.def(
         "solveP4PBatch",
         [](py::handle o, py::handle l, int solutions, int polish, double minCosine) {
-            py::array keep[2];
+            py::object keep[2];
             const char* func = "poly4.solveP4PBatch";
             const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
             const cv::Mat L = toMat(l, func, "rayQuads", false, keep[1]);
