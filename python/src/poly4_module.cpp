@@ -8,6 +8,7 @@
 
 #include <opencv2/poly4.hpp>
 
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -244,7 +245,11 @@ PYBIND11_MODULE(_poly4, m)
             const cv::Mat L = toMat(l, func, "rayQuads", false, keep[1]);
             cv::Mat X, E, ok;
             const int count = withoutGil([&] { return cv::poly4::solveP4PBatch(P, L, X, E, ok, solutions, polish, minCosine); });
-            return py::make_tuple(count, matToArray(X), matToArray(E), matToArray(ok).attr("astype")("bool"));
+            // valid flags as numpy bool, straight from the 0/1 bytes (no astype round trip)
+            py::array_t<bool> valid(std::vector<py::ssize_t>{ok.rows, ok.cols});
+            if (ok.total() > 0)
+                std::memcpy(valid.mutable_data(), ok.data, ok.total());
+            return py::make_tuple(count, matToArray(X), matToArray(E), valid);
         });
 
     // for python/benchmarks: the same C++ call repeated in C++, so that the binding's own cost shows
