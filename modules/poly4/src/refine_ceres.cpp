@@ -52,29 +52,28 @@ struct PoseReprojection
 
     bool operator()(const double* x, double* residuals, double* jacobian) const
     {
-        Matx33d E;
-        ceres::AngleAxisToRotationMatrix(x, ceres::RowMajorAdapter3x3(E.val));
-        const Matx33d R = E * R0;
-        const Vec3d t(x[3], x[4], x[5]);
-        Matx33d Jl = Matx33d::eye();
-        if (jacobian)
+        // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
+        // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0)
+        const Vec3d w(x[0], x[1], x[2]);
+        const double th2 = w.dot(w);
+        double c, a, b;
+        if (th2 < 1e-6)
         {
-            const Vec3d w(x[0], x[1], x[2]);
-            const double th2 = w.dot(w), th = std::sqrt(th2);
-            double a, b;  // (1 - cos th) / th^2, (th - sin th) / th^3
-            if (th < 1e-3)
-            {
-                a = 0.5 - th2 / 24;
-                b = 1.0 / 6 - th2 / 120;
-            }
-            else
-            {
-                a = (1 - std::cos(th)) / th2;
-                b = (th - std::sin(th)) / (th2 * th);
-            }
-            const Matx33d W(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0);
-            Jl += a * W + b * (W * W);
+            c = 1 - th2 / 6;
+            a = 0.5 - th2 / 24;
+            b = 1.0 / 6 - th2 / 120;
         }
+        else
+        {
+            const double th = std::sqrt(th2), sn = std::sin(th), cs = std::cos(th);
+            c = sn / th;
+            a = (1 - cs) / th2;
+            b = (th - sn) / (th2 * th);
+        }
+        const Matx33d W(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0), W2 = W * W;
+        const Matx33d R = (Matx33d::eye() + c * W + a * W2) * R0;
+        const Vec3d t(x[3], x[4], x[5]);
+        const Matx33d Jl = Matx33d::eye() + a * W + b * W2;
         const int rows = 2 * n;
         for (int i = 0; i < n; i++)
         {
@@ -106,16 +105,15 @@ struct PoseReprojection
                 for (int c = 0; c < 3; c++)
                     dY[r][c] = f * (D[r][0] * dn[0][c] + D[r][1] * dn[1][c]);
             }
-            // dY/dw = -[RP]_x Jl
-            const Matx33d K(0, -RP[2], RP[1], RP[2], 0, -RP[0], -RP[1], RP[0], 0);
-            const Matx33d dYdw = -(K * Jl);
+            // row r of dY/dw = -dY_r [RP]_x J_l = (RP x dY_r)^T J_l
             for (int r = 0; r < 2; r++)
             {
+                const Vec3d u = RP.cross(Vec3d(dY[r][0], dY[r][1], dY[r][2]));
                 double* col = jacobian + 2 * i + r;  // column-major: entry (row, c) at c * rows + row
-                for (int c = 0; c < 3; c++)
+                for (int c3 = 0; c3 < 3; c3++)
                 {
-                    col[c * rows] = dY[r][0] * dYdw(0, c) + dY[r][1] * dYdw(1, c) + dY[r][2] * dYdw(2, c);
-                    col[(3 + c) * rows] = dY[r][c];
+                    col[c3 * rows] = u[0] * Jl(0, c3) + u[1] * Jl(1, c3) + u[2] * Jl(2, c3);
+                    col[(3 + c3) * rows] = dY[r][c3];
                 }
             }
         }
