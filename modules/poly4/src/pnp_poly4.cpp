@@ -228,11 +228,12 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     probe.maxIterations = kMirrorProbeIterations;
 
     // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
-    auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t) {
+    auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t, bool refined = false) {
         Poly4Solution sol;
         sol.R = R;
         sol.t = t;
-        refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine);
+        if (!refined)
+            refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine);
         bool inFront = false;
         const double err = reprojectionSquaredError(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
         sol.rms = std::sqrt(err / (2 * n));
@@ -290,12 +291,13 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 Matx33d R2;
                 Vec3d t2;
                 flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
-                refinePoseRt(P.data(), p.data(), n, cam, R2, t2, probe);
+                // (TinySolver counts its iterations from 1: fewer than probe.maxIterations + 1 means converged)
+                const bool converged = refinePoseRt(P.data(), p.data(), n, cam, R2, t2, probe) <= probe.maxIterations;
                 bool known = false;
                 for (const Poly4Solution& k : solutions)
                     known = known || samePose(k.R, k.t, R2, t2, objectScale, kSeedTolerance);
                 if (!known)
-                    refineAndKeep(R2, t2);
+                    refineAndKeep(R2, t2, converged);
             }
         }
     };
