@@ -129,72 +129,85 @@ struct PoseCandidate
     Vec3d t;
 };
 
-// The seed poses: each 4-subset with each correspondence as L_3 (keeping the cyclic order of the
-// other three) is one tuple of the batch core; Horn turns the maxPoses valid depth solutions of
-// least residual into poses.
-std::vector<PoseCandidate> seedPoses(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy,
-                                     const std::vector<Vec4i>& subsets, int S, int maxPoses)
+// The seed depths: each 4-subset with each correspondence as L_3 (keeping the cyclic order of the
+// other three) is one tuple of the batch core, run once; the valid depth solutions are kept in order
+// of their residual of (4), which ranks them before any pose is computed (§4: a configuration with a
+// large error is dropped without solving the absolute orientation). poses() turns a range of that
+// order into poses with Horn, so a later stage takes more of the same batch without running it again.
+class SeedBatch
 {
-    const int tuples = 4 * static_cast<int>(subsets.size());
-    // one buffer, on the stack up to the 4-point case with 8 solutions per tuple: a 4-point call
-    // allocates almost nothing (allocations were a tenth of its time)
-    AutoBuffer<double, 4 * (24 + 13 * kSecondPassSolutions)> buffer((24 + 13 * S) * tuples);
-    double* objectQuads = buffer.data();
-    double* rayQuads = objectQuads + 12 * tuples;
-    double* X = rayQuads + 12 * tuples;
-    double* residuals = X + 12 * S * tuples;
-    AutoBuffer<unsigned char, 4 * kSecondPassSolutions> valid(S * tuples);
-    for (size_t q = 0; q < subsets.size(); q++)
-        for (int axis = 0; axis < 4; axis++)
-        {
-            double* o = &objectQuads[12 * (4 * q + axis)];
-            double* l = &rayQuads[12 * (4 * q + axis)];
-            for (int i = 0; i < 4; i++)
+public:
+    SeedBatch(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<Vec4i>& subsets, int S)
+        : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_)
+    {
+        double* objectQuads = buffer_.data();
+        double* rayQuads = objectQuads + 12 * tuples_;
+        double* X = rayQuads + 12 * tuples_;
+        double* residuals = X + 12 * S * tuples_;
+        AutoBuffer<unsigned char, 4 * kSecondPassSolutions> valid(S * tuples_);
+        for (size_t q = 0; q < subsets.size(); q++)
+            for (int axis = 0; axis < 4; axis++)
             {
-                const int src = subsets[q][(axis + 1 + i) % 4];
-                for (int k = 0; k < 3; k++)
-                    o[3 * i + k] = P[src][k];
-                l[3 * i] = xy[src][0];
-                l[3 * i + 1] = xy[src][1];
-                l[3 * i + 2] = 1.0;
+                double* o = &objectQuads[12 * (4 * q + axis)];
+                double* l = &rayQuads[12 * (4 * q + axis)];
+                for (int i = 0; i < 4; i++)
+                {
+                    const int src = subsets[q][(axis + 1 + i) % 4];
+                    for (int k = 0; k < 3; k++)
+                        o[3 * i + k] = P[src][k];
+                    l[3 * i] = xy[src][0];
+                    l[3 * i + 1] = xy[src][1];
+                    l[3 * i + 2] = 1.0;
+                }
             }
+        P4PBatchKernelArgs args;
+        args.objectQuads = objectQuads;
+        args.rayQuads = rayQuads;
+        args.count = tuples_;
+        args.solutions = S;
+        args.polishIterations = 4;
+        args.minCosine = 1e-3;
+        args.cameraPoints = X;
+        args.residuals = residuals;
+        args.valid = valid.data();
+        runP4PBatch(args);
+        order_.reserve(tuples_ * S);
+        for (int row = 0; row < tuples_ * S; row++)
+            if (valid[row])
+                order_.push_back(row);
+        std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return residuals[a] < residuals[b]; });
+    }
+
+    int size() const { return static_cast<int>(order_.size()); }
+
+    //! Horn's poses of the depth solutions ranked [begin, end) by residual (clamped to the valid ones).
+    std::vector<PoseCandidate> poses(int begin, int end) const
+    {
+        end = std::min(end, size());
+        std::vector<PoseCandidate> out;
+        out.reserve(std::max(0, end - begin));
+        const double* objectQuads = buffer_.data();
+        const double* X = objectQuads + 24 * tuples_;
+        for (int r = begin; r < end; r++)
+        {
+            const int row = order_[r];
+            const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S_)]);
+            const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * row]);
+            PoseCandidate c;
+            if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
+                out.push_back(c);
         }
-    P4PBatchKernelArgs args;
-    args.objectQuads = objectQuads;
-    args.rayQuads = rayQuads;
-    args.count = tuples;
-    args.solutions = S;
-    args.polishIterations = 4;
-    args.minCosine = 1e-3;
-    args.cameraPoints = X;
-    args.residuals = residuals;
-    args.valid = valid.data();
-    runP4PBatch(args);
-    // the residual of (4) ranks the depth solutions before any pose is computed (§4: a configuration
-    // with a large error is dropped without solving the absolute orientation)
-    std::vector<int> order;
-    order.reserve(tuples * S);
-    for (int row = 0; row < tuples * S; row++)
-        if (valid[row])
-            order.push_back(row);
-    if (static_cast<int>(order.size()) > maxPoses)
-    {
-        std::partial_sort(order.begin(), order.begin() + maxPoses, order.end(),
-                          [&](int a, int b) { return residuals[a] < residuals[b]; });
-        order.resize(maxPoses);
+        return out;
     }
-    std::vector<PoseCandidate> poses;
-    poses.reserve(order.size());
-    for (int row : order)
-    {
-        const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S)]);
-        const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * row]);
-        PoseCandidate c;
-        if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
-            poses.push_back(c);
-    }
-    return poses;
-}
+
+private:
+    int S_, tuples_;
+    // object quads, rays, camera points, residuals in one buffer, on the stack up to the 4-point case
+    // with 8 solutions per tuple: a 4-point call allocates almost nothing (allocations were a tenth
+    // of its time)
+    AutoBuffer<double, 4 * (24 + 13 * kSecondPassSolutions)> buffer_;
+    std::vector<int> order_;
+};
 
 struct Scored
 {
@@ -357,10 +370,9 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // bring it in front: points near the camera plane are at the mercy of small errors)
         // (on at most kRankingPoints evenly spaced points: the ranking only has to find the basin)
         const int rankStep = (nr + kRankingPoints - 1) / kRankingPoints;
-        auto scoreSeeds = [&](int solutionsPerTuple, int maxPoses) {
-            std::vector<Scored> candidates;
-            candidates.reserve(4 * kSeedSubsets * solutionsPerTuple);
-            for (const PoseCandidate& c : seedPoses(P, xy, subsets, solutionsPerTuple, maxPoses))
+        // appends the poses of the batch's depth solutions ranked [begin, end), scored
+        auto scoreSeeds = [&](const SeedBatch& batch, int begin, int end, std::vector<Scored>& candidates) {
+            for (const PoseCandidate& c : batch.poses(begin, end))
             {
                 double cost = 0;
                 int behind = 0;
@@ -380,13 +392,15 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 s.cost = cost + behind * 1e300;  // lexicographic: fewer points behind first
                 candidates.push_back(s);
             }
-            return candidates;
         };
         // solvePnPGeneric wants several minima: no early stop there
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         const int all = INT_MAX;
         const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-        std::vector<Scored> candidates = scoreSeeds(kFirstPassSolutions, firstPoses);
+        const SeedBatch first(P, xy, subsets, kFirstPassSolutions);
+        std::vector<Scored> candidates;
+        candidates.reserve(first.size());
+        scoreSeeds(first, 0, firstPoses, candidates);
         refineBest(candidates, wanted);
         // more points pin the pose down: the retries are for the few-point ambiguities
         const bool retry = n <= kRetryMaxPoints;
@@ -394,13 +408,14 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         auto bestSigma = [&] { return bestRms() * std::sqrt(2.0 * n / (2.0 * n - 6)); };
         if (retry && !(bestSigma() <= kRetrySigma) && wanted < kRefinedCandidates)
         {
-            if (firstPoses != all)
-                candidates = scoreSeeds(kFirstPassSolutions, all);
+            scoreSeeds(first, firstPoses, all, candidates);  // the rest of stage 1's depth solutions
             refineBest(candidates, kRefinedCandidates - wanted);
         }
         if (retry && !(bestSigma() <= kDeepRetrySigma))
         {
-            candidates = scoreSeeds(kSecondPassSolutions, maxSolutions > 1 ? all : kSecondPassPoses);
+            const SeedBatch second(P, xy, subsets, kSecondPassSolutions);
+            candidates.clear();
+            scoreSeeds(second, 0, maxSolutions > 1 ? all : kSecondPassPoses, candidates);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));
         }
     }
