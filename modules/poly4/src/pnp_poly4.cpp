@@ -237,6 +237,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     RefineSettings refine;
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-10;
+    // a step that lowers the squared error by less than 1e-8 of where it started ends the run: the
+    // last steps of a converging run move the reprojections by far less than a pixel's 1e-4 (the
+    // accuracy table is unchanged to 3 digits; a 4-point call at 1 px does 20% fewer instructions)
+    refine.relativeCostTolerance = 1e-8;
     RefineSettings probe = refine;
     probe.maxIterations = kMirrorProbeIterations;
 

@@ -197,15 +197,24 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
     ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT> solver;
-    // scale-free stopping: only the relative step size and the iteration count end the run (the
-    // absolute cost and gradient thresholds of TinySolver would stop early at tiny focal lengths)
+    // scale-free stopping: the relative step size, the cost change relative to the starting cost, and
+    // the iteration count end the run (the absolute cost and gradient thresholds of TinySolver would
+    // stop early at tiny focal lengths)
     solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
     solver.options.parameter_tolerance = s.parameterTolerance;
     solver.options.gradient_tolerance = 0;
-    solver.options.function_tolerance = 0;
     solver.options.cost_threshold = 0;
     Eigen::Matrix<double, 6, 1> x;
     x << 0, 0, 0, t[0], t[1], t[2];
+    if (s.relativeCostTolerance > 0)
+    {
+        // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
+        Eigen::Matrix<double, NR, 1> r0(2 * n);
+        f(x.data(), r0.data(), nullptr);
+        solver.options.function_tolerance = s.relativeCostTolerance * r0.squaredNorm();
+    }
+    else
+        solver.options.function_tolerance = 0;
     solver.Solve(f, &x);
     if (!x.allFinite())
         return solver.summary.iterations;
