@@ -98,6 +98,46 @@ TEST(Poly4_SolvePnP, output_conventions)
     EXPECT_EQ(tA.size(), tP.size());
 }
 
+// The outputs are written directly (not through Mat::convertTo): every preallocated kind ends up
+// with the shape and depth cv::solvePnP gives it, and with the pose
+TEST(Poly4_SolvePnP, preallocated_outputs_as_cv_solvePnP)
+{
+    Scene s(4);
+    auto check = [&](const char* what, auto makeR, auto makeT) {
+        auto rA = makeR(), tA = makeT(), rP = makeR(), tP = makeT();
+        ASSERT_TRUE(cv::solvePnP(s.obj, s.img, s.K, noArray(), rA, tA, false, SOLVEPNP_AP3P)) << what;
+        ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rP, tP, false, poly4::SOLVEPNP_POLY4)) << what;
+        const Mat a = _InputArray(rA).getMat(), p = _InputArray(rP).getMat();
+        EXPECT_EQ(a.type(), p.type()) << what;
+        EXPECT_EQ(a.size(), p.size()) << what;
+        EXPECT_EQ(_InputArray(tA).getMat().size(), _InputArray(tP).getMat().size()) << what;
+        if (a.depth() == CV_32S)  // rounded: the same integers as OpenCV's
+        {
+            EXPECT_EQ(norm(a, p, NORM_INF), 0) << what;
+            EXPECT_EQ(norm(_InputArray(tA).getMat(), _InputArray(tP).getMat(), NORM_INF), 0) << what;
+            return;
+        }
+        Mat r, t;
+        p.reshape(1, 3).convertTo(r, CV_64F);
+        _InputArray(tP).getMat().reshape(1, 3).convertTo(t, CV_64F);
+        expectPose(r, t, s, a.depth() == CV_32F ? 1e-5 : 1e-6, what);
+    };
+    check("1x3 CV_64F Mat", [] { return Mat(1, 3, CV_64F, Scalar(0)); }, [] { return Mat(1, 3, CV_64F, Scalar(0)); });
+    check("3x1 CV_32F Mat", [] { return Mat(3, 1, CV_32F, Scalar(0)); }, [] { return Mat(3, 1, CV_32F, Scalar(0)); });
+    check("3x1 CV_32S Mat", [] { return Mat(3, 1, CV_32S, Scalar(0)); }, [] { return Mat(3, 1, CV_32S, Scalar(0)); });
+    check("std::vector<double>", [] { return std::vector<double>(3); }, [] { return std::vector<double>(3); });
+    check("std::vector<float>", [] { return std::vector<float>(3); }, [] { return std::vector<float>(3); });
+    check("empty std::vector<double>", [] { return std::vector<double>(); }, [] { return std::vector<double>(); });
+    // a column of a wider matrix: a non-continuous 3x1 view that keeps its place
+    Mat wide(3, 4, CV_64F, Scalar(-7));
+    Mat rCol = wide.col(1), tCol = wide.col(2);
+    ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rCol, tCol, false, poly4::SOLVEPNP_POLY4));
+    EXPECT_EQ(rCol.data, wide.ptr(0) + sizeof(double));
+    expectPose(wide.col(1), wide.col(2), s, 1e-6, "columns of a wider matrix");
+    EXPECT_EQ(wide.at<double>(1, 0), -7);
+    EXPECT_EQ(wide.at<double>(1, 3), -7);
+}
+
 TEST(Poly4_SolvePnPGeneric, outputs_and_errors)
 {
     Scene s(4);

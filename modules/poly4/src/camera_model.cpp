@@ -5,15 +5,14 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-void CameraModel::set(const Matx33d& K, const std::vector<double>& dist)
+void CameraModel::set(const Matx33d& K, const Vec<double, 14>& dist)
 {
     // skew and the last row are ignored, as cv::projectPoints and cv::undistortPoints do
     fx = K(0, 0);
     fy = K(1, 1);
     cx = K(0, 2);
     cy = K(1, 2);
-    std::fill(k, k + 14, 0.0);
-    std::copy(dist.begin(), dist.end(), k);
+    std::copy(dist.val, dist.val + 14, k);
     distorted = std::any_of(k, k + 14, [](double v) { return v != 0; });
     tilted = k[12] != 0 || k[13] != 0;
     tilt = Matx33d::eye();

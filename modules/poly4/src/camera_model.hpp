@@ -15,8 +15,8 @@ struct CameraModel
     bool tilted = false;     //!< tau_x or tau_y is non-zero
     Matx33d tilt = Matx33d::eye();  //!< OpenCV's tilt projection matrix (computeTiltProjectionMatrix)
 
-    //! Fills the model from a 3x3 double camera matrix and 0/4/5/8/12/14 distortion coefficients.
-    void set(const Matx33d& K, const std::vector<double>& dist);
+    //! Fills the model from a 3x3 double camera matrix and the 14 distortion coefficients (zeros where not given).
+    void set(const Matx33d& K, const Vec<double, 14>& dist);
 };
 
 //! OpenCV's distortion of the normalized point (x, y) (a no-op for an undistorted model); T may be a Jet.

@@ -15,6 +15,18 @@ std::string describe(const Mat& m)
     error(code, std::string(func) + ": " + what, func, __FILE__, __LINE__);
 }
 
+// The first `count` numbers of a CV_32F or CV_64F array in memory order (a non-continuous one, a
+// ROI or a strided view, is cloned first), as doubles.
+void copyToDouble(const Mat& m, int count, double* dst)
+{
+    const Mat c = m.isContinuous() ? Mat() : m.clone();
+    const Mat& src = m.isContinuous() ? m : c;
+    if (src.depth() == CV_64F)
+        std::copy(src.ptr<double>(), src.ptr<double>() + count, dst);
+    else
+        std::copy(src.ptr<float>(), src.ptr<float>() + count, dst);
+}
+
 // N points of D coordinates from any layout cv::solvePnP takes, converted to double. Every accepted
 // layout of continuous data is the same run of N * D numbers, so it is read in place.
 template <int D>
@@ -33,13 +45,9 @@ void readPoints(const char* func, const char* name, InputArray arr, std::vector<
         fail(Error::StsBadSize, func,
              format("%s must be an Nx%d 1-channel or a 1xN / Nx1 %d-channel array (got %s)", name, D, D,
                     describe(m).c_str()));
-    const Mat c = m.isContinuous() ? m : m.clone();
     out.resize(n);
     double* dst = out.empty() ? nullptr : out[0].val;
-    if (c.depth() == CV_64F)
-        std::copy(c.ptr<double>(), c.ptr<double>() + n * D, dst);
-    else
-        std::copy(c.ptr<float>(), c.ptr<float>() + n * D, dst);
+    copyToDouble(m, n * D, dst);
     for (int i = 0; i < n * D; i++)
         if (!std::isfinite(dst[i]))
             fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / D));
@@ -76,7 +84,7 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
              format("cameraMatrix must have fx > 0 and fy > 0 (got fx = %g, fy = %g)", out.cameraMatrix(0, 0),
                     out.cameraMatrix(1, 1)));
 
-    out.distCoeffs.clear();
+    out.distCoeffs = Vec<double, 14>();
     if (!distCoeffs.empty())
     {
         const Mat D = distCoeffs.getMat();
@@ -86,10 +94,8 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
             fail(Error::StsBadArg, func,
                  format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
                         describe(D).c_str()));
-        Mat d;
-        (D.isContinuous() ? D : D.clone()).reshape(1, count).convertTo(d, CV_64F);
-        out.distCoeffs.assign(d.ptr<double>(), d.ptr<double>() + count);
-        for (double v : out.distCoeffs)
+        copyToDouble(D, count, out.distCoeffs.val);
+        for (double v : out.distCoeffs.val)
             if (!std::isfinite(v))
                 fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
     }

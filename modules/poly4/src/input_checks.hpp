@@ -11,7 +11,7 @@ struct PnPInput
     std::vector<Vec3d> objectPoints;
     std::vector<Vec2d> imagePoints;  //!< pixels, as given
     Matx33d cameraMatrix;
-    std::vector<double> distCoeffs;  //!< 0, 4, 5, 8, 12 or 14 values
+    Vec<double, 14> distCoeffs;      //!< k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x tau_y, zeros where not given
 };
 
 /** Reads and checks the inputs of solvePnP-like functions; throws cv::Exception (StsBadArg,

@@ -53,6 +53,29 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
     }
 }
 
+// cv::solvePnP's output convention: the depth of a preallocated output kept, CV_64F otherwise, a 3x1
+// vector (Mat::convertTo's semantics, written directly for the two floating-point depths: the
+// convertTo pair cost a tenth of a 4-point call)
+void writeVector3(OutputArray dst, const double v[3])
+{
+    const int depth = dst.empty() ? CV_64F : dst.depth();
+    if (depth != CV_64F && depth != CV_32F)
+    {
+        Mat(3, 1, CV_64F, const_cast<double*>(v)).convertTo(dst, depth);
+        return;
+    }
+    dst.create(3, 1, depth);
+    Mat m = dst.getMat();
+    for (int i = 0; i < 3; i++)
+    {
+        uchar* e = m.isContinuous() ? m.data + i * m.elemSize() : m.ptr(i);
+        if (depth == CV_64F)
+            *reinterpret_cast<double*>(e) = v[i];
+        else
+            *reinterpret_cast<float*>(e) = static_cast<float>(v[i]);
+    }
+}
+
 std::vector<detail::Poly4Solution> runPoly4(const char* func, InputArray objectPoints, InputArray imagePoints,
                                             InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
                                             InputArray rvec, InputArray tvec, int maxSolutions)
@@ -76,12 +99,8 @@ bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray camera
         "poly4::solvePnP", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1);
     if (solutions.empty())
         return false;
-    // cv::solvePnP's convention: keep the depth of a preallocated output, CV_64F otherwise
-    // (headers on the solution's parameters: no temporary allocation)
-    double x[6];
-    std::copy(solutions[0].params, solutions[0].params + 6, x);
-    Mat(3, 1, CV_64F, x).convertTo(rvec, rvec.empty() ? CV_64F : rvec.depth());
-    Mat(3, 1, CV_64F, x + 3).convertTo(tvec, tvec.empty() ? CV_64F : tvec.depth());
+    writeVector3(rvec, solutions[0].params);
+    writeVector3(tvec, solutions[0].params + 3);
     return true;
 }
 
