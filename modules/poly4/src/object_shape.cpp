@@ -20,6 +20,14 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
         const Eigen::Vector3d d(p[0] - shape.centre[0], p[1] - shape.centre[1], p[2] - shape.centre[2]);
         S += d * d.transpose();
     }
+    // clearly solid (neither planar nor collinear): the axes are not needed, skip the eigen-solve.
+    // With eigenvalues w0 <= w1 <= w2, w1 w2 <= tr^2 / 4 and w2 <= tr, so w0 / w2 >= 4 det / tr^3.
+    const double tr = S.trace();
+    if (4 * S.determinant() > 1e-9 * tr * tr * tr)
+    {
+        shape.collinear = shape.planar = false;
+        return shape;
+    }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
     eig.computeDirect(S);  // closed form; ascending eigenvalues
     const Eigen::Vector3d w = eig.eigenvalues();
@@ -36,10 +44,10 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
 // homography from the object plane to the normalized image, H ~ [r1 r2 t], gives each point's camera
 // depth up to one common factor, (H (a, b, 1))_3. Mixed signs mean that no pose with every point in
 // front of the camera explains the image (cv::projectPoints mirrors points behind the camera).
-bool straddlesCameraPlane(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<int>& used,
+bool straddlesCameraPlane(const std::vector<Vec3d>& P, const Vec2d* xy, const int* used, int count,
                           const ObjectShape& shape, double minDepth)
 {
-    const int n = static_cast<int>(used.size());
+    const int n = count;
     std::vector<Vec2d> ab(n), uv(n);
     Vec2d ca, cu;
     for (int k = 0; k < n; k++)

@@ -13,7 +13,7 @@ namespace cv { namespace poly4 { namespace detail {
 // rotation about their line, so no unique pose; planar points have a two-fold ambiguity.
 struct ObjectShape
 {
-    Vec3d centre, normal, axis1, axis2;  // axis1, axis2 span the best-fitting plane
+    Vec3d centre, normal, axis1, axis2;  // axis1, axis2 span the best-fitting plane (set only when planar or collinear)
     bool collinear, planar;
 };
 
@@ -23,9 +23,9 @@ ObjectShape objectShape(const std::vector<Vec3d>& P);
 bool hasCoincidentPoints(const Vec3d P[4]);
 
 /** Whether the image of a planar object needs the plane to cross the camera plane z = 0 (checked on
-the points `used`, normalized rays xy): some point's depth from the plane-to-image homography has the
+the `count` points `used`, normalized rays xy indexed as P): some point's depth from the plane-to-image homography has the
 other sign than the deepest point's, by more than minDepth of it. */
-bool straddlesCameraPlane(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<int>& used,
+bool straddlesCameraPlane(const std::vector<Vec3d>& P, const Vec2d* xy, const int* used, int count,
                           const ObjectShape& shape, double minDepth);
 
 //! The other local minimum of a planar target's pose (the two-fold ambiguity), from R, t.

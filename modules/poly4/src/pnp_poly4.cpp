@@ -4,6 +4,7 @@
 #include "precomp.hpp"
 
 #include <climits>
+#include <memory_resource>
 
 #include "pnp_poly4.hpp"
 #include "absolute_orientation.hpp"
@@ -47,6 +48,12 @@ const int kRefinedCandidates = 4;     // seeds refined by the later stages (solv
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
 
+// The working vectors of one call draw from one stack arena (the heap only once it is used up): a
+// 4-point call made ten allocations, a twentieth of its time
+template <typename T>
+using Scratch = std::pmr::vector<T>;
+const size_t kArenaBytes = 6144;
+
 template <typename V>
 double sqNorm(const V& v)
 {
@@ -55,19 +62,17 @@ double sqNorm(const V& v)
 
 // Well-spread 4-subsets: a greedy farthest-point one, then pseudo-random ones (fixed seed: the
 // result does not depend on cv::theRNG()).
-std::vector<Vec4i> seedSubsets(const std::vector<Vec3d>& P)
+void seedSubsets(const Vec3d* P, int n, Scratch<Vec4i>& subsets)
 {
-    const int n = static_cast<int>(P.size());
-    std::vector<Vec4i> subsets;
     subsets.reserve(kSeedSubsets);
     if (n == 4)
     {
         subsets.push_back(Vec4i(0, 1, 2, 3));
-        return subsets;
+        return;
     }
     Vec3d c;
-    for (const Vec3d& p : P)
-        c += p;
+    for (int i = 0; i < n; i++)
+        c += P[i];
     c *= 1.0 / n;
     auto argmax = [&](auto score) {
         int best = 0;
@@ -114,7 +119,6 @@ std::vector<Vec4i> seedSubsets(const std::vector<Vec3d>& P)
         }
         subsets.push_back(s);
     }
-    return subsets;
 }
 
 bool samePose(const Matx33d& Ra, const Vec3d& ta, const Matx33d& Rb, const Vec3d& tb, double scale,
@@ -137,8 +141,9 @@ struct PoseCandidate
 class SeedBatch
 {
 public:
-    SeedBatch(const std::vector<Vec3d>& P, const std::vector<Vec2d>& xy, const std::vector<Vec4i>& subsets, int S)
-        : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_)
+    SeedBatch(const std::vector<Vec3d>& P, const Scratch<Vec2d>& xy, const Scratch<Vec4i>& subsets, int S,
+              std::pmr::memory_resource* arena)
+        : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_), order_(arena)
     {
         double* objectQuads = buffer_.data();
         double* rayQuads = objectQuads + 12 * tuples_;
@@ -181,10 +186,10 @@ public:
     int size() const { return static_cast<int>(order_.size()); }
 
     //! Horn's poses of the depth solutions ranked [begin, end) by residual (clamped to the valid ones).
-    std::vector<PoseCandidate> poses(int begin, int end) const
+    Scratch<PoseCandidate> poses(int begin, int end) const
     {
         end = std::min(end, size());
-        std::vector<PoseCandidate> out;
+        Scratch<PoseCandidate> out(order_.get_allocator());
         out.reserve(std::max(0, end - begin));
         const double* objectQuads = buffer_.data();
         const double* X = objectQuads + 24 * tuples_;
@@ -206,7 +211,7 @@ private:
     // with 8 solutions per tuple: a 4-point call allocates almost nothing (allocations were a tenth
     // of its time)
     AutoBuffer<double, 4 * (24 + 13 * kSecondPassSolutions)> buffer_;
-    std::vector<int> order_;
+    Scratch<int> order_;
 };
 
 struct Scored
@@ -223,6 +228,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     const int n = static_cast<int>(in.objectPoints.size());
     const std::vector<Vec3d>& P = in.objectPoints;
     const std::vector<Vec2d>& p = in.imagePoints;
+    alignas(64) unsigned char arenaBytes[kArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     CameraModel cam;
     cam.set(in.cameraMatrix, in.distCoeffs);
     std::vector<Poly4Solution> solutions;
@@ -271,10 +278,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             best = std::min(best, s.rms);
         return best;
     };
-    std::vector<Scored> started;
+    Scratch<Scored> started(&arena);
     started.reserve(2 * kRefinedCandidates + 1);
     // refine the best distinct candidates not refined yet, then (planar) the mirror of every minimum
-    auto refineBest = [&](std::vector<Scored>& candidates, int toRefine) {
+    auto refineBest = [&](Scratch<Scored>& candidates, int toRefine) {
         std::sort(candidates.begin(), candidates.end(), [](const Scored& a, const Scored& b) { return a.cost < b.cost; });
         int refined = 0;
         const size_t before = solutions.size();
@@ -302,7 +309,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
             // (often there is no second minimum: a few probe iterations show the mirror heading for a
             // minimum already found, and it is dropped there)
-            const std::vector<Poly4Solution> found(solutions.begin() + before, solutions.end());
+            const Scratch<Poly4Solution> found(solutions.begin() + before, solutions.end(), &arena);
             for (const Poly4Solution& s : found)
             {
                 Matx33d R2;
@@ -321,7 +328,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
 
     if (guess)
     {
-        std::vector<Scored> candidates(1);
+        Scratch<Scored> candidates(1, &arena);
         candidates[0].R = rotationOf(guess);
         candidates[0].t = Vec3d(guess[3], guess[4], guess[5]);
         candidates[0].cost = 0;
@@ -332,8 +339,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // normalized rays (x, y, 1) of the undistorted image points; a point whose undistortion
         // does not converge (far off axis the model can fold) seeds nothing and ranks nothing, but
         // the refinement, in distorted pixels, still uses it
-        std::vector<Vec2d> xy(n);
-        std::vector<int> reliable;
+        Scratch<Vec2d> xy(n, &arena);
+        Scratch<int> reliable(&arena);
         reliable.reserve(n);
         for (int i = 0; i < n; i++)
         {
@@ -353,15 +360,16 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 reliable[i] = i;
         }
         if (shape.planar && static_cast<int>(reliable.size()) >= kStraddleMinPoints &&
-            straddlesCameraPlane(P, xy, reliable, shape, kStraddleDepth))
+            straddlesCameraPlane(P, xy.data(), reliable.data(), static_cast<int>(reliable.size()), shape, kStraddleDepth))
             return solutions;  // some points are behind the camera: no valid pose
         const int nr = static_cast<int>(reliable.size());
-        std::vector<Vec3d> Pr(nr);
+        Scratch<Vec3d> Pr(nr, &arena);
         for (int k = 0; k < nr; k++)
             Pr[k] = P[reliable[k]];
-        std::vector<Vec4i> subsets;
-        subsets.reserve(kSeedSubsets);
-        for (Vec4i s : seedSubsets(Pr))
+        Scratch<Vec4i> seeds(&arena), subsets(&arena);
+        seedSubsets(Pr.data(), nr, seeds);
+        subsets.reserve(seeds.size());
+        for (Vec4i s : seeds)
         {
             for (int k = 0; k < 4; k++)
                 s[k] = reliable[s[k]];
@@ -375,7 +383,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         // (on at most kRankingPoints evenly spaced points: the ranking only has to find the basin)
         const int rankStep = (nr + kRankingPoints - 1) / kRankingPoints;
         // appends the poses of the batch's depth solutions ranked [begin, end), scored
-        auto scoreSeeds = [&](const SeedBatch& batch, int begin, int end, std::vector<Scored>& candidates) {
+        auto scoreSeeds = [&](const SeedBatch& batch, int begin, int end, Scratch<Scored>& candidates) {
             for (const PoseCandidate& c : batch.poses(begin, end))
             {
                 double cost = 0;
@@ -401,8 +409,8 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         const int all = INT_MAX;
         const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-        const SeedBatch first(P, xy, subsets, kFirstPassSolutions);
-        std::vector<Scored> candidates;
+        const SeedBatch first(P, xy, subsets, kFirstPassSolutions, &arena);
+        Scratch<Scored> candidates(&arena);
         candidates.reserve(first.size());
         scoreSeeds(first, 0, firstPoses, candidates);
         refineBest(candidates, wanted);
@@ -417,7 +425,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         }
         if (retry && !(bestSigma() <= kDeepRetrySigma))
         {
-            const SeedBatch second(P, xy, subsets, kSecondPassSolutions);
+            const SeedBatch second(P, xy, subsets, kSecondPassSolutions, &arena);
             candidates.clear();
             scoreSeeds(second, 0, maxSolutions > 1 ? all : kSecondPassPoses, candidates);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));
