@@ -75,12 +75,15 @@ struct PoseReprojection
         const Vec3d t(x[3], x[4], x[5]);
         const Matx33d Jl = Matx33d::eye() + a * W + b * W2;
         const int rows = 2 * n;
+        // the camera's scalars in locals: the stores into `jacobian` could otherwise alias them
+        const double fx = cam->fx, fy = cam->fy, cx = cam->cx, cy = cam->cy;
+        const bool distorted = cam->distorted;
         for (int i = 0; i < n; i++)
         {
             const Vec3d RP = R * P[i], Y = RP + t;
             const double iz = 1.0 / Y[2], xn = Y[0] * iz, yn = Y[1] * iz;
             double xd = xn, yd = yn, D[2][2] = {{1, 0}, {0, 1}};
-            if (cam->distorted)
+            if (distorted)
             {
                 typedef ceres::Jet<double, 2> J2;
                 J2 xj(xn, 0), yj(yn, 1), xdj, ydj;
@@ -92,28 +95,23 @@ struct PoseReprojection
                 D[1][0] = ydj.v[0];
                 D[1][1] = ydj.v[1];
             }
-            residuals[2 * i] = cam->fx * xd + cam->cx - p[i][0];
-            residuals[2 * i + 1] = cam->fy * yd + cam->cy - p[i][1];
+            residuals[2 * i] = fx * xd + cx - p[i][0];
+            residuals[2 * i + 1] = fy * yd + cy - p[i][1];
             if (!jacobian)
                 continue;
-            // d(normalized)/dY, then d(pixel)/dY = diag(f) D d(normalized)/dY
-            const double dn[2][3] = {{iz, 0, -xn * iz}, {0, iz, -yn * iz}};
-            double dY[2][3];
+            // d(pixel_r)/dY = f_r (D_r0 dn_0 + D_r1 dn_1) with d(normalized)/dY rows dn_0 = iz (1, 0, -xn),
+            // dn_1 = iz (0, 1, -yn)
             for (int r = 0; r < 2; r++)
             {
-                const double f = r == 0 ? cam->fx : cam->fy;
-                for (int c = 0; c < 3; c++)
-                    dY[r][c] = f * (D[r][0] * dn[0][c] + D[r][1] * dn[1][c]);
-            }
-            // row r of dY/dw = -dY_r [RP]_x J_l = (RP x dY_r)^T J_l
-            for (int r = 0; r < 2; r++)
-            {
-                const Vec3d u = RP.cross(Vec3d(dY[r][0], dY[r][1], dY[r][2]));
+                const double f = r == 0 ? fx : fy, g0 = f * D[r][0] * iz, g1 = f * D[r][1] * iz;
+                const Vec3d dY(g0, g1, -(g0 * xn + g1 * yn));
+                // row r of dY/dw = -dY_r [RP]_x J_l = (RP x dY_r)^T J_l
+                const Vec3d u = RP.cross(dY);
                 double* col = jacobian + 2 * i + r;  // column-major: entry (row, c) at c * rows + row
                 for (int c3 = 0; c3 < 3; c3++)
                 {
                     col[c3 * rows] = u[0] * Jl(0, c3) + u[1] * Jl(1, c3) + u[2] * Jl(2, c3);
-                    col[(3 + c3) * rows] = dY[r][c3];
+                    col[(3 + c3) * rows] = dY[c3];
                 }
             }
         }
