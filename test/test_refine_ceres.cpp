@@ -85,3 +85,46 @@ TEST(Poly4_RefineCeres, robust_losses_resist_outliers)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+// Each thread keeps its refinement buffers between calls (refine_ceres.cpp): a call's result must not
+// depend on the sizes solved before it on the same thread, nor on other threads solving at once
+TEST(Poly4_RefineCeres, results_do_not_depend_on_earlier_calls_or_other_threads)
+{
+    const vector<double> noDist;
+    const int sizes[] = {300, 12, 2500, 40};
+    vector<NoisyScene> scenes;
+    for (int k = 0; k < 4; k++)
+        scenes.emplace_back(sizes[k], noDist, 1.0, 40 + k);
+    scenes.push_back(scenes[0]);
+    auto solveAll = [&](vector<Mat>& out) {
+        out.clear();
+        for (const NoisyScene& s : scenes)
+        {
+            Mat r, t;
+            ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4));
+            Mat rt;
+            vconcat(r, t, rt);
+            out.push_back(rt);
+        }
+    };
+    // scenes 0 and 4 are the same problem, solved before and after other sizes
+    vector<Mat> first;
+    solveAll(first);
+    EXPECT_EQ(norm(first[0], first[4], NORM_INF), 0);
+    vector<Mat> perThread[4];
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; k++)
+        threads.emplace_back([&, k] { solveAll(perThread[k]); });
+    for (std::thread& th : threads)
+        th.join();
+    for (int k = 0; k < 4; k++)
+    {
+        ASSERT_EQ(perThread[k].size(), first.size());
+        for (size_t i = 0; i < first.size(); i++)
+            EXPECT_EQ(norm(first[i], perThread[k][i], NORM_INF), 0) << "thread " << k << ", scene " << i;
+    }
+}
+
+}}  // namespace opencv_test

@@ -14,12 +14,21 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
     for (const Vec3d& p : P)
         shape.centre += p;
     shape.centre *= 1.0 / P.size();
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    // the scatter matrix in six independent sums (a 3x3 Eigen accumulation was one long dependency
+    // chain: 15 ns a point)
+    double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
     for (const Vec3d& p : P)
     {
-        const Eigen::Vector3d d(p[0] - shape.centre[0], p[1] - shape.centre[1], p[2] - shape.centre[2]);
-        S += d * d.transpose();
+        const double x = p[0] - shape.centre[0], y = p[1] - shape.centre[1], z = p[2] - shape.centre[2];
+        sxx += x * x;
+        sxy += x * y;
+        sxz += x * z;
+        syy += y * y;
+        syz += y * z;
+        szz += z * z;
     }
+    Eigen::Matrix3d S;
+    S << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
     // clearly solid (neither planar nor collinear): the axes are not needed, skip the eigen-solve.
     // With eigenvalues w0 <= w1 <= w2, w1 w2 <= tr^2 / 4 and w2 <= tr, so w0 / w2 >= 4 det / tr^3.
     const double tr = S.trace();

@@ -1,8 +1,10 @@
 // Pose refinement with Ceres: one templated residual (camera_model.hpp) behind both solvers.
-// Eigen multiplies the 8x6 Jacobian of a 4-point problem through its blocked GEMM (with packing)
-// unless the size sum is below this threshold; coefficient-wise products are several times faster at
-// these sizes. Only this file instantiates TinySolver's products.
-#define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 64
+// Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this
+// threshold. TinySolver's J^T J of the 2n x 6 Jacobian is 36 dot products of contiguous columns,
+// which the coefficient-based product vectorizes without packing: several times faster for 4 points,
+// and at n = 1000 solvePnP took 177 us through GEMM against 148 us. So: never GEMM here. Only this
+// file instantiates TinySolver's products.
+#define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 1000000000
 #include "precomp.hpp"
 #include "refine.hpp"
 
@@ -191,10 +193,27 @@ private:
 };
 
 template <int NR>
+using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT>;
+
+// Up to this many points, a thread keeps its TinySolver for variable sizes between calls: its
+// buffers (the 2n x 6 Jacobian among them) are reused instead of allocated, and freed memory that
+// malloc hands back to the system no longer page-faults in again on every call (5% at n = 1000).
+// At most about 200 kB per thread; beyond it, a solver per call.
+const int kPooledSolverPoints = 2048;
+
+template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s)
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
-    ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT> solver;
+    PoseSolver<NR> local;
+    PoseSolver<NR>* pooled = nullptr;
+    if constexpr (NR == Eigen::Dynamic)
+    {
+        thread_local PoseSolver<NR> perThread;
+        if (n <= kPooledSolverPoints)
+            pooled = &perThread;
+    }
+    PoseSolver<NR>& solver = pooled ? *pooled : local;
     // scale-free stopping: the relative step size, the cost change relative to the starting cost, and
     // the iteration count end the run (the absolute cost and gradient thresholds of TinySolver would
     // stop early at tiny focal lengths)
