@@ -38,15 +38,11 @@ inline void makeQuads(int n, uint64 seed, Mat& objectQuads, Mat& rayQuads)
     poly4_data::randomQuads(n, 1.0, seed, objectQuads, rayQuads);
 }
 
-//! Median of the repetitions only, in microseconds (per call) unless the benchmark says otherwise.
+//! The repetitions' aggregates only (Google Benchmark's mean, median, stddev and cv); the table
+//! reports the median.
 inline benchmark::internal::Benchmark* asMedian(benchmark::internal::Benchmark* b)
 {
-    return b->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->ComputeStatistics(
-        "median", [](const std::vector<double>& v) {
-            std::vector<double> s(v);
-            std::sort(s.begin(), s.end());
-            return s[s.size() / 2];
-        });
+    return b->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
 }
 
 }  // namespace opencv_perf
