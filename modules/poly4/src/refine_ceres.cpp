@@ -198,7 +198,8 @@ using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT>;
 // Up to this many points, a thread keeps its TinySolver for variable sizes between calls: its
 // buffers (the 2n x 6 Jacobian among them) are reused instead of allocated, and freed memory that
 // malloc hands back to the system no longer page-faults in again on every call (5% at n = 1000).
-// At most about 200 kB per thread; beyond it, a solver per call.
+// They take 128 bytes a point (the Jacobian and two residual vectors): at most 260 kB per thread.
+// Beyond that, a solver per call.
 const int kPooledSolverPoints = 2048;
 
 template <int NR>
