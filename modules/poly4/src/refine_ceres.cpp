@@ -229,7 +229,9 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
         // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
         Eigen::Matrix<double, NR, 1> r0(2 * n);
         f(x.data(), r0.data(), nullptr);
-        solver.options.function_tolerance = s.relativeCostTolerance * r0.squaredNorm();
+        const double tolerance = s.relativeCostTolerance * r0.squaredNorm();
+        // (a start with a point on the camera plane has no finite cost to be relative to)
+        solver.options.function_tolerance = std::isfinite(tolerance) ? tolerance : 0;
     }
     else
         solver.options.function_tolerance = 0;
