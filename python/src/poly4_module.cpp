@@ -243,9 +243,19 @@ PYBIND11_MODULE(_poly4, m)
             const char* func = "poly4.solveP4PBatch";
             const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
             const cv::Mat L = toMat(l, func, "rayQuads", false, keep[1]);
-            cv::Mat X, E, ok;
+            // the outputs are numpy arrays from the start, which the C++ call writes into (its create()
+            // keeps a buffer of the right size and type): no copy of N x 12S doubles afterwards. The
+            // tuple count is guessed as solveP4PBatch counts it; a wrong guess (bad input) is replaced.
+            const int S = std::max(1, solutions);
+            const int n = static_cast<int>(P.total() * P.channels() / 12);
+            py::array_t<double> Xa(std::vector<py::ssize_t>{n, 12 * S}), Ea(std::vector<py::ssize_t>{n, S});
+            py::array_t<bool> Va(std::vector<py::ssize_t>{n, S});  // numpy bool: one byte, 0 or 1
+            cv::Mat X(n, 12 * S, CV_64F, Xa.mutable_data()), E(n, S, CV_64F, Ea.mutable_data()),
+                ok(n, S, CV_8U, Va.mutable_data());
+            const uchar *xData = X.data, *eData = E.data, *okData = ok.data;
             const int count = withoutGil([&] { return cv::poly4::solveP4PBatch(P, L, X, E, ok, solutions, polish, minCosine); });
-            // valid flags as numpy bool, straight from the 0/1 bytes (no astype round trip)
+            if (n == 0 || (X.data == xData && E.data == eData && ok.data == okData))
+                return py::make_tuple(count, Xa, Ea, Va);
             py::array_t<bool> valid(std::vector<py::ssize_t>{ok.rows, ok.cols});
             if (ok.total() > 0)
                 std::memcpy(valid.mutable_data(), ok.data, ok.total());

@@ -135,6 +135,27 @@ def test_batch_is_vectorized_over_many_tuples():
     np.testing.assert_allclose(Xout[ok].reshape(-1, 4, 3), X[ok], atol=1e-8)
 
 
+def test_batch_outputs_are_fresh_arrays_of_the_documented_shapes():
+    rng = np.random.default_rng(9)
+    P = rng.uniform(-1, 1, (5, 4, 3))
+    L = (P + np.array([0, 0, 6.0]))
+    L = L / L[:, :, 2:]
+    for n in (0, 1, 5):
+        for S in (1, 3):
+            count, X, E, valid = poly4.solveP4PBatch(P[:n], L[:n], S)
+            assert X.shape == (n, 12 * S) and E.shape == (n, S) and valid.shape == (n, S)
+            assert X.dtype == np.float64 and E.dtype == np.float64 and valid.dtype == bool
+            assert X.flags["C_CONTIGUOUS"] and X.flags["WRITEABLE"] and X.flags["OWNDATA"]
+            assert count == valid.sum()
+    # the C++ call writes straight into the returned arrays: each call gets its own
+    _, X1, E1, V1 = poly4.solveP4PBatch(P, L, 3)
+    X1_before = X1.copy()
+    _, X2, E2, V2 = poly4.solveP4PBatch(P[::-1].copy(), L[::-1].copy(), 3)
+    assert not np.shares_memory(X1, X2) and not np.shares_memory(E1, E2) and not np.shares_memory(V1, V2)
+    np.testing.assert_array_equal(X1, X1_before)
+    np.testing.assert_array_equal(X2[valid_rows := V2[:, 0]], X1[::-1][valid_rows])
+
+
 def test_other_flags_reach_cv2_unchanged():
     obj, img, _, _ = make_case(6, seed=8)
     for flag in (cv2.SOLVEPNP_ITERATIVE, cv2.SOLVEPNP_EPNP, cv2.SOLVEPNP_SQPNP):
