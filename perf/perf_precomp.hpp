@@ -11,6 +11,7 @@
 
 #include "random_quads.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,12 @@ inline void makeQuads(int n, uint64 seed, Mat& objectQuads, Mat& rayQuads)
     poly4_data::randomQuads(n, 1.0, seed, objectQuads, rayQuads);
 }
 
-//! The repetitions' aggregates only (Google Benchmark's mean, median, stddev and cv); the table
-//! reports the median.
+//! The repetitions' aggregates only: Google Benchmark's mean, median, stddev and cv, and the least
+//! repetition (on a busy machine the slower ones measure the neighbours). The table reports the median.
 inline benchmark::internal::Benchmark* asMedian(benchmark::internal::Benchmark* b)
 {
-    return b->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+    return b->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->ComputeStatistics(
+        "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 }
 
 }  // namespace opencv_perf
