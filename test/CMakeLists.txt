@@ -5,6 +5,7 @@ add_executable(opencv_poly4_test
   test_example38.cpp
   test_p4p_core.cpp
   test_p4p_batch.cpp
+  test_horn_batch.cpp
   test_solvepnp_accuracy.cpp
   test_solvepnp_inputs.cpp
   test_bad_input.cpp

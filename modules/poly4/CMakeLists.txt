@@ -5,6 +5,7 @@ set(POLY4_SOURCES
   src/quadrics.cpp
   src/depths.cpp
   src/p4p_batch.cpp
+  src/horn_batch.cpp
   src/absolute_orientation.cpp
   src/camera_model.cpp
   src/refine_ceres.cpp
@@ -13,7 +14,8 @@ set(POLY4_SOURCES
   src/pnp_poly4.cpp
   src/solvepnp.cpp
 )
-# The batch kernel once per instruction set (p4p_batch_kernel.simd.hpp), chosen at run time.
+# The batch kernels once per instruction set (p4p_batch_kernel.simd.hpp, horn_batch_kernel.simd.hpp),
+# chosen at run time.
 set(POLY4_SIMD_DEFINITIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp)

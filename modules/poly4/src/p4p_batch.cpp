@@ -135,20 +135,21 @@ int pathFor(int count)
     return best == P4P_BATCH_AVX512 && count <= 4 && avx2 ? P4P_BATCH_AVX2 : best;
 }
 
-// a double, continuous, N x 12 view of a batch input (converted from float when needed)
-Mat quadsOf(InputArray a, const char* what)
+}  // namespace
+
+Mat batchQuadsOf(InputArray a, const char* func, const char* what)
 {
     const Mat m = a.getMat();
     if (m.empty())
         return Mat(0, 12, CV_64F);
     const int depth = m.depth();
     if (depth != CV_64F && depth != CV_32F)
-        CV_Error_(Error::StsUnsupportedFormat, ("poly4::solveP4PBatch: %s must be CV_64F or CV_32F", what));
+        CV_Error_(Error::StsUnsupportedFormat, ("%s: %s must be CV_64F or CV_32F", func, what));
     const size_t values = m.total() * m.channels();
     if (values % 12 != 0 || !(m.cols * m.channels() == 12 || m.cols * m.channels() == 3 || m.cols == 1 || m.rows == 1))
-        CV_Error_(Error::StsBadSize, ("poly4::solveP4PBatch: %s must hold 12 numbers per 4-tuple (N x 12, N x 4 "
+        CV_Error_(Error::StsBadSize, ("%s: %s must hold 12 numbers per 4-tuple (N x 12, N x 4 "
                                       "3-channel, or 4N points); got %d x %d with %d channels",
-                                      what, m.rows, m.cols, m.channels()));
+                                      func, what, m.rows, m.cols, m.channels()));
     Mat d;
     if (depth == CV_64F && m.isContinuous())
         d = m;
@@ -158,7 +159,7 @@ Mat quadsOf(InputArray a, const char* what)
 }
 
 // the exponent bits of every value (cv::checkRange costs more than the kernel)
-bool allFinite(const Mat& m)
+bool allFiniteValues(const Mat& m)
 {
     const uint64* bits = reinterpret_cast<const uint64*>(m.ptr<double>());
     const size_t n = m.total();
@@ -169,11 +170,14 @@ bool allFinite(const Mat& m)
     return bad == 0;
 }
 
-}  // namespace
+int batchPathFor(int count)
+{
+    return pathFor(count);
+}
 
 void runP4PBatch(const P4PBatchKernelArgs& args)
 {
-    switch (pathFor(args.count))
+    switch (batchPathFor(args.count))
     {
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: p4pBatchKernelAvx512(args); break;
@@ -250,7 +254,8 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         CV_Error_(Error::StsOutOfRange, ("poly4::solveP4PBatch: polishIterations must be in 0..100, got %d", polishIterations));
     if (!(minCosine >= 0 && minCosine < 1))
         CV_Error(Error::StsOutOfRange, "poly4::solveP4PBatch: minCosine must be in [0, 1)");
-    const Mat P = detail::quadsOf(objectQuads, "objectQuads"), L = detail::quadsOf(rayQuads, "rayQuads");
+    const char* func = "poly4::solveP4PBatch";
+    const Mat P = detail::batchQuadsOf(objectQuads, func, "objectQuads"), L = detail::batchQuadsOf(rayQuads, func, "rayQuads");
     if (P.rows != L.rows)
         CV_Error_(Error::StsUnmatchedSizes, ("poly4::solveP4PBatch: %d object 4-tuples but %d ray 4-tuples", P.rows, L.rows));
     const int n = P.rows, S = solutionsPerTuple;
@@ -280,7 +285,7 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         run(0, n);
     // the kernels mark a tuple with NaN or Inf invalid; only then look for the culprit
     for (int t = 0; t < n; t++)
-        if (!ok.at<uchar>(t, 0) && (!detail::allFinite(P.row(t)) || !detail::allFinite(L.row(t))))
+        if (!ok.at<uchar>(t, 0) && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(L.row(t))))
             CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
     if (valid.needed())
         ok.copyTo(valid);

@@ -185,23 +185,51 @@ public:
 
     int size() const { return static_cast<int>(order_.size()); }
 
-    //! Horn's poses of the depth solutions ranked [begin, end) by residual (clamped to the valid ones).
+    //! Horn's poses of the depth solutions ranked [begin, end) by residual (clamped to the valid ones);
+    //! more than one at a time go through the vectorized Horn of the batch core.
     Scratch<PoseCandidate> poses(int begin, int end) const
     {
         end = std::min(end, size());
+        const int m = std::max(0, end - begin);
         Scratch<PoseCandidate> out(order_.get_allocator());
-        out.reserve(std::max(0, end - begin));
+        out.reserve(m);
         const double* objectQuads = buffer_.data();
         const double* X = objectQuads + 24 * tuples_;
-        for (int r = begin; r < end; r++)
+        if (m == 1)
         {
-            const int row = order_[r];
-            const Vec3d* Pt = reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S_)]);
-            const Vec3d* Xt = reinterpret_cast<const Vec3d*>(&X[12 * row]);
+            const int row = order_[begin];
             PoseCandidate c;
-            if (absoluteOrientationHorn(Pt, Xt, 4, c.R, c.t))
+            if (absoluteOrientationHorn(reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S_)]),
+                                        reinterpret_cast<const Vec3d*>(&X[12 * row]), 4, c.R, c.t))
                 out.push_back(c);
+            return out;
         }
+        // the rows' object 4-tuples and camera points side by side, then the poses
+        AutoBuffer<double, 36 * kSecondPassPoses> buffer(36 * m);
+        AutoBuffer<unsigned char, kSecondPassPoses> solved(m);
+        double *Pm = buffer.data(), *Xm = Pm + 12 * m, *poses = Xm + 12 * m;
+        for (int r = 0; r < m; r++)
+        {
+            const int row = order_[begin + r];
+            std::copy(objectQuads + 12 * (row / S_), objectQuads + 12 * (row / S_ + 1), Pm + 12 * r);
+            std::copy(X + 12 * row, X + 12 * (row + 1), Xm + 12 * r);
+        }
+        HornBatchKernelArgs args;
+        args.objectQuads = Pm;
+        args.cameraPoints = Xm;
+        args.count = m;
+        args.solutions = 1;
+        args.poses = poses;
+        args.solved = solved.data();
+        runHornBatch(args);
+        for (int r = 0; r < m; r++)
+            if (solved[r])
+            {
+                PoseCandidate c;
+                c.R = Matx33d(poses + 12 * r);
+                c.t = Vec3d(poses + 12 * r + 9);
+                out.push_back(c);
+            }
         return out;
     }
 

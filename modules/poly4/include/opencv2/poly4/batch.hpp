@@ -49,6 +49,23 @@ CV_EXPORTS int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, Output
                              OutputArray residuals, OutputArray valid = noArray(), int solutionsPerTuple = 1,
                              int polishIterations = 4, double minCosine = 1e-3);
 
+/** @brief The poses of solveP4PBatch's solutions, by Horn's absolute orientation (unit quaternions),
+on the same vectorized paths: for solution s of tuple t, R and t with R P_i + t ~ X_i.
+
+@param objectQuads the N object 4-tuples given to solveP4PBatch (the same layouts and types).
+@param cameraPoints its N x 12S output (CV_64F or CV_32F).
+@param poses output N x 12S CV_64F: R row-major (9 numbers) then t (3) in columns 12s..12s+11, zeros
+where there is no pose.
+@param valid optional output N x S CV_8U: 1 where a pose was found, 0 where the camera points are all
+zero (solveP4PBatch's mark of an invalid solution), where the four object points or the four camera
+points coincide, or where Horn's method fails.
+@return the number of poses found. NaN or Inf in a used row raises an error naming the tuple.
+
+Memory: the outputs, and S bytes per tuple; the kernels work on blocks of at most 8 rows on the stack.
+*/
+CV_EXPORTS int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray poses,
+                             OutputArray valid = noArray());
+
 /** @brief Forces a path of the batch core for this process (for tests and benchmarks);
 P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
 avx2, avx512 or auto), read once at the first call, sets the initial choice. Throws

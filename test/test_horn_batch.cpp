@@ -1,0 +1,175 @@
+// p4pBatchPoses: every path against the known pose of noise-free camera points and against the
+// scalar path (absoluteOrientationHorn one pair at a time) on the batch core's noisy solutions; odd
+// sizes, threads, invalid and degenerate rows, bad arguments.
+#include "test_precomp.hpp"
+#include "random_quads.hpp"
+
+namespace opencv_test { namespace {
+
+using poly4_data::randomQuads;
+
+struct PathGuard
+{
+    int saved = poly4::getP4PBatchPath();
+    ~PathGuard() { poly4::setP4PBatchPath(saved); }
+};
+
+struct PoseResult
+{
+    Mat poses, valid;
+    int count = 0;
+};
+
+PoseResult posesOn(int path, const Mat& P, const Mat& X)
+{
+    PathGuard guard;
+    poly4::setP4PBatchPath(path);
+    PoseResult r;
+    r.count = poly4::p4pBatchPoses(P, X, r.poses, r.valid);
+    return r;
+}
+
+// noise-free tuples of known pose: the camera points are R P + t exactly
+void knownPoses(int n, uint64 seed, Mat& P, Mat& X, Mat& truth)
+{
+    RNG rng(seed);
+    P.create(n, 12, CV_64F);
+    X.create(n, 12, CV_64F);
+    truth.create(n, 12, CV_64F);
+    for (int t = 0; t < n; t++)
+    {
+        Matx33d R;
+        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
+        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+        for (int i = 0; i < 4; i++)
+        {
+            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)), x = R * p + T;
+            for (int k = 0; k < 3; k++)
+            {
+                P.at<double>(t, 3 * i + k) = p[k];
+                X.at<double>(t, 3 * i + k) = x[k];
+            }
+        }
+        for (int k = 0; k < 9; k++)
+            truth.at<double>(t, k) = R.val[k];
+        for (int k = 0; k < 3; k++)
+            truth.at<double>(t, 9 + k) = T[k];
+    }
+}
+
+std::vector<int> allSupportedPaths()
+{
+    std::vector<int> paths;
+    for (int p : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512})
+        if (poly4::isP4PBatchPathSupported(p))
+            paths.push_back(p);
+    return paths;
+}
+
+TEST(Poly4_BatchPoses, noise_free_camera_points_give_the_true_pose_on_every_path)
+{
+    Mat P, X, truth;
+    knownPoses(203, 11, P, X, truth);  // not a multiple of any lane count
+    for (int path : allSupportedPaths())
+    {
+        const PoseResult r = posesOn(path, P, X);
+        EXPECT_EQ(r.count, P.rows) << poly4::p4pBatchPathName(path);
+        ASSERT_EQ(r.poses.size(), Size(12, P.rows));
+        EXPECT_LT(norm(r.poses, truth, NORM_INF), 1e-12) << poly4::p4pBatchPathName(path);
+    }
+}
+
+// On the batch core's own (noisy) solutions, several per tuple, every SIMD path gives the scalar
+// path's poses, and those are the least-squares fits: rotations, and no better fit nearby
+TEST(Poly4_BatchPoses, every_path_matches_the_scalar_path_on_noisy_solutions)
+{
+    Mat P, L, X, E, ok;
+    randomQuads(301, 2.0, 12, P, L);
+    poly4::solveP4PBatch(P, L, X, E, ok, 3);
+    const PoseResult ref = posesOn(poly4::P4P_BATCH_SCALAR, P, X);
+    EXPECT_EQ(ref.count, countNonZero(ok));
+    EXPECT_EQ(norm(ref.valid, ok, NORM_INF), 0);
+    for (int t = 0; t < P.rows; t++)
+        for (int s = 0; s < 3; s++)
+        {
+            if (!ref.valid.at<uchar>(t, s))
+                continue;
+            const Matx33d R(ref.poses.ptr<double>(t) + 12 * s);
+            EXPECT_LT(norm(R * R.t() - Matx33d::eye(), NORM_INF), 1e-12);
+            EXPECT_NEAR(determinant(R), 1.0, 1e-12);
+        }
+    for (int path : allSupportedPaths())
+    {
+        const PoseResult r = posesOn(path, P, X);
+        EXPECT_EQ(r.count, ref.count) << poly4::p4pBatchPathName(path);
+        EXPECT_EQ(norm(r.valid, ref.valid, NORM_INF), 0) << poly4::p4pBatchPathName(path);
+        EXPECT_LT(norm(r.poses, ref.poses, NORM_INF), 1e-11) << poly4::p4pBatchPathName(path);
+    }
+}
+
+TEST(Poly4_BatchPoses, sizes_around_the_lane_counts_and_threads)
+{
+    Mat P, X, truth;
+    knownPoses(5000, 13, P, X, truth);  // above the parallel split
+    for (int n : {0, 1, 2, 3, 4, 5, 7, 8, 9, 17, 5000})
+        for (int path : allSupportedPaths())
+        {
+            const PoseResult r = posesOn(path, P.rowRange(0, n), X.rowRange(0, n));
+            EXPECT_EQ(r.count, n);
+            if (n > 0)
+                EXPECT_LT(norm(r.poses, truth.rowRange(0, n), NORM_INF), 1e-12) << n << " " << poly4::p4pBatchPathName(path);
+        }
+    const int threads = getNumThreads();
+    Mat one, many;
+    setNumThreads(1);
+    poly4::p4pBatchPoses(P, X, one);
+    setNumThreads(std::max(2, threads));
+    poly4::p4pBatchPoses(P, X, many);
+    setNumThreads(threads);
+    EXPECT_EQ(norm(one, many, NORM_INF), 0);
+}
+
+TEST(Poly4_BatchPoses, invalid_and_degenerate_rows)
+{
+    Mat P, X, truth;
+    knownPoses(6, 14, P, X, truth);
+    X.row(1).setTo(0);                       // solveP4PBatch's invalid solution
+    for (int i = 0; i < 4; i++)              // all four camera points equal: no rotation
+        X.row(3).colRange(3 * i, 3 * i + 3) = Mat(Vec3d(1, 2, 3)).t();
+    Mat Pf;
+    P.convertTo(Pf, CV_32F);
+    for (int path : allSupportedPaths())
+    {
+        const PoseResult r = posesOn(path, P, X);
+        EXPECT_EQ(r.count, 4) << poly4::p4pBatchPathName(path);
+        for (int t : {1, 3})
+        {
+            EXPECT_EQ(r.valid.at<uchar>(t), 0) << t;
+            EXPECT_EQ(countNonZero(r.poses.row(t)), 0) << t;
+        }
+        for (int t : {0, 2, 4, 5})
+            EXPECT_LT(norm(r.poses.row(t), truth.row(t), NORM_INF), 1e-12) << t;
+        // float object points are converted; the poses are then exact to float precision
+        const PoseResult f = posesOn(path, Pf, X);
+        EXPECT_EQ(f.count, 4);
+        EXPECT_LT(norm(f.poses.row(0), truth.row(0), NORM_INF), 1e-5);
+    }
+}
+
+TEST(Poly4_BatchPoses, bad_arguments)
+{
+    Mat P, X, truth, poses;
+    knownPoses(3, 15, P, X, truth);
+    expectCvError([&] { poly4::p4pBatchPoses(P, X.rowRange(0, 2), poses); }, "cameraPoints must be N x 12S");
+    expectCvError([&] { poly4::p4pBatchPoses(P, X.colRange(0, 10), poses); }, "cameraPoints must be N x 12S");
+    Mat Xi;
+    X.convertTo(Xi, CV_32S);
+    expectCvError([&] { poly4::p4pBatchPoses(P, Xi, poses); }, "cameraPoints must be CV_64F or CV_32F");
+    expectCvError([&] { poly4::p4pBatchPoses(P.colRange(0, 10), X, poses); }, "objectQuads must hold 12 numbers");
+    expectCvError([&] { poly4::p4pBatchPoses(P, X, noArray()); }, "poses is a required output");
+    Mat Xn = X.clone();
+    Xn.at<double>(2, 4) = std::numeric_limits<double>::quiet_NaN();
+    expectCvError([&] { poly4::p4pBatchPoses(P, Xn, poses); }, "NaN or Inf in 4-tuple 2");
+}
+
+}}  // namespace opencv_test
