@@ -1,4 +1,4 @@
-// The batch core per 4-tuple, per instruction-set path (perf_pnp.cpp style: one benchmark per
+// The batch core (solveP4PBatch, p4pBatchPoses) per 4-tuple, per instruction-set path (perf_pnp.cpp style: one benchmark per
 // function, parameters for the path and the batch size N). Counter ns_per_tuple is the figure.
 #include "perf_precomp.hpp"
 
@@ -22,6 +22,25 @@ void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n, int polish
         benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Horn's poses of the batch core's solutions, per pose: the scalar absoluteOrientationHorn one pair
+// at a time (path scalar) against the vectorized kernels, on the same camera points
+void P4PBatch_p4pBatchPoses(benchmark::State& state, int path, int n)
+{
+    Mat P, L, X, E, ok, poses;
+    makeQuads(n, 20261214, P, L);
+    poly4::solveP4PBatch(P, L, X, E, ok);
+    const int saved = poly4::getP4PBatchPath();
+    poly4::setP4PBatchPath(path);
+    for (auto _ : state)
+    {
+        const int found = poly4::p4pBatchPoses(P, X, poses);
+        benchmark::DoNotOptimize(found);
+    }
+    poly4::setP4PBatchPath(saved);
+    state.counters["ns_per_tuple"] =
+        benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 const int registered = [] {
     for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
                      poly4::P4P_BATCH_AUTO})
@@ -35,6 +54,13 @@ const int registered = [] {
             asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_solveP4PBatch, path, n, 4))->Unit(benchmark::kMicrosecond);
         }
     }
+    for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
+                     poly4::P4P_BATCH_AUTO})
+        if (poly4::isP4PBatchPathSupported(path))
+        {
+            const std::string name = std::string("P4PBatch/p4pBatchPoses/path:") + poly4::p4pBatchPathName(path) + "/N:1024";
+            asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_p4pBatchPoses, path, 1024))->Unit(benchmark::kMicrosecond);
+        }
     // the cost of the polish: the dispatched path with 0, 1 and 2 Gauss-Newton steps instead of 4
     for (int polish : {0, 1, 2})
     {

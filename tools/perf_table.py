@@ -108,6 +108,9 @@ def main():
     if polish:
         print("\ndispatched path, N = 1024, with fewer polish steps: " +
               ", ".join(f"{k} steps {v:.0f} ns" for k, v in polish))
+    horn = [(re.search(r"path:(\w+)", n).group(1), b["ns_per_tuple"]) for n, b in rows.items() if "p4pBatchPoses" in n]
+    if horn:
+        print("\np4pBatchPoses (Horn), ns per pose, N = 1024: " + ", ".join(f"{p} {v:.0f}" for p, v in horn))
     plines, groups = pnp_table(rows)
     print("\n## solvePnP per call (0.5 px noise, no distortion)\n")
     print("\n".join(plines))

@@ -29,12 +29,13 @@ bool coincident(const double* q)
 
 void hornBatchScalar(const HornBatchKernelArgs& a, int row)
 {
-    const Vec3d* P = reinterpret_cast<const Vec3d*>(a.objectQuads + 12 * (row / a.solutions));
-    const Vec3d* X = reinterpret_cast<const Vec3d*>(a.cameraPoints + 12 * row);
+    const double* Pr = a.objectQuads + 12 * (row / a.solutions);
+    const double* Xr = a.cameraPoints + 12 * row;
     Matx33d R;
     Vec3d t;
     double* pose = a.poses + 12 * row;
-    const bool ok = absoluteOrientationHorn(P, X, 4, R, t);
+    const bool ok = !coincident(Pr) && !coincident(Xr) &&
+                    absoluteOrientationHorn(reinterpret_cast<const Vec3d*>(Pr), reinterpret_cast<const Vec3d*>(Xr), 4, R, t);
     for (int k = 0; k < 9; k++)
         pose[k] = ok ? R.val[k] : 0.0;
     for (int k = 0; k < 3; k++)
@@ -120,8 +121,7 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
                 zero = zero && x[k] == 0;
             if (!zero && !ok && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(X.row(t))))
                 CV_Error_(Error::StsBadArg, ("%s: NaN or Inf in 4-tuple %d", func, t));
-            // all zeros: solveP4PBatch's mark of an invalid solution
-            if (zero || (ok && (detail::coincident(x) || detail::coincident(P.ptr<double>(t)))))
+            if (zero)  // solveP4PBatch's mark of an invalid solution
             {
                 ok = 0;
                 std::fill(pose, pose + 12, 0.0);

@@ -9,8 +9,9 @@ namespace cv { namespace poly4 { namespace detail {
 
 /** Row r pairs the object 4-tuple objectQuads[r / solutions] with the camera points cameraPoints[r]
 (12 doubles each); poses[r] gets R (row-major) and t of R P + t ~ X (absoluteOrientationHorn's
-result), solved[r] 1 where the kernel's closed form applies. A row with solved = 0 is left to the
-scalar absoluteOrientationHorn, which has an iterative fallback. */
+result), solved[r] 1 where the kernel's closed form applies. A row with solved = 0 (an ill-conditioned
+adjugate, non-finite values, or four coincident points) is left to the caller: runHornBatch hands it
+to the scalar absoluteOrientationHorn, which has an iterative fallback. */
 struct HornBatchKernelArgs
 {
     const double* objectQuads;   //!< (count / solutions, rounded up) x 12

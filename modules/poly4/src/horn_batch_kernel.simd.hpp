@@ -51,7 +51,7 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
         pc[k] = v_mul(v_add(v_add(P[0][k], P[1][k]), v_add(P[2][k], P[3][k])), quarter);
         xc[k] = v_mul(v_add(v_add(X[0][k], X[1][k]), v_add(X[2][k], X[3][k])), quarter);
     }
-    V S[3][3], G = zero;  // S[a][b] = sum (P - pc)_a (X - xc)_b; G: both squared spreads
+    V S[3][3], Gp = zero, Gx = zero, sizeP = zero, sizeX = zero;  // S[a][b] = sum (P - pc)_a (X - xc)_b
     for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++)
             S[a][b] = zero;
@@ -63,11 +63,15 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
             p[k] = v_sub(P[i][k], pc[k]);
             x[k] = v_sub(X[i][k], xc[k]);
         }
-        G = v_add(G, v_add(dot3(p, p), dot3(x, x)));
+        Gp = v_add(Gp, dot3(p, p));
+        Gx = v_add(Gx, dot3(x, x));
+        sizeP = v_add(sizeP, dot3(P[i], P[i]));
+        sizeX = v_add(sizeX, dot3(X[i], X[i]));
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++)
                 S[a][b] = v_fma(p[a], x[b], S[a][b]);
     }
+    const V G = v_add(Gp, Gx);  // both squared spreads: 2 lambda_max <= G
     const V &Sxx = S[0][0], &Sxy = S[0][1], &Sxz = S[0][2], &Syx = S[1][0], &Syy = S[1][1], &Syz = S[1][2],
             &Szx = S[2][0], &Szy = S[2][1], &Szz = S[2][2];
     V N[4][4];
@@ -131,7 +135,9 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
     const V inf = vset(HUGE_VAL);
     // |adj| is the product of the three other eigenvalue gaps, each up to G
     const V G3 = v_mul(v_mul(G, G), G);
-    solved = v_and(v_and(v_gt(G, zero), v_lt(G, inf)), v_and(v_gt(bestAbs, zero), v_lt(bestAbs, inf)));
+    // (four coincident points, up to rounding, admit any rotation: left to the caller's check)
+    const V spread = v_and(v_gt(Gp, v_mul(vset(1e-24), sizeP)), v_gt(Gx, v_mul(vset(1e-24), sizeX)));
+    solved = v_and(v_and(spread, v_lt(G, inf)), v_and(v_gt(bestAbs, zero), v_lt(bestAbs, inf)));
     solved = v_and(solved, v_and(v_lt(v_abs(l), inf), v_gt(v_sqrt(q2), v_mul(vset(1e-6), G3))));
     const V s = v_div(vset(1.0), q2);
     const V &w = q[0], &x = q[1], &y = q[2], &z = q[3];
@@ -162,26 +168,39 @@ void POLY4_HORN_KERNEL_NAME(const HornBatchKernelArgs& args)
 {
     alignas(64) double in[24][kLanes];
     alignas(64) double out[12][kLanes], ok[kLanes];
+    alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
+    for (int l = 0; l < CV_SIMD_WIDTH / 4; l++)
+        rowOffsets[l] = 12 * (l < kLanes ? l : 0);
+    const v_int32 rows = vx_load(rowOffsets);
     for (int start = 0; start < args.count; start += kLanes)
     {
         const int lanes = std::min(args.count - start, kLanes);
-        // a short tail repeats its last pair in the unused lanes
-        for (int l = 0; l < kLanes; l++)
-        {
-            const int row = start + (l < lanes ? l : lanes - 1);
-            const double* P = args.objectQuads + 12 * (row / args.solutions);
-            const double* X = args.cameraPoints + 12 * row;
+        V P[4][3], X[4][3], pose[12], solved;
+        if (lanes == kLanes && args.solutions == 1)  // one object 4-tuple per row: gathers at a stride of 12
             for (int k = 0; k < 12; k++)
             {
-                in[k][l] = P[k];
-                in[12 + k][l] = X[k];
+                P[k / 3][k % 3] = v_lut(args.objectQuads + 12 * start + k, rows);
+                X[k / 3][k % 3] = v_lut(args.cameraPoints + 12 * start + k, rows);
             }
-        }
-        V P[4][3], X[4][3], pose[12], solved;
-        for (int k = 0; k < 12; k++)
+        else
         {
-            P[k / 3][k % 3] = vx_load(in[k]);
-            X[k / 3][k % 3] = vx_load(in[12 + k]);
+            // a short tail repeats its last pair in the unused lanes
+            for (int l = 0; l < kLanes; l++)
+            {
+                const int row = start + (l < lanes ? l : lanes - 1);
+                const double* Pr = args.objectQuads + 12 * (row / args.solutions);
+                const double* Xr = args.cameraPoints + 12 * row;
+                for (int k = 0; k < 12; k++)
+                {
+                    in[k][l] = Pr[k];
+                    in[12 + k][l] = Xr[k];
+                }
+            }
+            for (int k = 0; k < 12; k++)
+            {
+                P[k / 3][k % 3] = vx_load(in[k]);
+                X[k / 3][k % 3] = vx_load(in[12 + k]);
+            }
         }
         hornLanes(P, X, pose, solved);
         for (int k = 0; k < 12; k++)

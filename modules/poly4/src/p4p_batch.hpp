@@ -15,7 +15,8 @@ namespace cv { namespace poly4 { namespace detail {
 void runP4PBatch(const P4PBatchKernelArgs& args);
 
 //! Horn's poses of a range on the current path; rows the kernel leaves unsolved go to the scalar
-//! absoluteOrientationHorn (a row it cannot solve either gets zeros and solved = 0). Single-threaded.
+//! absoluteOrientationHorn (a row it cannot solve either, or whose object or camera points coincide,
+//! gets zeros and solved = 0). Single-threaded.
 void runHornBatch(const HornBatchKernelArgs& args);
 
 //! The path of the batch kernels for a batch of `count` rows (see setP4PBatchPath).
