@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Per-call time of poly4.solvePnP(SOLVEPNP_POLY4) beside cv2.solvePnP with AP3P, SQPNP, EPNP and
 IPPE_SQUARE on the same data (the four corners of a square marker, 0.5 px noise), the cost the
-Python binding adds to the C++ call, and solveP4PBatch per 4-tuple.
+Python binding adds to the C++ call, and solveP4PBatch and p4pBatchPoses per 4-tuple.
 
 usage: /usr/bin/python3 python/benchmarks/bench_solvepnp.py [--repeats N]
 (with PYTHONPATH=build/python to use the build tree instead of the installed package)
@@ -65,6 +65,9 @@ def main():
         t = best_of(lambda: poly4.solveP4PBatch(P, L), max(1, 20000 // n), rounds=5)
         print("solveP4PBatch N = %6d: %8.1f ns per 4-tuple (path %s)" % (n, t * 1e3 / n,
               poly4.p4pBatchPathName(poly4.getP4PBatchPath())))
+        Xs = poly4.solveP4PBatch(P, L)[1]
+        t = best_of(lambda: poly4.p4pBatchPoses(P, Xs), max(1, 20000 // n), rounds=5)
+        print("p4pBatchPoses N = %6d: %8.1f ns per pose" % (n, t * 1e3 / n))
 
 
 if __name__ == "__main__":

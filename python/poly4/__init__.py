@@ -15,7 +15,7 @@ __all__ = [
     "SOLVEPNP_POLY4", "REFINE_LOSS_TRIVIAL", "REFINE_LOSS_HUBER", "REFINE_LOSS_CAUCHY",
     "P4P_BATCH_AUTO", "P4P_BATCH_SCALAR", "P4P_BATCH_SIMD128", "P4P_BATCH_AVX2", "P4P_BATCH_AVX512",
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
-    "setP4PBatchPath", "getP4PBatchPath", "isP4PBatchPathSupported", "p4pBatchPathName",
+    "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "isP4PBatchPathSupported", "p4pBatchPathName",
     "patch_cv2", "unpatch_cv2",
 ]
 
@@ -160,6 +160,19 @@ def solveP4PBatch(objectQuads, rayQuads, solutionsPerTuple=1, polishIterations=4
     # (N, 4, 3) reaches C++ as N x 4 three-channel, a layout solveP4PBatch takes as it is
     return _poly4.solveP4PBatch(objectQuads, rayQuads, int(solutionsPerTuple), int(polishIterations),
                                 float(minCosine))
+
+
+def p4pBatchPoses(objectQuads, cameraPoints):
+    """p4pBatchPoses(objectQuads, cameraPoints) -> count, poses, valid
+.   @brief The poses of solveP4PBatch's solutions by Horn's absolute orientation, vectorized like it.
+.
+.   @param objectQuads the (N, 12) or (N, 4, 3) object points given to solveP4PBatch.
+.   @param cameraPoints its (N, 12 S) output.
+.   @return count the number of poses found; poses (N, 12 S): for solution s, R row-major (9 numbers)
+.   then t (3) in columns 12 s .. 12 s + 11, with R P_i + t ~ X_i, zeros where there is none;
+.   valid (N, S) bool, False for solveP4PBatch's invalid (all-zero) solutions and degenerate ones.
+    """
+    return _poly4.p4pBatchPoses(objectQuads, cameraPoints)
 
 
 _patch_lock = threading.Lock()

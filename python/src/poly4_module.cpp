@@ -262,6 +262,26 @@ PYBIND11_MODULE(_poly4, m)
             return py::make_tuple(count, matToArray(X), matToArray(E), valid);
         });
 
+    m.def("p4pBatchPoses", [](py::handle o, py::handle x) {
+        py::object keep[2];
+        const char* func = "poly4.p4pBatchPoses";
+        const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
+        const cv::Mat X = toMat(x, func, "cameraPoints", false, keep[1]);
+        // numpy outputs written in place, as in solveP4PBatch (a wrong size guess is replaced)
+        const int n = X.rows, S = std::max(1, X.cols / 12);
+        py::array_t<double> Ta(std::vector<py::ssize_t>{n, 12 * S});
+        py::array_t<bool> Va(std::vector<py::ssize_t>{n, S});
+        cv::Mat T(n, 12 * S, CV_64F, Ta.mutable_data()), ok(n, S, CV_8U, Va.mutable_data());
+        const uchar *tData = T.data, *okData = ok.data;
+        const int count = withoutGil([&] { return cv::poly4::p4pBatchPoses(P, X, T, ok); });
+        if (n == 0 || (T.data == tData && ok.data == okData))
+            return py::make_tuple(count, Ta, Va);
+        py::array_t<bool> valid(std::vector<py::ssize_t>{ok.rows, ok.cols});
+        if (ok.total() > 0)
+            std::memcpy(valid.mutable_data(), ok.data, ok.total());
+        return py::make_tuple(count, matToArray(T), valid);
+    });
+
     // for python/benchmarks: the same C++ call repeated in C++, so that the binding's own cost shows
     m.def(
         "_cppSolvePnPSeconds",

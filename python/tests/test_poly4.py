@@ -156,6 +156,32 @@ def test_batch_outputs_are_fresh_arrays_of_the_documented_shapes():
     np.testing.assert_array_equal(X2[valid_rows := V2[:, 0]], X1[::-1][valid_rows])
 
 
+def test_batch_poses_recover_the_pose_of_each_tuple():
+    rng = np.random.default_rng(10)
+    n = 37
+    P = rng.uniform(-1, 1, (n, 4, 3))
+    rvecs = rng.uniform(-2, 2, (n, 3))
+    tvecs = np.column_stack([rng.uniform(-1, 1, (n, 2)), rng.uniform(4, 8, n)])
+    Rs = np.array([cv2.Rodrigues(r)[0] for r in rvecs])
+    X = np.einsum("nab,nib->nia", Rs, P) + tvecs[:, None, :]
+    L = X / X[:, :, 2:]
+    count, Xout, E, valid = poly4.solveP4PBatch(P, L, 2)
+    found, poses, ok = poly4.p4pBatchPoses(P, Xout)
+    assert poses.shape == (n, 24) and ok.shape == (n, 2) and ok.dtype == bool
+    assert found == ok.sum() and np.array_equal(ok, valid)
+    best = poses[:, :12]  # the best solution of each tuple is the exact one on noise-free data
+    assert ok[:, 0].all()
+    np.testing.assert_allclose(best[:, :9].reshape(n, 3, 3), Rs, atol=1e-9)
+    np.testing.assert_allclose(best[:, 9:], tvecs, atol=1e-8)
+    assert (poses[~ok.repeat(12, axis=1)] == 0).all()
+    with pytest.raises(cv2.error, match="cameraPoints must be N x 12S"):
+        poly4.p4pBatchPoses(P, Xout[:5])
+    with pytest.raises(cv2.error, match="NaN or Inf in 4-tuple 3"):
+        bad = Xout.copy()
+        bad[3, 1] = np.nan
+        poly4.p4pBatchPoses(P, bad)
+
+
 def test_other_flags_reach_cv2_unchanged():
     obj, img, _, _ = make_case(6, seed=8)
     for flag in (cv2.SOLVEPNP_ITERATIVE, cv2.SOLVEPNP_EPNP, cv2.SOLVEPNP_SQPNP):
