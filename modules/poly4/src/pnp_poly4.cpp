@@ -49,7 +49,7 @@ const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio
 const double kKeepFocal = 1e-3;
 
 // The working vectors of one call draw from one stack arena (the heap only once it is used up): a
-// 4-point call made ten allocations, a twentieth of its time
+// 4-point call made ten small allocations
 template <typename T>
 using Scratch = std::pmr::vector<T>;
 const size_t kArenaBytes = 6144;
@@ -272,9 +272,10 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     RefineSettings refine;
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-10;
-    // a step that lowers the squared error by less than 1e-8 of where it started ends the run: the
-    // last steps of a converging run move the reprojections by far less than a pixel's 1e-4 (the
-    // accuracy table is unchanged to 3 digits; a 4-point call at 1 px does 20% fewer instructions)
+    // a step that lowers the squared error by less than 1e-8 of where it started ends the run: such a
+    // step moved the reprojections by about 1e-4 of the starting RMS error (the square root), and a
+    // converging run's later steps move them less (the accuracy table is unchanged to 3 digits; a
+    // 4-point call at 1 px does 20% fewer instructions)
     refine.relativeCostTolerance = 1e-8;
     RefineSettings probe = refine;
     probe.maxIterations = kMirrorProbeIterations;
