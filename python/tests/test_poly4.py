@@ -174,6 +174,9 @@ def test_batch_poses_recover_the_pose_of_each_tuple():
     np.testing.assert_allclose(best[:, :9].reshape(n, 3, 3), Rs, atol=1e-9)
     np.testing.assert_allclose(best[:, 9:], tvecs, atol=1e-8)
     assert (poses[~ok.repeat(12, axis=1)] == 0).all()
+    # the same from (N, 4, 3) camera points of the best solution, and from float32
+    np.testing.assert_array_equal(poly4.p4pBatchPoses(P, Xout[:, :12].reshape(n, 4, 3))[1], best)
+    np.testing.assert_allclose(poly4.p4pBatchPoses(P.astype(np.float32), Xout[:, :12])[1][:, 9:], tvecs, atol=1e-5)
     with pytest.raises(cv2.error, match="cameraPoints must be N x 12S"):
         poly4.p4pBatchPoses(P, Xout[:5])
     with pytest.raises(cv2.error, match="NaN or Inf in 4-tuple 3"):

@@ -74,7 +74,9 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
     if (!poses.needed())
         CV_Error_(Error::StsNullPtr, ("%s: poses is a required output", func));
     const Mat P = detail::batchQuadsOf(objectQuads, func, "objectQuads");
-    const Mat X0 = cameraPoints.getMat();
+    Mat X0 = cameraPoints.getMat();
+    if (X0.channels() > 1 && X0.isContinuous())  // N x 4S 3-channel, e.g. numpy (N, 4, 3)
+        X0 = X0.reshape(1, X0.rows);
     if (!X0.empty() && (X0.depth() != CV_64F && X0.depth() != CV_32F))
         CV_Error_(Error::StsUnsupportedFormat, ("%s: cameraPoints must be CV_64F or CV_32F", func));
     const int n = P.rows;

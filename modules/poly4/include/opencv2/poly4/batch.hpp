@@ -53,7 +53,7 @@ CV_EXPORTS int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, Output
 on the same vectorized paths: for solution s of tuple t, R and t with R P_i + t ~ X_i.
 
 @param objectQuads the N object 4-tuples given to solveP4PBatch (the same layouts and types).
-@param cameraPoints its N x 12S output (CV_64F or CV_32F).
+@param cameraPoints its N x 12S output (CV_64F or CV_32F; N x 4S 3-channel also).
 @param poses output N x 12S CV_64F: R row-major (9 numbers) then t (3) in columns 12s..12s+11, zeros
 where there is no pose.
 @param valid optional output N x S CV_8U: 1 where a pose was found, 0 where the camera points are all
