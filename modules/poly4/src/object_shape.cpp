@@ -4,6 +4,7 @@
 #include "object_shape.hpp"
 #include "rotation.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 namespace cv { namespace poly4 { namespace detail {
@@ -49,6 +50,72 @@ ObjectShape objectShape(const std::vector<Vec3d>& P)
     return shape;
 }
 
+namespace {
+
+// A^T A of the DLT rows (a, b, 1, 0, 0, 0, -ua, -ub, -u) and (0, 0, 0, a, b, 1, -va, -vb, -v) of each
+// correspondence: three 3x3 blocks of sums over p = (a, b, 1), p p^T, u p p^T, v p p^T and
+// (u^2 + v^2) p p^T, accumulated as 4 x 6 numbers (the 9x9 outer products cost 20 times more)
+Eigen::Matrix<double, 9, 9> homographyNormalMatrix(const std::vector<Vec2d>& ab, const std::vector<Vec2d>& uv,
+                                                   const Vec2d& ca, const Vec2d& cu, double sa, double su)
+{
+    double m[4][6] = {};  // weights 1, u, v, u^2 + v^2 times (aa, ab, a, bb, b, 1)
+    for (size_t k = 0; k < ab.size(); k++)
+    {
+        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
+        const double u = (uv[k][0] - cu[0]) * su, v = (uv[k][1] - cu[1]) * su;
+        const double pp[6] = {a * a, a * b, a, b * b, b, 1};
+        const double w[4] = {1, u, v, u * u + v * v};
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 6; j++)
+                m[i][j] += w[i] * pp[j];
+    }
+    auto block = [&](int i) {
+        Eigen::Matrix3d B;
+        B << m[i][0], m[i][1], m[i][2], m[i][1], m[i][3], m[i][4], m[i][2], m[i][4], m[i][5];
+        return B;
+    };
+    const Eigen::Matrix3d B = block(0), U = block(1), V = block(2), W = block(3);
+    Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
+    AtA.block<3, 3>(0, 0) = B;
+    AtA.block<3, 3>(3, 3) = B;
+    AtA.block<3, 3>(0, 6) = -U;
+    AtA.block<3, 3>(6, 0) = -U;
+    AtA.block<3, 3>(3, 6) = -V;
+    AtA.block<3, 3>(6, 3) = -V;
+    AtA.block<3, 3>(6, 6) = W;
+    return AtA;
+}
+
+// The unit eigenvector of the smallest eigenvalue of a symmetric positive semi-definite 9x9 M: a few
+// steps of inverse iteration (the DLT's smallest eigenvalue is the fit's noise, far below the next
+// one), checked by its residual; the full eigen-solver when they do not converge (a near-degenerate
+// configuration)
+Eigen::Matrix<double, 9, 1> smallestEigenvector(const Eigen::Matrix<double, 9, 9>& M)
+{
+    const double shift = 1e-12 * M.trace();
+    Eigen::Matrix<double, 9, 9> S = M;
+    S.diagonal().array() += shift;
+    const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> ldlt(S);
+    Eigen::Matrix<double, 9, 1> h = Eigen::Matrix<double, 9, 1>::Ones().normalized();
+    if (ldlt.info() == Eigen::Success)
+        for (int it = 0; it < 8; it++)
+        {
+            const Eigen::Matrix<double, 9, 1> next = ldlt.solve(h);
+            const double len = next.norm();
+            if (!(len > 0) || !std::isfinite(len))
+                break;
+            h = next / len;
+            // converged: M h is lambda h up to 1e-9 of the largest eigenvalue (at most the trace)
+            const Eigen::Matrix<double, 9, 1> Mh = M * h;
+            if (it >= 1 && (Mh - h.dot(Mh) * h).norm() <= 1e-9 * M.trace())
+                return h;
+        }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(M);
+    return eig.eigenvectors().col(0);
+}
+
+}  // namespace
+
 // Whether the image of a planar object needs the plane to cross the camera plane z = 0: the
 // homography from the object plane to the normalized image, H ~ [r1 r2 t], gives each point's camera
 // depth up to one common factor, (H (a, b, 1))_3. Mixed signs mean that no pose with every point in
@@ -80,18 +147,8 @@ bool straddlesCameraPlane(const std::vector<Vec3d>& P, const Vec2d* xy, const in
     sa = n / sa;
     su = n / su;
     // DLT on Hartley-normalized coordinates: H is the null vector of A^T A
-    Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
-    for (int k = 0; k < n; k++)
-    {
-        const double a = (ab[k][0] - ca[0]) * sa, b = (ab[k][1] - ca[1]) * sa;
-        const double u = (uv[k][0] - cu[0]) * su, v = (uv[k][1] - cu[1]) * su;
-        Eigen::Matrix<double, 9, 1> r1, r2;
-        r1 << a, b, 1, 0, 0, 0, -u * a, -u * b, -u;
-        r2 << 0, 0, 0, a, b, 1, -v * a, -v * b, -v;
-        AtA += r1 * r1.transpose() + r2 * r2.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(AtA);
-    const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
+    const Eigen::Matrix<double, 9, 9> AtA = homographyNormalMatrix(ab, uv, ca, cu, sa, su);
+    const Eigen::Matrix<double, 9, 1> h = smallestEigenvector(AtA);
     // the third row of H in normalized coordinates is the depth's: w = h6 a + h7 b + h8
     std::vector<double> w(n);
     double largest = 0;
