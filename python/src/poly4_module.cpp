@@ -246,8 +246,10 @@ PYBIND11_MODULE(_poly4, m)
             // the outputs are numpy arrays from the start, which the C++ call writes into (its create()
             // keeps a buffer of the right size and type): no copy of N x 12S doubles afterwards. The
             // tuple count is guessed as solveP4PBatch counts it; a wrong guess (bad input) is replaced.
-            const int S = std::max(1, solutions);
-            const int n = static_cast<int>(P.total() * P.channels() / 12);
+            // (an out-of-range count allocates nothing here and gets solveP4PBatch's own error)
+            const bool plausible = solutions >= 1 && solutions <= 16;
+            const int S = plausible ? solutions : 1;
+            const int n = plausible ? static_cast<int>(P.total() * P.channels() / 12) : 0;
             py::array_t<double> Xa(std::vector<py::ssize_t>{n, 12 * S}), Ea(std::vector<py::ssize_t>{n, S});
             py::array_t<bool> Va(std::vector<py::ssize_t>{n, S});  // numpy bool: one byte, 0 or 1
             cv::Mat X(n, 12 * S, CV_64F, Xa.mutable_data()), E(n, S, CV_64F, Ea.mutable_data()),

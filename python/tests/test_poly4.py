@@ -154,6 +154,10 @@ def test_batch_outputs_are_fresh_arrays_of_the_documented_shapes():
     assert not np.shares_memory(X1, X2) and not np.shares_memory(E1, E2) and not np.shares_memory(V1, V2)
     np.testing.assert_array_equal(X1, X1_before)
     np.testing.assert_array_equal(X2[valid_rows := V2[:, 0]], X1[::-1][valid_rows])
+    # an out-of-range solution count is the C++ error, whatever its size
+    for S in (0, 17, -5, 10**9):
+        with pytest.raises(cv2.error, match="solutionsPerTuple must be in 1..16"):
+            poly4.solveP4PBatch(P, L, S)
 
 
 def test_batch_poses_recover_the_pose_of_each_tuple():
