@@ -18,7 +18,7 @@ inline V det3v(const V& a, const V& b, const V& c, const V& d, const V& e, const
 }
 
 // the minor of the symmetric 4x4 A without row i and column j (absolute_orientation.cpp's minor3)
-V minor3v(const V A[4][4], int i, int j)
+CV_ALWAYS_INLINE V minor3v(const V A[4][4], int i, int j)
 {
     int r[3], c[3];
     for (int k = 0, m = 0; k < 4; k++)
