@@ -98,12 +98,28 @@ TEST(Poly4_BatchPoses, every_path_matches_the_scalar_path_on_noisy_solutions)
             EXPECT_LT(norm(R * R.t() - Matx33d::eye(), NORM_INF), 1e-12);
             EXPECT_NEAR(determinant(R), 1.0, 1e-12);
         }
+    // as in the batch tests: most rows agree to rounding; the few where the largest eigenvalue of
+    // Horn's matrix is nearly double (poor solutions of a noisy tuple) amplify the rounding of FMA
+    // contraction and of the Newton iterations' last step
     for (int path : allSupportedPaths())
     {
         const PoseResult r = posesOn(path, P, X);
-        EXPECT_EQ(r.count, ref.count) << poly4::p4pBatchPathName(path);
-        EXPECT_EQ(norm(r.valid, ref.valid, NORM_INF), 0) << poly4::p4pBatchPathName(path);
-        EXPECT_LT(norm(r.poses, ref.poses, NORM_INF), 1e-11) << poly4::p4pBatchPathName(path);
+        const std::string name = poly4::p4pBatchPathName(path);
+        EXPECT_EQ(r.count, ref.count) << name;
+        EXPECT_EQ(norm(r.valid, ref.valid, NORM_INF), 0) << name;
+        std::vector<double> diff;
+        for (int t = 0; t < P.rows; t++)
+            for (int s = 0; s < 3; s++)
+                if (ref.valid.at<uchar>(t, s))
+                    diff.push_back(norm(r.poses.row(t).colRange(12 * s, 12 * s + 12),
+                                        ref.poses.row(t).colRange(12 * s, 12 * s + 12), NORM_INF));
+        ASSERT_GT(diff.size(), 600u) << name;
+        std::sort(diff.begin(), diff.end());
+        EXPECT_LE(diff[diff.size() / 2], 1e-13) << name << " median";
+        EXPECT_LE(diff[diff.size() * 99 / 100], 1e-11) << name << " p99";
+        EXPECT_LE(diff.back(), 1e-9) << name << " max";
+        std::cout << name << ": median " << diff[diff.size() / 2] << ", p99 " << diff[diff.size() * 99 / 100]
+                  << ", max " << diff.back() << " over " << diff.size() << " poses" << std::endl;
     }
 }
 
