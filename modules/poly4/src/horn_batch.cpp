@@ -105,29 +105,18 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
         a.solved = solved.ptr<uchar>(begin);
         detail::runHornBatch(a);
     };
-    const int chunk = 1024;
-    if (n > 4 * chunk)
-        parallel_for_(Range(0, (n + chunk - 1) / chunk),
-                      [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
-    else if (n > 0)
-        run(0, n);
+    detail::forEachBatchRange(n, run);
+    // all-zero camera points (solveP4PBatch's mark of an invalid solution) coincide, so runHornBatch
+    // already left them unsolved with a zero pose; any other unsolved row is checked for NaN or Inf
     int found = 0;
     for (int t = 0; t < n; t++)
         for (int s = 0; s < S; s++)
         {
             const double* x = X.ptr<double>(t) + 12 * s;
-            double* pose = T.ptr<double>(t) + 12 * s;
-            uchar& ok = solved.at<uchar>(t, s);
-            bool zero = true;
-            for (int k = 0; k < 12; k++)
-                zero = zero && x[k] == 0;
+            const uchar ok = solved.at<uchar>(t, s);
+            const bool zero = std::all_of(x, x + 12, [](double v) { return v == 0; });
             if (!zero && !ok && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(X.row(t))))
                 CV_Error_(Error::StsBadArg, ("%s: NaN or Inf in 4-tuple %d", func, t));
-            if (zero)  // solveP4PBatch's mark of an invalid solution
-            {
-                ok = 0;
-                std::fill(pose, pose + 12, 0.0);
-            }
             found += ok;
         }
     if (valid.needed())

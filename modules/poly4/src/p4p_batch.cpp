@@ -175,6 +175,16 @@ int batchPathFor(int count)
     return pathFor(count);
 }
 
+void forEachBatchRange(int n, const std::function<void(int, int)>& run)
+{
+    const int chunk = 1024;
+    if (n > 4 * chunk)
+        parallel_for_(Range(0, (n + chunk - 1) / chunk),
+                      [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
+    else if (n > 0)
+        run(0, n);
+}
+
 void runP4PBatch(const P4PBatchKernelArgs& args)
 {
     switch (batchPathFor(args.count))
@@ -277,12 +287,7 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         a.valid = ok.ptr<uchar>(begin);
         detail::runP4PBatch(a);
     };
-    const int chunk = 1024;
-    if (n > 4 * chunk)
-        parallel_for_(Range(0, (n + chunk - 1) / chunk),
-                      [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
-    else if (n > 0)
-        run(0, n);
+    detail::forEachBatchRange(n, run);
     // the kernels mark a tuple with NaN or Inf invalid; only then look for the culprit
     for (int t = 0; t < n; t++)
         if (!ok.at<uchar>(t, 0) && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(L.row(t))))

@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <functional>
+
 #include "horn_batch_kernel.hpp"
 #include "p4p_batch_kernel.hpp"
 
@@ -25,6 +27,10 @@ int batchPathFor(int count);
 //! A double, continuous, N x 12 view of a batch input of 4-tuples (converted from float when needed);
 //! errors name `func` and the argument `what`.
 Mat batchQuadsOf(InputArray a, const char* func, const char* what);
+
+//! Calls run(begin, end) on [0, n): in chunks of 1024 tuples over cv::parallel_for_ when n is over
+//! 4096, in one call otherwise (the split of the batch API; results do not depend on it).
+void forEachBatchRange(int n, const std::function<void(int, int)>& run);
 
 //! Whether every value of a CV_64F matrix is finite.
 bool allFiniteValues(const Mat& m);
