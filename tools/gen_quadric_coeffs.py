@@ -12,14 +12,16 @@ What it does:
  2. checks the paper's claims exactly, in rationals, on Example 3.8: Q0(1) = 0, Q3(9) = 0, and that the
     transpositions tau01 / tau02 of Definition 3.5 turn Q0 into quadrics Q1, Q2 with Q1(25/9) = 0,
     Q2(16/9) = 0; it refuses to write anything if one fails;
- 3. writes each coefficient polynomial in greedy multivariate Horner form, i.e. a tree of fused
-    multiply-adds `fma(v, P1, P0)` = v*P1 + P0, where v is the variable occurring in most monomials.
+ 3. writes the twelve coefficients of Q_0..Q_3 as one expression DAG: multivariate Horner schemes
+    (`fma(v, P1, P0)` = v*P1 + P0) whose sub-polynomials keep their integer content as a factor, with
+    identical sub-polynomials computed once, and checks that the DAG expands exactly to the appendix.
 
 The output is a template over the scalar type: the kernel is written in calls (fma, mul, add, neg,
 constant) so the same generated text serves the scalar path (double) and the universal-intrinsics batch
 path (v_float64) through overloads.
 """
 import argparse
+import math
 import os
 import re
 import sys
@@ -97,22 +99,56 @@ def check_example_38(polys):
     return checks
 
 
-class Horner:
-    """Greedy multivariate Horner: P = v * P1 + P0 with v the most frequent variable."""
+# Letters in the order Horner factors them out (within a letter, the most frequent index first).
+# Over all 24 orders, c, a, d, b gives the fewest operations: 724 before the twelve final scalings
+# (a, b, c, d: 878; the worst, b, a, c, d: 981). The per-coefficient greedy Horner form this replaced
+# took 1576.
+LETTER_ORDER = "cadb"
+TARGETS = [("x0", None), ("x0", (0, 1)), ("x0", (0, 2)), ("x3", None)]  # Q_0, Q_1 = tau01 Q_0, Q_2 = tau02 Q_0, Q_3
+
+
+class Dag:
+    """The twelve coefficients as one expression DAG: a multivariate Horner scheme per coefficient in
+    which every sub-polynomial carries its integer content (a scale) instead of multiplying its terms
+    by constants, and identical sub-polynomials (within and across the four quadrics) are one node."""
 
     def __init__(self):
-        self.nodes = 0  # fma / mul / add / sub / neg nodes emitted
+        self.nodes = {}  # key -> id; key = (op, operand...) with operands node keys, names or numbers
+        self.memo = {}   # polynomial (frozen terms) -> (scale, key)
+
+    def node(self, *key):
+        self.nodes.setdefault(key, len(self.nodes))
+        return key
+
+    def scaled(self, key, s):
+        """key * s as a node (s an integer)."""
+        if key is None:
+            return self.node("const", s)
+        if s == 1:
+            return key
+        if s == -1:
+            return self.node("neg", key)
+        return self.node("mul", key, self.node("const", s))
 
     def emit(self, terms):
-        # terms: dict {exponent tuple: integer coefficient}
-        terms = {e: c for e, c in terms.items() if c != 0}
-        if not terms:
-            return "constant<T>(0.0)"
+        """(s, key) with polynomial = s * value(key); key None stands for 1."""
+        frozen = frozenset(terms.items())
+        if frozen not in self.memo:
+            self.memo[frozen] = self._emit(terms)
+        return self.memo[frozen]
+
+    def _emit(self, terms):
+        content = 0
+        for c in terms.values():
+            content = math.gcd(content, abs(c))
+        if terms[max(terms)] < 0:
+            content = -content
+        terms = {e: c // content for e, c in terms.items()}
         counts = [sum(1 for e in terms if e[v] > 0) for v in range(len(NAMES))]
-        best = max(range(len(NAMES)), key=lambda v: (counts[v], -v))
-        if counts[best] == 0:  # only the constant term is left
-            (c,) = terms.values()
-            return f"constant<T>({float(c)!r})"
+        if max(counts) == 0:
+            return content, None
+        rank = {l: i for i, l in enumerate(reversed(LETTER_ORDER))}
+        best = max(range(len(NAMES)), key=lambda v: (counts[v] > 0, rank[NAMES[v][0]], counts[v], -v))
         with_v, without_v = {}, {}
         for e, c in terms.items():
             if e[best] > 0:
@@ -121,21 +157,44 @@ class Horner:
                 with_v[tuple(e2)] = c
             else:
                 without_v[e] = c
-        var = NAMES[best]
-        rest = self.emit(without_v) if without_v else None
-        self.nodes += 1
-        unit = list(with_v.values())[0] if list(with_v) == [(0,) * len(NAMES)] else None
-        if unit == 1:  # v * 1 (+ P0)
-            if rest is None:
-                self.nodes -= 1
-                return var
-            return f"add({var}, {rest})"
-        if unit == -1:  # v * -1 (+ P0)
-            return f"neg({var})" if rest is None else f"sub({rest}, {var})"
-        inner = self.emit(with_v)
-        if rest is None:
-            return f"mul({var}, {inner})"
-        return f"fma({var}, {inner}, {rest})"
+        var = self.node("var", NAMES[best])
+        s1, n1 = self.emit(with_v)
+        # the polynomial / content = s1 var n1 + s0 n0
+        if not without_v:
+            return content * s1, var if n1 is None else self.node("mul", var, n1)
+        s0, n0 = self.emit(without_v)
+        if n0 is None:  # s1 (var n1 + s0 / s1), the constant exact when the ratio is a power of two
+            r = Fraction(s0, s1)
+            if r.denominator & (r.denominator - 1) == 0:
+                k = self.node("const", float(r))
+                return content * s1, self.node("add", var, k) if n1 is None else self.node("fma", var, n1, k)
+            return content, self.node("fma", var, self.scaled(n1, s1), self.node("const", s0))
+        if n1 is not None and s0 == s1:
+            return content * s1, self.node("fma", var, n1, n0)
+        if n1 is not None and s0 == -s1:
+            return content * s1, self.node("fms", var, n1, n0)
+        if n1 is None and abs(s0) == abs(s1):
+            return content * s1, self.node("add" if s0 == s1 else "sub", var, n0)
+        if s0 % s1 == 0:  # s1 (var n1 + k n0)
+            k = self.node("const", s0 // s1)
+            if n1 is None:
+                return content * s1, self.node("fma", n0, k, var)
+            return content * s1, self.node("fma", var, n1, self.node("mul", n0, k))
+        if s1 % s0 == 0:  # s0 (var (k n1) + n0)
+            k = self.node("const", s1 // s0)
+            return content * s0, self.node("fma", var, k if n1 is None else self.node("mul", n1, k), n0)
+        return content, self.node("fma", var, self.scaled(n1, s1), self.scaled(n0, s0))
+
+    def cost(self):
+        return sum(1 for k in self.nodes if k[0] not in ("var", "const"))
+
+
+def target_polys(polys):
+    out = []
+    for prefix, perm in TARGETS:
+        cs = [polys[f"{prefix}{k}"] for k in range(3)]
+        out.append([transpose(c, *perm) if perm else c for c in cs])
+    return out
 
 
 def poly_terms(expr):
@@ -143,46 +202,96 @@ def poly_terms(expr):
     return {e: int(c) for e, c in p.terms()}
 
 
+def build(polys):
+    """The DAG and its twelve roots (scale, key), checked to expand exactly to the appendix polynomials."""
+    dag = Dag()
+    roots = [[dag.emit(poly_terms(c)) for c in q] for q in target_polys(polys)]
+    value = {}
+
+    def evaluate(key):
+        if key not in value:
+            op, args = key[0], key[1:]
+            if op == "var":
+                value[key] = SYMS[args[0]]
+            elif op == "const":
+                value[key] = sp.nsimplify(args[0])
+            else:
+                v = [evaluate(a) for a in args]
+                value[key] = {"mul": lambda: v[0] * v[1], "add": lambda: v[0] + v[1], "sub": lambda: v[0] - v[1],
+                              "neg": lambda: -v[0], "fma": lambda: v[0] * v[1] + v[2],
+                              "fms": lambda: v[0] * v[1] - v[2]}[op]()
+        return value[key]
+
+    for q, targets in zip(roots, target_polys(polys)):
+        for (s, key), target in zip(q, targets):
+            got = s * (1 if key is None else evaluate(key))
+            if sp.expand(got - target) != 0:
+                raise SystemExit("the generated DAG does not expand to the appendix polynomial")
+    return dag, roots
+
+
+def render(dag, roots):
+    """C++ statements: a node used more than once becomes a named temporary, the others are inlined."""
+    uses = {}
+    for key in dag.nodes:
+        for a in key[1:]:
+            if isinstance(a, tuple) and a[0] not in ("var", "const"):
+                uses[a] = uses.get(a, 0) + 1
+    names, lines = {}, []
+
+    def expr(key):
+        op, args = key[0], key[1:]
+        if op == "var":
+            return args[0]
+        if op == "const":
+            return f"constant<T>({float(args[0])!r})"
+        if key in names:
+            return names[key]
+        text = f"{op}({', '.join(expr(a) for a in args)})"
+        if uses.get(key, 0) > 1:
+            names[key] = f"t{len(names)}"
+            lines.append(f"    const T {names[key]} = {text};")
+            return names[key]
+        return text
+
+    for q, quadric in enumerate(roots):
+        for k, (s, key) in enumerate(quadric):
+            lines.append(f"    X[{q}][{k}] = {expr(dag.scaled(key, s))};")
+    return lines
+
+
 def generate(polys):
-    groups = [("quadricQ0Coefficients", "x0", "Q_0(x) = X[2] x^2 + X[1] x + X[0], x = z_0^2 (Definition 3.4)"),
-              ("quadricQ3Coefficients", "x3", "Q_3(x) = X[2] x^2 + X[1] x + X[0], x = z_3^2")]
+    dag, roots = build(polys)
+    body = render(dag, roots)
     out = []
     out.append("// GENERATED by tools/gen_quadric_coeffs.py from tools/lehavi_osserman_appendix_a.txt. Do not edit.")
     out.append("//")
-    out.append("// Coefficients X_ij of the quadrics Q_0 and Q_3 of Lehavi & Osserman, Appendix A, in greedy Horner")
-    out.append("// form (fma(v, p, q) = v*p + q). Q_1 and Q_2 are Q_0 under the index transpositions tau01, tau02")
-    out.append("// (Definition 3.5): call quadricQ0Coefficients with the indices of a, b, c, d permuted.")
-    out.append("// The generator checked Example 3.8 exactly before writing this file.")
-    out.append("// T needs fma(T,T,T); mul, add, sub(T,T); neg(T); constant<T>(double): found by overload resolution.")
+    out.append("// Coefficients X_ij of the quadrics Q_0..Q_3 of Lehavi & Osserman, Appendix A, as one expression")
+    out.append("// DAG: a multivariate Horner scheme (fma(v, p, q) = v*p + q, fms(v, p, q) = v*p - q) in which each")
+    out.append("// sub-polynomial keeps its integer content as a factor instead of multiplying its terms by")
+    out.append("// constants, and sub-polynomials shared among the coefficients and among the four quadrics are")
+    out.append("// computed once (Q_1 and Q_2 are Q_0 under the index transpositions tau01, tau02, Definition 3.5).")
+    out.append(f"// {dag.cost()} arithmetic operations for all twelve coefficients.")
+    out.append("// The generator checked Example 3.8 and that the DAG expands exactly to the appendix polynomials.")
+    out.append("// T needs fma, fms(T,T,T); mul, add, sub(T,T); neg(T); constant<T>(double): found by overload resolution.")
     out.append("#ifndef OPENCV_POLY4_QUADRIC_COEFFS_GENERATED_HPP")
     out.append("#define OPENCV_POLY4_QUADRIC_COEFFS_GENERATED_HPP")
     out.append("")
     out.append("namespace cv { namespace poly4 { namespace detail {")
-    counts = {}
-    for fname, prefix, doc in groups:
-        out.append("")
-        out.append(f"// {doc}")
-        out.append("template <typename T>")
-        out.append(f"inline void {fname}(const T& a0, const T& a1, const T& a2, const T& b0, const T& b1, const T& b2,")
-        out.append(f"{' ' * (len(fname) + 12)}const T& c0, const T& c1, const T& c2, const T& d0, const T& d1, const T& d2,")
-        out.append(f"{' ' * (len(fname) + 12)}T X[3])")
-        out.append("{")
-        used = set().union(*(polys[f"{prefix}{k}"].free_symbols for k in range(3)))
-        unused = [n for n in NAMES if SYMS[n] not in used]
-        if unused:
-            out.append("    " + " ".join(f"(void){n};" for n in unused) + "  // kept for one signature")
-        for k in range(3):
-            h = Horner()
-            code = h.emit(poly_terms(polys[f"{prefix}{k}"]))
-            counts[f"{prefix}{k}"] = h.nodes
-            out.append(f"    // x{prefix[1]}{k}: {len(polys[f'{prefix}{k}'].args)} monomials, {h.nodes} arithmetic nodes")
-            out.append(f"    X[{k}] = {code};")
-        out.append("}")
+    out.append("")
+    out.append("// Q_i(x) = X[i][2] x^2 + X[i][1] x + X[i][0], x = z_i^2 (Lemma 3.3)")
+    out.append("template <typename T>")
+    out.append("inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const T d[3], T X[4][3])")
+    out.append("{")
+    out.append("    " + " ".join(f"const T& {l}{i} = {l}[{i}];" for l in "ab" for i in range(3)))
+    out.append("    " + " ".join(f"const T& {l}{i} = {l}[{i}];" for l in "cd" for i in range(3)))
+    out.extend(body)
+    out.append("}")
     out.append("")
     out.append("}}}  // namespace cv::poly4::detail")
     out.append("")
     out.append("#endif")
-    return "\n".join(out) + "\n", counts
+    return "\n".join(out) + "\n", dag.cost()
 
 
 def main():
@@ -192,8 +301,8 @@ def main():
     polys = parse_appendix(APPENDIX)
     for name, _, root in check_example_38(polys):
         print(f"Example 3.8: {name} vanishes at {root}")
-    text, counts = generate(polys)
-    print("Horner nodes:", ", ".join(f"{k} {v}" for k, v in counts.items()))
+    text, cost = generate(polys)
+    print(f"{cost} arithmetic operations for the twelve coefficients")
     if args.check:
         current = open(OUTPUT).read() if os.path.exists(OUTPUT) else ""
         if current != text:

@@ -10,6 +10,17 @@ namespace cv { namespace POLY4_SIMD_NAMESPACE {
 
 // the arithmetic calls of the generated coefficient code, for vectors (found by argument lookup)
 inline v_float64 fma(const v_float64& a, const v_float64& b, const v_float64& c) { return v_fma(a, b, c); }
+// a*b - c: universal intrinsics have only v_fma, so one instruction where the ISA has it
+inline v_float64 fms(const v_float64& a, const v_float64& b, const v_float64& c)
+{
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+    return v_float64(_mm512_fmsub_pd(a.val, b.val, c.val));
+#elif CV_SIMD_WIDTH == 32 && CV_AVX2 && CV_FMA3
+    return v_float64(_mm256_fmsub_pd(a.val, b.val, c.val));
+#else
+    return v_sub(v_mul(a, b), c);
+#endif
+}
 inline v_float64 mul(const v_float64& a, const v_float64& b) { return v_mul(a, b); }
 inline v_float64 add(const v_float64& a, const v_float64& b) { return v_add(a, b); }
 inline v_float64 sub(const v_float64& a, const v_float64& b) { return v_sub(a, b); }
@@ -265,10 +276,7 @@ void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishItera
     v.ok = v_and(v.ok, v_eq(nanIfNotFinite, zero));
 
     V X[4][3];
-    quadricQ0Coefficients(v.a[0], v.a[1], v.a[2], v.b[0], v.b[1], v.b[2], v.c[0], v.c[1], v.c[2], v.d[0], v.d[1], v.d[2], X[0]);
-    quadricQ0Coefficients(v.a[1], v.a[0], v.a[2], v.b[1], v.b[0], v.b[2], v.c[1], v.c[0], v.c[2], v.d[1], v.d[0], v.d[2], X[1]);
-    quadricQ0Coefficients(v.a[2], v.a[1], v.a[0], v.b[2], v.b[1], v.b[0], v.c[2], v.c[1], v.c[0], v.d[2], v.d[1], v.d[0], X[2]);
-    quadricQ3Coefficients(v.a[0], v.a[1], v.a[2], v.b[0], v.b[1], v.b[2], v.c[0], v.c[1], v.c[2], v.d[0], v.d[1], v.d[2], X[3]);
+    quadricCoefficients(v.a, v.b, v.c, v.d, X);
 
     // z_i = sign(L_i . L_3) sqrt(root), z_3 > 0 (§4)
     V zr[4][2];

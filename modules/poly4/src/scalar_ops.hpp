@@ -10,6 +10,7 @@ template <> inline double constant<double>(double v) { return v; }
 // a*b + c, not std::fma: without hardware FMA std::fma is a slow library call; the compiler
 // contracts this into one instruction where the target has it.
 inline double fma(double a, double b, double c) { return a * b + c; }
+inline double fms(double a, double b, double c) { return a * b - c; }
 inline double mul(double a, double b) { return a * b; }
 inline double add(double a, double b) { return a + b; }
 inline double sub(double a, double b) { return a - b; }
