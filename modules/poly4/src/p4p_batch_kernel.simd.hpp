@@ -45,6 +45,7 @@ namespace {
 using namespace cv::POLY4_SIMD_NAMESPACE;
 typedef v_float64 V;
 constexpr int kLanes = CV_SIMD_WIDTH / 8;
+constexpr int kBlocksInFlight = 2;
 
 inline V vset(double v) { return vx_setall_f64(v); }
 inline V dot3(const V a[3], const V b[3]) { return v_add(v_add(v_mul(a[0], b[0]), v_mul(a[1], b[1])), v_mul(a[2], b[2])); }
@@ -200,79 +201,99 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], V& ok)
     x[3] = v_mul(v_add(v_add(v_mul(a03, g[0]), v_mul(a13, g[1])), v_add(v_mul(a23, g[2]), v_mul(a33, g[3]))), inv);
 }
 
-// Gauss-Newton on (4) for the depths; a step is kept only where it lowers the cost or is tiny (depths.cpp).
-// Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from them directly.
-void polish(const LaneInvariants& v, V z[4], V& cost, V active, int iterations)
+// One solution of a block under the polish: depths, residuals of (4), their cost, and the lanes still
+// polishing.
+struct PolishItem
 {
+    const LaneInvariants* inv;
+    V z[4], r[6], cost, active;
+    V ok;  // lanes where the solution exists (kept by the polish)
+};
+
+// One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
+// tiny (depths.cpp). Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from
+// them directly.
+void polishStep(PolishItem& item)
+{
+    const LaneInvariants& v = *item.inv;
+    V* z = item.z;
+    V* r = item.r;
+    V& cost = item.cost;
+    V& active = item.active;
     const V zero = vx_setzero_f64();
-    active = v_and(active, v_gt(cost, zero));
-    V r[6];
-    equations4(v, z, r);
-    for (int it = 0; it < iterations; it++)
+    // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
+    // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
+    V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
+    for (int i = 0; i < 3; i++)
     {
-        // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
-        // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
-        V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
-        for (int i = 0; i < 3; i++)
-        {
-            const int j = (i + 1) % 3, k = (i + 2) % 3;
-            A[i] = v_sub(v_mul(v.b[j], z[j]), v_mul(v.d[i], z[k]));
-            B[i] = v_sub(v_mul(v.b[k], z[k]), v_mul(v.d[i], z[j]));
-            C[i] = v_sub(v_mul(v.b[i], z[i]), z[3]);
-            D[i] = v_sub(z[3], z[i]);
-        }
-        // column m < 3 gets A from row (m+2)%3, B from row (m+1)%3, C from row 3+m
-        V N[4][4], g[4];
-        for (int m = 0; m < 3; m++)
-        {
-            const int ia = (m + 2) % 3, ib = (m + 1) % 3;
-            N[m][m] = v_add(v_add(sq(A[ia]), sq(B[ib])), sq(C[m]));
-            g[m] = v_add(v_add(v_mul(A[ia], r[ia]), v_mul(B[ib], r[ib])), v_mul(C[m], r[3 + m]));
-            N[m][3] = N[3][m] = v_mul(C[m], D[m]);
-        }
-        for (int m = 0; m < 3; m++)
-            for (int n = m + 1; n < 3; n++)
-                N[m][n] = N[n][m] = v_mul(A[3 - m - n], B[3 - m - n]);
-        N[3][3] = v_add(v_add(sq(D[0]), sq(D[1])), sq(D[2]));
-        g[3] = v_add(v_add(v_mul(D[0], r[3]), v_mul(D[1], r[4])), v_mul(D[2], r[5]));
-        const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
-        for (int m = 0; m < 4; m++)
-            N[m][m] = v_add(N[m][m], damping);
-        V step[4], spd;
-        solveSymmetric4(N, g, step, spd);
-        V znew[4], rnew[6];
-        for (int m = 0; m < 4; m++)
-            znew[m] = v_fma(vset(-0.5), step[m], z[m]);
-        const V newCost = equations4(v, znew, rnew);
-        V stepNorm = v_abs(step[0]), zNorm = v_abs(z[0]);  // stepNorm: twice the step's
-        for (int m = 1; m < 4; m++)
-        {
-            stepNorm = v_max(stepNorm, v_abs(step[m]));
-            zNorm = v_max(zNorm, v_abs(z[m]));
-        }
-        const V tiny = v_and(v_le(stepNorm, v_mul(vset(2e-6), zNorm)), v_lt(newCost, vset(HUGE_VAL)));
-        const V accept = v_and(v_and(active, spd), v_or(v_lt(newCost, cost), tiny));
-        for (int m = 0; m < 4; m++)
-            z[m] = v_select(accept, znew[m], z[m]);
-        for (int e = 0; e < 6; e++)
-            r[e] = v_select(accept, rnew[e], r[e]);
-        cost = v_select(accept, newCost, cost);
-        active = v_and(accept, v_gt(cost, zero));
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        A[i] = v_sub(v_mul(v.b[j], z[j]), v_mul(v.d[i], z[k]));
+        B[i] = v_sub(v_mul(v.b[k], z[k]), v_mul(v.d[i], z[j]));
+        C[i] = v_sub(v_mul(v.b[i], z[i]), z[3]);
+        D[i] = v_sub(z[3], z[i]);
     }
+    // column m < 3 gets A from row (m+2)%3, B from row (m+1)%3, C from row 3+m
+    V N[4][4], g[4];
+    for (int m = 0; m < 3; m++)
+    {
+        const int ia = (m + 2) % 3, ib = (m + 1) % 3;
+        N[m][m] = v_add(v_add(sq(A[ia]), sq(B[ib])), sq(C[m]));
+        g[m] = v_add(v_add(v_mul(A[ia], r[ia]), v_mul(B[ib], r[ib])), v_mul(C[m], r[3 + m]));
+        N[m][3] = N[3][m] = v_mul(C[m], D[m]);
+    }
+    for (int m = 0; m < 3; m++)
+        for (int n = m + 1; n < 3; n++)
+            N[m][n] = N[n][m] = v_mul(A[3 - m - n], B[3 - m - n]);
+    N[3][3] = v_add(v_add(sq(D[0]), sq(D[1])), sq(D[2]));
+    g[3] = v_add(v_add(v_mul(D[0], r[3]), v_mul(D[1], r[4])), v_mul(D[2], r[5]));
+    const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
+    for (int m = 0; m < 4; m++)
+        N[m][m] = v_add(N[m][m], damping);
+    V step[4], spd;
+    solveSymmetric4(N, g, step, spd);
+    V znew[4], rnew[6];
+    for (int m = 0; m < 4; m++)
+        znew[m] = v_fma(vset(-0.5), step[m], z[m]);
+    const V newCost = equations4(v, znew, rnew);
+    V stepNorm = v_abs(step[0]), zNorm = v_abs(z[0]);  // stepNorm: twice the step's
+    for (int m = 1; m < 4; m++)
+    {
+        stepNorm = v_max(stepNorm, v_abs(step[m]));
+        zNorm = v_max(zNorm, v_abs(z[m]));
+    }
+    const V tiny = v_and(v_le(stepNorm, v_mul(vset(2e-6), zNorm)), v_lt(newCost, vset(HUGE_VAL)));
+    const V accept = v_and(v_and(active, spd), v_or(v_lt(newCost, cost), tiny));
+    for (int m = 0; m < 4; m++)
+        z[m] = v_select(accept, znew[m], z[m]);
+    for (int e = 0; e < 6; e++)
+        r[e] = v_select(accept, rnew[e], r[e]);
+    cost = v_select(accept, newCost, cost);
+    active = v_and(accept, v_gt(cost, zero));
 }
 
-// One block of kLanes tuples, lane-wise: P[i][k] and L[i][k] are coordinate k of object point i and
-// of ray i. out[s][0..11] are the camera points of solution s, out[s][12] its residual, out[s][13]
-// validity.
-void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishIterations, double minCosine,
-                double out[][14][kLanes])
+// One block of kLanes tuples between the formula and the output: its invariants, rays, and the
+// solutions the polish works on.
+struct Block
 {
+    LaneInvariants v;
+    V L[4][3];
+    PolishItem items[16];
+};
+
+// The formula for one block, lane-wise (P[i][k] and L[i][k] are coordinate k of object point i and of
+// ray i): the invariants, the quadrics' roots, and the `solutions` best root combinations as polish items.
+void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCosine, Block& block)
+{
+    LaneInvariants& v = block.v;
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++)
+            block.L[i][k] = L[i][k];
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     V nanIfNotFinite = zero;  // x * 0 is 0 for finite x, NaN for an infinity or a NaN
     for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++)
             nanIfNotFinite = v_fma(P[i][k], zero, v_fma(L[i][k], zero, nanIfNotFinite));
-    LaneInvariants v = invariants(P, L, minCosine);
+    v = invariants(P, L, minCosine);
     v.ok = v_and(v.ok, v_eq(nanIfNotFinite, zero));
 
     V X[4][3];
@@ -332,7 +353,6 @@ void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishItera
     V cost[16];
     for (int m = 0; m < 16; m++)
         cost[m] = v_add(costA[m & 7], costC[m]);
-    const V scale = v_sqrt(v.scale2);
     for (int s = 0; s < solutions; s++)
     {
         // the s-th best combination: the first minimum of the costs not taken yet; its index's bits
@@ -344,22 +364,36 @@ void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishItera
             best = v_select(better, cost[m], best);
             bestIndex = v_select(better, vset(m), bestIndex);
         }
-        V z[4], rest = bestIndex;
+        PolishItem& item = block.items[s];
+        V rest = bestIndex;
         for (int i = 3; i >= 0; i--)
         {
             const V bit = v_ge(rest, vset(1 << i));
             rest = v_sub(rest, v_select(bit, vset(1 << i), zero));
-            z[i] = v_select(bit, zr[i][1], zr[i][0]);
+            item.z[i] = v_select(bit, zr[i][1], zr[i][0]);
         }
         if (s + 1 < solutions)
             for (int m = 0; m < 16; m++)
                 cost[m] = v_select(v_eq(bestIndex, vset(m)), inf, cost[m]);
-        V ok = v_and(v.ok, v_lt(best, inf));
-        V r[6];
-        V c = equations4(v, z, r);  // the table's cost, in the polish's own arithmetic
-        polish(v, z, c, ok, polishIterations);
+        item.inv = &v;
+        item.ok = item.active = v_and(v.ok, v_lt(best, inf));
+        item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
+    }
+}
+
+// The polished solutions of a block as output rows: out[s][0..11] the camera points of solution s,
+// out[s][12] its residual, out[s][13] validity.
+void finishBlock(const Block& block, int solutions, double out[][14][kLanes])
+{
+    const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
+    const LaneInvariants& v = block.v;
+    const V scale = v_sqrt(v.scale2);
+    for (int s = 0; s < solutions; s++)
+    {
+        const PolishItem& item = block.items[s];
+        const V* z = item.z;
         // camera-frame points: z_i is the depth along L_3, X_i = z_i sqrt(scale2) |L_3| / (L_i . L_3) L_i
-        ok = v_and(ok, v_gt(z[3], zero));
+        V ok = v_and(item.ok, v_gt(z[3], zero));
         V lambda[4];
         for (int i = 0; i < 3; i++)
         {
@@ -369,10 +403,26 @@ void solveLanes(const V P[4][3], const V L[4][3], int solutions, int polishItera
         lambda[3] = v_mul(v_mul(z[3], scale), v.along3);
         for (int i = 0; i < 4; i++)
             for (int k = 0; k < 3; k++)
-                v_store(out[s][3 * i + k], v_select(ok, v_mul(L[i][k], lambda[i]), zero));
-        v_store(out[s][12], v_select(ok, v_sqrt(v_mul(c, vset(1.0 / 6))), inf));
+                v_store(out[s][3 * i + k], v_select(ok, v_mul(block.L[i][k], lambda[i]), zero));
+        v_store(out[s][12], v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf));
         v_store(out[s][13], v_select(ok, vset(1.0), zero));
     }
+}
+
+// The polish of several solutions at once, step by step: each step is one long dependency chain
+// (through a division), so the steps of independent solutions are issued side by side to overlap.
+void polishBlocks(Block* blocks, int count, int solutions, int iterations)
+{
+    for (int q = 0; q < count; q++)
+        for (int s = 0; s < solutions; s++)
+        {
+            PolishItem& item = blocks[q].items[s];
+            item.active = v_and(item.active, v_gt(item.cost, vx_setzero_f64()));
+        }
+    for (int it = 0; it < iterations; it++)
+        for (int s = 0; s < solutions; s++)
+            for (int q = 0; q < count; q++)
+                polishStep(blocks[q].items[s]);
 }
 
 }  // namespace
@@ -414,22 +464,35 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
             L[k / 3][k % 3] = vx_load(in[12 + k]);
         }
     };
+    // two blocks at a time, so that the polish steps of both (and of their several solutions)
+    // overlap; a block's state stays on the stack
+    Block blocks[kBlocksInFlight];
     for (int start = 0; start < args.count;)
     {
-        const int lanes = std::min(args.count - start, kLanes);
-        V P[4][3], L[4][3];
-        load(start, P, L);
-        solveLanes(P, L, S, args.polishIterations, args.minCosine, out);
-        for (int l = 0; l < lanes; l++)
-            for (int s = 0; s < S; s++)
-            {
-                const int row = (start + l) * S + s;
-                for (int k = 0; k < 12; k++)
-                    args.cameraPoints[12 * row + k] = out[s][k][l];
-                args.residuals[row] = out[s][12][l];
-                args.valid[row] = out[s][13][l] != 0 ? 1 : 0;
-            }
-        start += lanes;
+        int begin[kBlocksInFlight], lanes[kBlocksInFlight], count = 0;
+        for (; count < kBlocksInFlight && start < args.count; count++)
+        {
+            begin[count] = start;
+            lanes[count] = std::min(args.count - start, kLanes);
+            V P[4][3], L[4][3];
+            load(start, P, L);
+            prepareBlock(P, L, S, args.minCosine, blocks[count]);
+            start += lanes[count];
+        }
+        polishBlocks(blocks, count, S, args.polishIterations);
+        for (int q = 0; q < count; q++)
+        {
+            finishBlock(blocks[q], S, out);
+            for (int l = 0; l < lanes[q]; l++)
+                for (int s = 0; s < S; s++)
+                {
+                    const int row = (begin[q] + l) * S + s;
+                    for (int k = 0; k < 12; k++)
+                        args.cameraPoints[12 * row + k] = out[s][k][l];
+                    args.residuals[row] = out[s][12][l];
+                    args.valid[row] = out[s][13][l] != 0 ? 1 : 0;
+                }
+        }
     }
 }
 
