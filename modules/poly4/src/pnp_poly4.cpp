@@ -180,7 +180,15 @@ public:
         for (int row = 0; row < tuples_ * S; row++)
             if (valid[row])
                 order_.push_back(row);
-        std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return residuals[a] < residuals[b]; });
+        // (stable: equal residuals keep the batch's order; insertion sort for the few solutions of a
+        // small call, where std::stable_sort's temporary buffer was a heap allocation)
+        auto byResidual = [&](int a, int b) { return residuals[a] < residuals[b]; };
+        if (order_.size() <= 64)
+            for (size_t q = 1; q < order_.size(); q++)
+                for (size_t k = q; k > 0 && byResidual(order_[k], order_[k - 1]); k--)
+                    std::swap(order_[k], order_[k - 1]);
+        else
+            std::stable_sort(order_.begin(), order_.end(), byResidual);
     }
 
     int size() const { return static_cast<int>(order_.size()); }

@@ -55,9 +55,11 @@ struct PoseReprojection
     bool operator()(const double* x, double* residuals, double* jacobian) const
     {
         // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
-        // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0)
-        const Vec3d w(x[0], x[1], x[2]);
-        const double th2 = w.dot(w);
+        // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0). With
+        // W^2 = w w^T - th^2 I both are e I + f W + g w w^T, nine scalars each (plain doubles: Matx
+        // temporaries made this functor twice as long)
+        const double w0 = x[0], w1 = x[1], w2 = x[2];
+        const double th2 = w0 * w0 + w1 * w1 + w2 * w2;
         double c, a, b;
         if (th2 < 1e-6)
         {
@@ -72,18 +74,26 @@ struct PoseReprojection
             a = (1 - cs) / th2;
             b = (th - sn) / (th2 * th);
         }
-        const Matx33d W(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0), W2 = W * W;
-        const Matx33d R = (Matx33d::eye() + c * W + a * W2) * R0;
-        const Vec3d t(x[3], x[4], x[5]);
-        const Matx33d Jl = Matx33d::eye() + a * W + b * W2;
+        double E[3][3];
+        expLike(w0, w1, w2, th2, c, a, E);
+        double R[3][3];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
+        double Jl[3][3];
+        expLike(w0, w1, w2, th2, a, b, Jl);
+        const double t0 = x[3], t1 = x[4], t2 = x[5];
         const int rows = 2 * n;
         // the camera's scalars in locals: the stores into `jacobian` could otherwise alias them
         const double fx = cam->fx, fy = cam->fy, cx = cam->cx, cy = cam->cy;
         const bool distorted = cam->distorted;
         for (int i = 0; i < n; i++)
         {
-            const Vec3d RP = R * P[i], Y = RP + t;
-            const double iz = 1.0 / Y[2], xn = Y[0] * iz, yn = Y[1] * iz;
+            const double P0 = P[i][0], P1 = P[i][1], P2 = P[i][2];
+            const double RP0 = R[0][0] * P0 + R[0][1] * P1 + R[0][2] * P2;
+            const double RP1 = R[1][0] * P0 + R[1][1] * P1 + R[1][2] * P2;
+            const double RP2 = R[2][0] * P0 + R[2][1] * P1 + R[2][2] * P2;
+            const double iz = 1.0 / (RP2 + t2), xn = (RP0 + t0) * iz, yn = (RP1 + t1) * iz;
             double xd = xn, yd = yn, D[2][2] = {{1, 0}, {0, 1}};
             if (distorted)
             {
@@ -106,18 +116,35 @@ struct PoseReprojection
             for (int r = 0; r < 2; r++)
             {
                 const double f = r == 0 ? fx : fy, g0 = f * D[r][0] * iz, g1 = f * D[r][1] * iz;
-                const Vec3d dY(g0, g1, -(g0 * xn + g1 * yn));
+                const double g2 = -(g0 * xn + g1 * yn);
                 // row r of dY/dw = -dY_r [RP]_x J_l = (RP x dY_r)^T J_l
-                const Vec3d u = RP.cross(dY);
+                const double u0 = RP1 * g2 - RP2 * g1, u1 = RP2 * g0 - RP0 * g2, u2 = RP0 * g1 - RP1 * g0;
                 double* col = jacobian + 2 * i + r;  // column-major: entry (row, c) at c * rows + row
                 for (int c3 = 0; c3 < 3; c3++)
-                {
-                    col[c3 * rows] = u[0] * Jl(0, c3) + u[1] * Jl(1, c3) + u[2] * Jl(2, c3);
-                    col[(3 + c3) * rows] = dY[c3];
-                }
+                    col[c3 * rows] = u0 * Jl[0][c3] + u1 * Jl[1][c3] + u2 * Jl[2][c3];
+                col[3 * rows] = g0;
+                col[4 * rows] = g1;
+                col[5 * rows] = g2;
             }
         }
         return true;
+    }
+
+private:
+    //! e I + f W + g w w^T with W = [w]_x, e = 1 - g th^2: exp(w) for (f, g) = (c, a), J_l for (a, b)
+    static void expLike(double w0, double w1, double w2, double th2, double f, double g, double M[3][3])
+    {
+        const double e = 1 - g * th2;
+        M[0][0] = e + g * w0 * w0;
+        M[1][1] = e + g * w1 * w1;
+        M[2][2] = e + g * w2 * w2;
+        const double g01 = g * w0 * w1, g02 = g * w0 * w2, g12 = g * w1 * w2;
+        M[0][1] = g01 - f * w2;
+        M[1][0] = g01 + f * w2;
+        M[0][2] = g02 + f * w1;
+        M[2][0] = g02 - f * w1;
+        M[1][2] = g12 - f * w0;
+        M[2][1] = g12 + f * w0;
     }
 };
 
