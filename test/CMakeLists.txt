@@ -33,3 +33,10 @@ target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+
+# the per-instruction-set units keep their inline code to themselves (see check_isa_objects.cmake)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_NM)
+  add_test(NAME ObjectsOfOneIsa
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:opencv_poly4_objects>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_objects.cmake)
+endif()

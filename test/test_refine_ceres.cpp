@@ -127,4 +127,38 @@ TEST(Poly4_RefineCeres, results_do_not_depend_on_earlier_calls_or_other_threads)
     }
 }
 
+// The refinement is compiled twice, for the baseline and for AVX2 + FMA (refine_tiny_avx2.cpp);
+// forcing the batch path to scalar forces the baseline build. Both must reach the same minimum.
+// Measured: up to 1.8e-10 for 4 points (a shallow minimum: the stopping rule ends within it), 4e-13 and
+// less from 12 points on.
+TEST(Poly4_RefineCeres, baseline_and_avx2_builds_reach_the_same_minimum)
+{
+    if (!poly4::isP4PBatchPathSupported(poly4::P4P_BATCH_AVX2))
+        GTEST_SKIP() << "no AVX2 + FMA on this CPU or build";
+    const int saved = poly4::getP4PBatchPath();
+    const vector<double> dist = {-0.1, 0.02, 0.001, -0.001, 0.01};
+    const TermCriteria criteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12);
+    double worst = 0;
+    for (int n : {4, 12, 100, 1000})
+        for (const vector<double>& d : {vector<double>(), dist})
+        {
+            const NoisyScene s(n, d, 1.0, 70 + n);
+            Mat out[2][2];
+            for (int build = 0; build < 2; build++)
+            {
+                poly4::setP4PBatchPath(build == 0 ? poly4::P4P_BATCH_SCALAR : poly4::P4P_BATCH_AUTO);
+                Mat r = Mat(s.rvec + Vec3d(0.05, -0.04, 0.03)), t = Mat(s.tvec + Vec3d(0.1, -0.1, 0.3));
+                poly4::solvePnPRefineCeres(s.obj, s.img, s.K, d, r, t, criteria);
+                out[build][0] = r;
+                out[build][1] = t;
+            }
+            const double dr = norm(out[0][0], out[1][0], NORM_INF), dt = norm(out[0][1], out[1][1], NORM_INF) / norm(s.tvec);
+            worst = std::max(worst, std::max(dr, dt));
+            EXPECT_LT(dr, 1e-9) << "n = " << n << ", distortion " << d.size();
+            EXPECT_LT(dt, 1e-9) << "n = " << n << ", distortion " << d.size();
+        }
+    poly4::setP4PBatchPath(saved);
+    std::cout << "largest difference between the two builds: " << worst << std::endl;
+}
+
 }}  // namespace opencv_test

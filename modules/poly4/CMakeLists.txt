@@ -9,6 +9,7 @@ set(POLY4_SOURCES
   src/absolute_orientation.cpp
   src/camera_model.cpp
   src/refine_ceres.cpp
+  src/refine_tiny.cpp
   src/input_checks.cpp
   src/object_shape.cpp
   src/pnp_poly4.cpp
@@ -18,9 +19,11 @@ set(POLY4_SOURCES
 # chosen at run time.
 set(POLY4_SIMD_DEFINITIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp)
+  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp
+       src/refine_tiny_avx2.cpp)
   set_source_files_properties(src/p4p_batch_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2")
   set_source_files_properties(src/p4p_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-Wno-maybe-uninitialized")  # GCC 12 false alarm inside avx2intrin.h (gathers)
+  set_source_files_properties(src/refine_tiny_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/p4p_batch_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized")  # GCC 12 false alarm inside avx512fintrin.h
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128 POLY4_HAVE_AVX2 POLY4_HAVE_AVX512)

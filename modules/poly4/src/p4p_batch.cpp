@@ -175,6 +175,13 @@ int batchPathFor(int count)
     return pathFor(count);
 }
 
+bool wideInstructionsAllowed()
+{
+    static const bool avx2 = compiled(P4P_BATCH_AVX2) && cpuHas(P4P_BATCH_AVX2);
+    const int requested = requestedPath().load(std::memory_order_relaxed);
+    return avx2 && requested != P4P_BATCH_SCALAR && requested != P4P_BATCH_SIMD128;
+}
+
 void forEachBatchRange(int n, const std::function<void(int, int)>& run)
 {
     const int chunk = 1024;

@@ -24,6 +24,10 @@ void runHornBatch(const HornBatchKernelArgs& args);
 //! The path of the batch kernels for a batch of `count` rows (see setP4PBatchPath).
 int batchPathFor(int count);
 
+//! Whether the refinement may run its AVX2 + FMA build: the build has it, the CPU supports it, and
+//! the batch path is not forced to scalar or SIMD128 (setP4PBatchPath forces the whole solver).
+bool wideInstructionsAllowed();
+
 //! A double, continuous, N x 12 view of a batch input of 4-tuples (converted from float when needed);
 //! errors name `func` and the argument `what`.
 Mat batchQuadsOf(InputArray a, const char* func, const char* what);

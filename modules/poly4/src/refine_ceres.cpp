@@ -1,21 +1,12 @@
-// Pose refinement with Ceres: one templated residual (camera_model.hpp) behind both solvers.
-// Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this
-// threshold. TinySolver's J^T J of the 2n x 6 Jacobian is 36 dot products of contiguous columns,
-// which the coefficient-based product vectorizes without packing: several times faster for 4 points,
-// and at n = 1000 solvePnP took 177 us through GEMM against 148 us. So: never GEMM here. Only this
-// file instantiates TinySolver's products.
-#define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 1000000000
+// Pose refinement with Ceres: the robust loss through ceres::Solve, the trivial loss through
+// ceres::TinySolver (refine_tiny.impl.hpp) on the instruction set chosen at run time.
 #include "precomp.hpp"
 #include "refine.hpp"
+#include "refine_tiny.hpp"
+#include "p4p_batch.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
-// GCC 12 cannot see that TinySolver::Update sets cost_ whenever the functor succeeds (ours always
-// does) and warns inside tiny_solver.h
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <ceres/tiny_solver.h>
-#pragma GCC diagnostic pop
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -35,119 +26,6 @@ void pointResidual(const CameraModel& cam, const Vec3d& P, const Vec2d& p, const
     r[1] = uv[1] - p[1];
 }
 
-// All points in one functor with an analytic Jacobian, for ceres::TinySolver. The parameters are
-// x = (w, t) with R = exp(w) R0 about the starting rotation R0, so the rotation Jacobian is
-// -[R P]_x J_l(w) (J_l: the left Jacobian of SO(3)); the distortion's 2x2 Jacobian comes from a
-// Jet<double, 2> pass through the same camera model the residual uses.
-template <int NR>
-struct PoseReprojection
-{
-    enum { NUM_RESIDUALS = NR, NUM_PARAMETERS = 6 };
-    typedef double Scalar;
-    const Vec3d* P;
-    const Vec2d* p;
-    int n;
-    const CameraModel* cam;
-    Matx33d R0;
-
-    int NumResiduals() const { return 2 * n; }
-
-    bool operator()(const double* x, double* residuals, double* jacobian) const
-    {
-        // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
-        // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0). With
-        // W^2 = w w^T - th^2 I both are e I + f W + g w w^T, nine scalars each (plain doubles: Matx
-        // temporaries made this functor twice as long)
-        const double w0 = x[0], w1 = x[1], w2 = x[2];
-        const double th2 = w0 * w0 + w1 * w1 + w2 * w2;
-        double c, a, b;
-        if (th2 < 1e-6)
-        {
-            c = 1 - th2 / 6;
-            a = 0.5 - th2 / 24;
-            b = 1.0 / 6 - th2 / 120;
-        }
-        else
-        {
-            const double th = std::sqrt(th2), sn = std::sin(th), cs = std::cos(th);
-            c = sn / th;
-            a = (1 - cs) / th2;
-            b = (th - sn) / (th2 * th);
-        }
-        double E[3][3];
-        expLike(w0, w1, w2, th2, c, a, E);
-        double R[3][3];
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
-        double Jl[3][3];
-        expLike(w0, w1, w2, th2, a, b, Jl);
-        const double t0 = x[3], t1 = x[4], t2 = x[5];
-        const int rows = 2 * n;
-        // the camera's scalars in locals: the stores into `jacobian` could otherwise alias them
-        const double fx = cam->fx, fy = cam->fy, cx = cam->cx, cy = cam->cy;
-        const bool distorted = cam->distorted;
-        for (int i = 0; i < n; i++)
-        {
-            const double P0 = P[i][0], P1 = P[i][1], P2 = P[i][2];
-            const double RP0 = R[0][0] * P0 + R[0][1] * P1 + R[0][2] * P2;
-            const double RP1 = R[1][0] * P0 + R[1][1] * P1 + R[1][2] * P2;
-            const double RP2 = R[2][0] * P0 + R[2][1] * P1 + R[2][2] * P2;
-            const double iz = 1.0 / (RP2 + t2), xn = (RP0 + t0) * iz, yn = (RP1 + t1) * iz;
-            double xd = xn, yd = yn, D[2][2] = {{1, 0}, {0, 1}};
-            if (distorted)
-            {
-                typedef ceres::Jet<double, 2> J2;
-                J2 xj(xn, 0), yj(yn, 1), xdj, ydj;
-                distortNormalized(*cam, xj, yj, xdj, ydj);
-                xd = xdj.a;
-                yd = ydj.a;
-                D[0][0] = xdj.v[0];
-                D[0][1] = xdj.v[1];
-                D[1][0] = ydj.v[0];
-                D[1][1] = ydj.v[1];
-            }
-            residuals[2 * i] = fx * xd + cx - p[i][0];
-            residuals[2 * i + 1] = fy * yd + cy - p[i][1];
-            if (!jacobian)
-                continue;
-            // d(pixel_r)/dY = f_r (D_r0 dn_0 + D_r1 dn_1) with d(normalized)/dY rows dn_0 = iz (1, 0, -xn),
-            // dn_1 = iz (0, 1, -yn)
-            for (int r = 0; r < 2; r++)
-            {
-                const double f = r == 0 ? fx : fy, g0 = f * D[r][0] * iz, g1 = f * D[r][1] * iz;
-                const double g2 = -(g0 * xn + g1 * yn);
-                // row r of dY/dw = -dY_r [RP]_x J_l = (RP x dY_r)^T J_l
-                const double u0 = RP1 * g2 - RP2 * g1, u1 = RP2 * g0 - RP0 * g2, u2 = RP0 * g1 - RP1 * g0;
-                double* col = jacobian + 2 * i + r;  // column-major: entry (row, c) at c * rows + row
-                for (int c3 = 0; c3 < 3; c3++)
-                    col[c3 * rows] = u0 * Jl[0][c3] + u1 * Jl[1][c3] + u2 * Jl[2][c3];
-                col[3 * rows] = g0;
-                col[4 * rows] = g1;
-                col[5 * rows] = g2;
-            }
-        }
-        return true;
-    }
-
-private:
-    //! e I + f W + g w w^T with W = [w]_x, e = 1 - g th^2: exp(w) for (f, g) = (c, a), J_l for (a, b)
-    static void expLike(double w0, double w1, double w2, double th2, double f, double g, double M[3][3])
-    {
-        const double e = 1 - g * th2;
-        M[0][0] = e + g * w0 * w0;
-        M[1][1] = e + g * w1 * w1;
-        M[2][2] = e + g * w2 * w2;
-        const double g01 = g * w0 * w1, g02 = g * w0 * w2, g12 = g * w1 * w2;
-        M[0][1] = g01 - f * w2;
-        M[1][0] = g01 + f * w2;
-        M[0][2] = g02 + f * w1;
-        M[2][0] = g02 - f * w1;
-        M[1][2] = g12 - f * w0;
-        M[2][1] = g12 + f * w0;
-    }
-};
-
 // One point, for ceres::Problem with a robust loss.
 struct PointResidual
 {
@@ -161,116 +39,6 @@ struct PointResidual
         return true;
     }
 };
-
-// TinySolver's linear solver for its damped 6x6 normal equations, which are symmetric positive
-// definite: LDL^T without pivoting, one division per pivot and no square root. (Eigen's default, LDLT
-// with pivoting, and LLT cost more: a 4-point tag solvePnP took 5.3 and 5.2 us against 5.0.) A
-// non-positive pivot gives a NaN step, which TinySolver rejects, raising the damping.
-class NormalEquationsLDLT
-{
-public:
-    typedef Eigen::Matrix<double, 6, 6> Matrix;
-    typedef Eigen::Matrix<double, 6, 1> Vector;
-    void compute(const Matrix& A)
-    {
-        for (int j = 0; j < 6; j++)
-        {
-            double w[6];  // w_k = L_jk D_k
-            double d = A(j, j);
-            for (int k = 0; k < j; k++)
-            {
-                w[k] = L_[j][k] * D_[k];
-                d -= L_[j][k] * w[k];
-            }
-            D_[j] = d;
-            invD_[j] = d > 0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
-            for (int i = j + 1; i < 6; i++)
-            {
-                double v = A(i, j);
-                for (int k = 0; k < j; k++)
-                    v -= L_[i][k] * w[k];
-                L_[i][j] = v * invD_[j];
-            }
-        }
-    }
-    Vector solve(const Vector& b) const
-    {
-        double y[6];
-        for (int i = 0; i < 6; i++)
-        {
-            double v = b[i];
-            for (int k = 0; k < i; k++)
-                v -= L_[i][k] * y[k];
-            y[i] = v;
-        }
-        Vector x;
-        for (int i = 5; i >= 0; i--)
-        {
-            double v = y[i] * invD_[i];
-            for (int k = i + 1; k < 6; k++)
-                v -= L_[k][i] * x[k];
-            x[i] = v;
-        }
-        return x;
-    }
-
-private:
-    double L_[6][6];
-    double D_[6], invD_[6];
-};
-
-template <int NR>
-using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT>;
-
-// Up to this many points, a thread keeps its TinySolver for variable sizes between calls: its
-// buffers (the 2n x 6 Jacobian among them) are reused instead of allocated, and freed memory that
-// malloc hands back to the system no longer page-faults in again on every call (5% at n = 1000).
-// They take 128 bytes a point (the Jacobian and two residual vectors): at most 260 kB per thread.
-// Beyond that, a solver per call.
-const int kPooledSolverPoints = 2048;
-
-template <int NR>
-int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s)
-{
-    PoseReprojection<NR> f{P, p, n, &cam, R};
-    PoseSolver<NR> local;
-    PoseSolver<NR>* pooled = nullptr;
-    if constexpr (NR == Eigen::Dynamic)
-    {
-        thread_local PoseSolver<NR> perThread;
-        if (n <= kPooledSolverPoints)
-            pooled = &perThread;
-    }
-    PoseSolver<NR>& solver = pooled ? *pooled : local;
-    // scale-free stopping: the relative step size, the cost change relative to the starting cost, and
-    // the iteration count end the run (the absolute cost and gradient thresholds of TinySolver would
-    // stop early at tiny focal lengths)
-    solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
-    solver.options.parameter_tolerance = s.parameterTolerance;
-    solver.options.gradient_tolerance = 0;
-    solver.options.cost_threshold = 0;
-    Eigen::Matrix<double, 6, 1> x;
-    x << 0, 0, 0, t[0], t[1], t[2];
-    if (s.relativeCostTolerance > 0)
-    {
-        // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
-        Eigen::Matrix<double, NR, 1> r0(2 * n);
-        f(x.data(), r0.data(), nullptr);
-        const double tolerance = s.relativeCostTolerance * r0.squaredNorm();
-        // (a start with a point on the camera plane has no finite cost to be relative to)
-        solver.options.function_tolerance = std::isfinite(tolerance) ? tolerance : 0;
-    }
-    else
-        solver.options.function_tolerance = 0;
-    solver.Solve(f, &x);
-    if (!x.allFinite())
-        return solver.summary.iterations;
-    Matx33d E;
-    ceres::AngleAxisToRotationMatrix(x.data(), ceres::RowMajorAdapter3x3(E.val));
-    R = E * f.R0;
-    t = Vec3d(x[3], x[4], x[5]);
-    return solver.summary.iterations;
-}
 
 int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
                  const RefineSettings& s)
@@ -308,8 +76,11 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
 int refinePoseRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
                  const RefineSettings& s)
 {
-    // a fixed-size problem for 4 points: no allocation inside the solver
-    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s) : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s);
+#ifdef POLY4_HAVE_AVX2
+    if (wideInstructionsAllowed())
+        return refineTinyAvx2(P, p, n, cam, R, t, s);
+#endif
+    return refineTinyBaseline(P, p, n, cam, R, t, s);
 }
 
 int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],

@@ -68,7 +68,9 @@ CV_EXPORTS int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, Ou
 
 /** @brief Forces a path of the batch core for this process (for tests and benchmarks);
 P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
-avx2, avx512 or auto), read once at the first call, sets the initial choice. Throws
+avx2, avx512 or auto), read once at the first call, sets the initial choice. The choice covers the
+whole solver: under P4P_BATCH_SCALAR or P4P_BATCH_SIMD128 the Levenberg-Marquardt refinement also runs
+its baseline build instead of its AVX2 + FMA one. Throws
 cv::Exception (StsNotImplemented) for a path the CPU or the build does not support. */
 CV_EXPORTS void setP4PBatchPath(int path);
 
