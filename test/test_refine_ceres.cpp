@@ -139,7 +139,7 @@ TEST(Poly4_RefineCeres, baseline_and_avx2_builds_reach_the_same_minimum)
     const vector<double> dist = {-0.1, 0.02, 0.001, -0.001, 0.01};
     const TermCriteria criteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12);
     double worst = 0;
-    for (int n : {4, 12, 100, 1000})
+    for (int n : {4, 7, 12, 100, 1000})
         for (const vector<double>& d : {vector<double>(), dist})
         {
             const NoisyScene s(n, d, 1.0, 70 + n);
@@ -159,6 +159,27 @@ TEST(Poly4_RefineCeres, baseline_and_avx2_builds_reach_the_same_minimum)
         }
     poly4::setP4PBatchPath(saved);
     std::cout << "largest difference between the two builds: " << worst << std::endl;
+}
+
+// The analytic Jacobian (the functor's scalar loop, and its vectorized loop for undistorted cameras
+// with any point count around the lane widths): Levenberg-Marquardt from a start near the minimum of a
+// noise-free scene converges quadratically with the right Jacobian, so 4 iterations reach the
+// rounding floor (measured: 2.0-2.5 px -> 3e-14 px or less). One entry per point 20% off in the
+// vectorized loop left 6e-6 to 1e-4 px.
+TEST(Poly4_RefineCeres, jacobian_gives_quadratic_convergence)
+{
+    const TermCriteria criteria(TermCriteria::COUNT, 4, 0);
+    for (int n : {4, 5, 6, 7, 8, 9, 12, 101})
+        for (const vector<double>& d : {vector<double>(), vector<double>{-0.1, 0.02, 0.001, -0.001, 0.01}})
+        {
+            const NoisyScene s(n, d, 0.0, 90 + n);
+            Mat r = Mat(s.rvec + Vec3d(0.01, -0.008, 0.006)), t = Mat(s.tvec + Vec3d(0.02, -0.02, 0.05));
+            const double before = rmsError(s, d, r, t);
+            poly4::solvePnPRefineCeres(s.obj, s.img, s.K, d, r, t, criteria);
+            const double after = rmsError(s, d, r, t);
+            EXPECT_GT(before, 1.0);
+            EXPECT_LT(after, 1e-8) << "n = " << n << ", distortion " << d.size() << ": " << before << " px -> " << after;
+        }
 }
 
 }}  // namespace opencv_test

@@ -1,6 +1,7 @@
 // ceres::TinySolver on the pose, the refinement of SOLVEPNP_POLY4: included by refine_tiny.cpp
 // (baseline instruction set) and refine_tiny_avx2.cpp (AVX2 + FMA, chosen at run time), which define
-// POLY4_REFINE_TINY_NAME, the entry point's name.
+// POLY4_REFINE_TINY_NAME, the entry point's name, and include simd/intrin_isa.hpp first (the
+// functor's per-point loop runs in universal intrinsics for an undistorted camera).
 //
 // Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this
 // threshold. TinySolver's J^T J of the 2n x 6 Jacobian is 36 dot products of contiguous columns,
@@ -27,6 +28,62 @@
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
+
+#if CV_SIMD
+using namespace cv::POLY4_SIMD_NAMESPACE;
+typedef v_float64 VD;
+constexpr int kPointLanes = CV_SIMD_WIDTH / 8;
+
+// The functor's per-point part for an undistorted camera, kPointLanes points at a time: the
+// residuals, and with `jacobian` its rows (layout of PoseReprojection::operator()). Returns how many
+// points it did (a multiple of the lane count; the caller does the rest).
+int projectPointLanes(const Vec3d* P, const Vec2d* p, int n, const double R[3][3], const double t[3],
+                      const double Jl[3][3], double fx, double fy, double cx, double cy, double* residuals,
+                      double* jacobian)
+{
+    const int rows = 2 * n;
+    VD Rv[3][3], Jv[3][3];
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+        {
+            Rv[a][b] = vx_setall_f64(R[a][b]);
+            Jv[a][b] = vx_setall_f64(Jl[a][b]);
+        }
+    const VD t0 = vx_setall_f64(t[0]), t1 = vx_setall_f64(t[1]), t2 = vx_setall_f64(t[2]);
+    const VD vfx = vx_setall_f64(fx), vfy = vx_setall_f64(fy), vcx = vx_setall_f64(cx), vcy = vx_setall_f64(cy);
+    const VD one = vx_setall_f64(1.0), zero = vx_setzero_f64();
+    int i = 0;
+    for (; i + kPointLanes <= n; i += kPointLanes)
+    {
+        VD Px, Py, Pz, ux, uy;
+        v_load_deinterleave(P[i].val, Px, Py, Pz);
+        v_load_deinterleave(p[i].val, ux, uy);
+        VD RP[3];
+        for (int a = 0; a < 3; a++)
+            RP[a] = v_fma(Rv[a][0], Px, v_fma(Rv[a][1], Py, v_mul(Rv[a][2], Pz)));
+        const VD iz = v_div(one, v_add(RP[2], t2));
+        const VD xn = v_mul(v_add(RP[0], t0), iz), yn = v_mul(v_add(RP[1], t1), iz);
+        v_store_interleave(residuals + 2 * i, v_sub(v_fma(vfx, xn, vcx), ux), v_sub(v_fma(vfy, yn, vcy), uy));
+        if (!jacobian)
+            continue;
+        // d(pixel)/dY rows (gx, 0, gxz) and (0, gy, gyz); rotation rows (RP x dY)^T J_l
+        const VD gx = v_mul(vfx, iz), gy = v_mul(vfy, iz);
+        const VD gxz = v_sub(zero, v_mul(gx, xn)), gyz = v_sub(zero, v_mul(gy, yn));
+        const VD ux0 = v_mul(RP[1], gxz), ux1 = v_sub(v_mul(RP[2], gx), v_mul(RP[0], gxz)),
+                 ux2 = v_sub(zero, v_mul(RP[1], gx));
+        const VD uy0 = v_sub(v_mul(RP[1], gyz), v_mul(RP[2], gy)), uy1 = v_sub(zero, v_mul(RP[0], gyz)),
+                 uy2 = v_mul(RP[0], gy);
+        for (int c = 0; c < 3; c++)
+            v_store_interleave(jacobian + c * rows + 2 * i,
+                               v_fma(ux0, Jv[0][c], v_fma(ux1, Jv[1][c], v_mul(ux2, Jv[2][c]))),
+                               v_fma(uy0, Jv[0][c], v_fma(uy1, Jv[1][c], v_mul(uy2, Jv[2][c]))));
+        v_store_interleave(jacobian + 3 * rows + 2 * i, gx, zero);
+        v_store_interleave(jacobian + 4 * rows + 2 * i, zero, gy);
+        v_store_interleave(jacobian + 5 * rows + 2 * i, gxz, gyz);
+    }
+    return i;
+}
+#endif
 
 // All points in one functor with an analytic Jacobian, for ceres::TinySolver. The parameters are
 // x = (w, t) with R = exp(w) R0 about the starting rotation R0, so the rotation Jacobian is
@@ -80,7 +137,16 @@ struct PoseReprojection
         // the camera's scalars in locals: the stores into `jacobian` could otherwise alias them
         const double fx = cam->fx, fy = cam->fy, cx = cam->cx, cy = cam->cy;
         const bool distorted = cam->distorted;
-        for (int i = 0; i < n; i++)
+        int first = 0;
+#if CV_SIMD
+        // (the fixed-size 4-point functor stays scalar: fully unrolled, it costs fewer instructions)
+        if (!distorted && NR == Eigen::Dynamic)
+        {
+            const double tv[3] = {t0, t1, t2};
+            first = projectPointLanes(P, p, n, R, tv, Jl, fx, fy, cx, cy, residuals, jacobian);
+        }
+#endif
+        for (int i = first; i < n; i++)
         {
             const double P0 = P[i][0], P1 = P[i][1], P2 = P[i][2];
             const double RP0 = R[0][0] * P0 + R[0][1] * P1 + R[0][2] * P2;

@@ -5,5 +5,7 @@
 // this unit defines no shared weak symbol.
 #define Eigen poly4_avx2_Eigen
 #define ceres poly4_avx2_ceres
+#define POLY4_SIMD_NAMESPACE hal_poly4_refine_avx2
+#include "simd/intrin_isa.hpp"
 #define POLY4_REFINE_TINY_NAME refineTinyAvx2
 #include "refine_tiny.impl.hpp"
