@@ -25,16 +25,13 @@ double det3(double a, double b, double c, double d, double e, double f, double g
     return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
-// the minor of the symmetric 4x4 A without row i and column j
-double minor3(const double A[4][4], int i, int j)
+// the minor of the symmetric 4x4 A without row i and column j (the other indices from a table: the
+// index loops cost more than the determinant)
+inline double minor3(const double A[4][4], int i, int j)
 {
-    int r[3], c[3];
-    for (int k = 0, m = 0; k < 4; k++)
-        if (k != i)
-            r[m++] = k;
-    for (int k = 0, m = 0; k < 4; k++)
-        if (k != j)
-            c[m++] = k;
+    static const int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+    const int* r = kOthers[i];
+    const int* c = kOthers[j];
     return det3(A[r[0]][c[0]], A[r[0]][c[1]], A[r[0]][c[2]], A[r[1]][c[0]], A[r[1]][c[1]], A[r[1]][c[2]],
                 A[r[2]][c[0]], A[r[2]][c[1]], A[r[2]][c[2]]);
 }
