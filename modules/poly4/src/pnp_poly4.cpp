@@ -293,10 +293,16 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         Poly4Solution sol;
         sol.R = R;
         sol.t = t;
+        // the refinement reports its final squared error (one evaluation of all points fewer)
+        double err = std::numeric_limits<double>::quiet_NaN();
         if (!refined)
-            refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine);
-        bool inFront = false;
-        const double err = reprojectionSquaredError(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
+            refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine, &err);
+        bool inFront = true;
+        if (std::isfinite(err))
+            for (int i = 0; i < n && inFront; i++)
+                inFront = sol.R(2, 0) * P[i][0] + sol.R(2, 1) * P[i][1] + sol.R(2, 2) * P[i][2] + sol.t[2] > 0;
+        else
+            err = reprojectionSquaredError(P.data(), p.data(), n, cam, sol.R, sol.t, &inFront);
         sol.rms = std::sqrt(err / (2 * n));
         if (!inFront || !std::isfinite(sol.rms))
             return;

@@ -22,9 +22,11 @@ with that LossFunction on each point's 2-vector residual. Returns the number of 
 int refinePose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
                double params[6], const RefineSettings& settings);
 
-//! refinePose with the trivial loss on a pose given as R, t (no angle-axis round trip on the way in).
+//! refinePose with the trivial loss on a pose given as R, t (no angle-axis round trip on the way in);
+//! `squaredError`, if given, gets the sum of squared pixel errors at the refined pose (the solver's own
+//! final cost; NaN when the refinement failed and R, t are unchanged).
 int refinePoseRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera, Matx33d& R,
-                 Vec3d& t, const RefineSettings& settings);
+                 Vec3d& t, const RefineSettings& settings, double* squaredError = nullptr);
 
 //! Sum of squared pixel reprojection errors of R, t; `inFront` tells whether every point has camera depth > 0.
 double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,

@@ -275,7 +275,8 @@ using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT>;
 const int kPooledSolverPoints = 2048;
 
 template <int NR>
-int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s)
+int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s,
+               double* squaredError)
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
     PoseSolver<NR> local;
@@ -308,6 +309,8 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
     else
         solver.options.function_tolerance = 0;
     solver.Solve(f, &x);
+    if (squaredError)  // TinySolver's cost is half the squared residual norm, at the x it returns
+        *squaredError = x.allFinite() ? 2 * solver.summary.final_cost : std::numeric_limits<double>::quiet_NaN();
     if (!x.allFinite())
         return solver.summary.iterations;
     Matx33d E;
@@ -320,10 +323,11 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
 }  // namespace
 
 int POLY4_REFINE_TINY_NAME(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                           const RefineSettings& s)
+                           const RefineSettings& s, double* squaredError)
 {
     // a fixed-size problem for 4 points: no allocation inside the solver
-    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s) : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s);
+    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s, squaredError)
+                  : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s, squaredError);
 }
 
 }}}  // namespace cv::poly4::detail
