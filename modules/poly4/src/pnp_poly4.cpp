@@ -180,10 +180,11 @@ public:
         for (int row = 0; row < tuples_ * S; row++)
             if (valid[row])
                 order_.push_back(row);
-        // (stable: equal residuals keep the batch's order; insertion sort for the few solutions of a
-        // small call, where std::stable_sort's temporary buffer was a heap allocation)
+        // (stable: equal residuals keep the batch's order; insertion sort for the 4 rows of a 4-point
+        // call, where std::stable_sort's temporary buffer was a heap allocation; its quadratic cost
+        // and mispredicted exits made the 32 rows of a 10-point call 3 us slower, so no further)
         auto byResidual = [&](int a, int b) { return residuals[a] < residuals[b]; };
-        if (order_.size() <= 64)
+        if (order_.size() <= 8)
             for (size_t q = 1; q < order_.size(); q++)
                 for (size_t k = q; k > 0 && byResidual(order_[k], order_[k - 1]); k--)
                     std::swap(order_[k], order_[k - 1]);
