@@ -29,7 +29,7 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-#if CV_SIMD
+#if CV_SIMD && CV_SIMD_64F  // (double lanes: not on 32-bit ARM NEON)
 using namespace cv::POLY4_SIMD_NAMESPACE;
 typedef v_float64 VD;
 constexpr int kPointLanes = CV_SIMD_WIDTH / 8;
@@ -138,7 +138,7 @@ struct PoseReprojection
         const double fx = cam->fx, fy = cam->fy, cx = cam->cx, cy = cam->cy;
         const bool distorted = cam->distorted;
         int first = 0;
-#if CV_SIMD
+#if CV_SIMD && CV_SIMD_64F
         // (the fixed-size 4-point functor stays scalar: fully unrolled, it costs fewer instructions)
         if (!distorted && NR == Eigen::Dynamic)
         {
