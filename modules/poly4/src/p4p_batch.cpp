@@ -122,6 +122,13 @@ std::atomic<int>& requestedPath()
     return path;
 }
 
+// AVX2 + FMA compiled in and supported by the CPU
+bool avx2Available()
+{
+    static const bool avx2 = compiled(P4P_BATCH_AVX2) && cpuHas(P4P_BATCH_AVX2);
+    return avx2;
+}
+
 // The path a batch of `count` tuples runs on. One 8-lane AVX-512 block costs more than one 4-lane
 // AVX2 block (on this machine 8 x 113 ns against 4 x 170 ns): under AUTO a batch of up to 4
 // tuples, solvePnP's case, takes AVX2.
@@ -131,8 +138,7 @@ int pathFor(int count)
     if (requested != P4P_BATCH_AUTO)
         return requested;
     static const int best = bestSupported();
-    static const bool avx2 = compiled(P4P_BATCH_AVX2) && cpuHas(P4P_BATCH_AVX2);
-    return best == P4P_BATCH_AVX512 && count <= 4 && avx2 ? P4P_BATCH_AVX2 : best;
+    return best == P4P_BATCH_AVX512 && count <= 4 && avx2Available() ? P4P_BATCH_AVX2 : best;
 }
 
 }  // namespace
@@ -177,9 +183,8 @@ int batchPathFor(int count)
 
 bool wideInstructionsAllowed()
 {
-    static const bool avx2 = compiled(P4P_BATCH_AVX2) && cpuHas(P4P_BATCH_AVX2);
     const int requested = requestedPath().load(std::memory_order_relaxed);
-    return avx2 && requested != P4P_BATCH_SCALAR && requested != P4P_BATCH_SIMD128;
+    return avx2Available() && requested != P4P_BATCH_SCALAR && requested != P4P_BATCH_SIMD128;
 }
 
 void forEachBatchRange(int n, const std::function<void(int, int)>& run)

@@ -376,8 +376,9 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
             for (int m = 0; m < 16; m++)
                 cost[m] = v_select(v_eq(bestIndex, vset(m)), inf, cost[m]);
         item.inv = &v;
-        item.ok = item.active = v_and(v.ok, v_lt(best, inf));
+        item.ok = v_and(v.ok, v_lt(best, inf));
         item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
+        item.active = v_and(item.ok, v_gt(item.cost, zero));  // a zero cost is polished already
     }
 }
 
@@ -413,12 +414,6 @@ void finishBlock(const Block& block, int solutions, double out[][14][kLanes])
 // (through a division), so the steps of independent solutions are issued side by side to overlap.
 void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 {
-    for (int q = 0; q < count; q++)
-        for (int s = 0; s < solutions; s++)
-        {
-            PolishItem& item = blocks[q].items[s];
-            item.active = v_and(item.active, v_gt(item.cost, vx_setzero_f64()));
-        }
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
             for (int q = 0; q < count; q++)
