@@ -5,6 +5,7 @@
 // Included by p4p_batch_<isa>.cpp after p4p_batch_kernel.simd.hpp, whose lane helpers it uses; that
 // file defines POLY4_HORN_KERNEL_NAME. See horn_batch_kernel.hpp for the interface.
 #include "horn_batch_kernel.hpp"
+#include "simd/lane_mask.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -42,7 +43,7 @@ V det4v(const V N[4][4])
 
 // R (row-major) and t of each lane into out[0..8] and out[9..11]; `solved` where the adjugate gave
 // a well-conditioned quaternion and the pose is finite
-void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
+void hornLanes(const V P[4][3], const V X[4][3], V out[12], LaneMask& solved)
 {
     const V zero = vx_setzero_f64(), quarter = vset(0.25);
     V pc[3], xc[3];
@@ -95,17 +96,17 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
     const V c0 = det4v(N);
     // Newton from above the largest root, each lane until its step is tiny (as the scalar loop)
     V l = v_mul(vset(0.5), G);
-    V active = v_eq(zero, zero);
+    LaneMask active = lanes_all();
     for (int it = 0; it < 50 && v_check_any(active); it++)
     {
         const V l2 = v_mul(l, l);
         const V f = v_add(v_mul(v_add(l2, c2), l2), v_fma(c1, l, c0));
         const V df = v_add(v_mul(vset(4.0), v_mul(l2, l)), v_fma(v_mul(vset(2.0), c2), l, c1));
-        active = v_and(active, v_ne(df, zero));
+        active = v_and(active, lanes_ne(df, zero));
         const V step = v_div(f, v_select(active, df, vset(1.0)));
         const V next = v_sub(l, step);
         l = v_select(active, next, l);
-        active = v_and(active, v_gt(v_abs(step), v_mul(vset(1e-14), v_abs(next))));
+        active = v_and(active, lanes_gt(v_abs(step), v_mul(vset(1e-14), v_abs(next))));
     }
     V A[4][4];
     for (int a = 0; a < 4; a++)
@@ -123,7 +124,8 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
         q[r] = zero;
     for (int j = 0; j < 4; j++)
     {
-        const V a = v_abs(d[j]), better = v_gt(a, bestAbs);
+        const V a = v_abs(d[j]);
+        const LaneMask better = lanes_gt(a, bestAbs);
         bestAbs = v_select(better, a, bestAbs);
         for (int r = 0; r < 4; r++)
         {
@@ -136,9 +138,9 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
     // |adj| is the product of the three other eigenvalue gaps, each up to G
     const V G3 = v_mul(v_mul(G, G), G);
     // (four coincident points, up to rounding, admit any rotation: left to the caller's check)
-    const V spread = v_and(v_gt(Gp, v_mul(vset(1e-24), sizeP)), v_gt(Gx, v_mul(vset(1e-24), sizeX)));
-    solved = v_and(v_and(spread, v_lt(G, inf)), v_and(v_gt(bestAbs, zero), v_lt(bestAbs, inf)));
-    solved = v_and(solved, v_and(v_lt(v_abs(l), inf), v_gt(v_sqrt(q2), v_mul(vset(1e-6), G3))));
+    const LaneMask spread = v_and(lanes_gt(Gp, v_mul(vset(1e-24), sizeP)), lanes_gt(Gx, v_mul(vset(1e-24), sizeX)));
+    solved = v_and(v_and(spread, lanes_lt(G, inf)), v_and(lanes_gt(bestAbs, zero), lanes_lt(bestAbs, inf)));
+    solved = v_and(solved, v_and(lanes_lt(v_abs(l), inf), lanes_gt(v_sqrt(q2), v_mul(vset(1e-6), G3))));
     const V s = v_div(vset(1.0), q2);
     const V &w = q[0], &x = q[1], &y = q[2], &z = q[3];
     const V two = vset(2.0);
@@ -158,7 +160,7 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], V& solved)
     {
         const V Rp = v_add(v_add(v_mul(out[3 * r], pc[0]), v_mul(out[3 * r + 1], pc[1])), v_mul(out[3 * r + 2], pc[2]));
         out[9 + r] = v_sub(xc[r], Rp);
-        solved = v_and(solved, v_lt(v_abs(out[9 + r]), inf));
+        solved = v_and(solved, lanes_lt(v_abs(out[9 + r]), inf));
     }
 }
 
@@ -175,7 +177,8 @@ void POLY4_HORN_KERNEL_NAME(const HornBatchKernelArgs& args)
     for (int start = 0; start < args.count; start += kLanes)
     {
         const int lanes = std::min(args.count - start, kLanes);
-        V P[4][3], X[4][3], pose[12], solved;
+        V P[4][3], X[4][3], pose[12];
+        LaneMask solved;
         if (lanes == kLanes && args.solutions == 1)  // one object 4-tuple per row: gathers at a stride of 12
             for (int k = 0; k < 12; k++)
             {

@@ -5,6 +5,7 @@
 // mask and v_select: no branch depends on a lane. See p4p_batch_kernel.hpp for what it computes.
 #include "p4p_batch_kernel.hpp"
 #include "scalar_ops.hpp"
+#include "simd/lane_mask.hpp"
 
 namespace cv { namespace POLY4_SIMD_NAMESPACE {
 
@@ -57,7 +58,7 @@ struct LaneInvariants
     V cosSign[3];  // sign of L_i . L_3
     V along[3];    // |L_3| / (L_i . L_3): camera point i is z_i * sqrt(scale2) * along_i * L_i
     V along3;      // 1 / |L_3|
-    V ok;          // all-ones where the invariants exist
+    LaneMask ok;   // lanes where the invariants exist
 };
 
 // computeP4PInvariants, lane-wise, without normalizing the rays: b and d are ratios of dot products
@@ -67,12 +68,12 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
 {
     LaneInvariants v;
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
-    v.ok = v_eq(zero, zero);
+    v.ok = lanes_all();
     V n2[4];
     for (int i = 0; i < 4; i++)
     {
         n2[i] = dot3(L[i], L[i]);
-        v.ok = v_and(v.ok, v_and(v_gt(n2[i], zero), v_lt(n2[i], inf)));
+        v.ok = v_and(v.ok, v_and(lanes_gt(n2[i], zero), lanes_lt(n2[i], inf)));
     }
     V scale2 = zero;
     for (int i = 0; i < 3; i++)
@@ -89,7 +90,7 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
         scale2 = v_add(scale2, v_add(v.a[i], v.c[i]));
     }
     scale2 = v_mul(scale2, vset(1.0 / 6));
-    v.ok = v_and(v.ok, v_and(v_gt(scale2, zero), v_lt(scale2, inf)));
+    v.ok = v_and(v.ok, v_and(lanes_gt(scale2, zero), lanes_lt(scale2, inf)));
     v.scale2 = scale2;
     const V invScale2 = v_div(vset(1.0), scale2);
     const V len3 = v_sqrt(n2[3]);
@@ -101,8 +102,8 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
         v.c[i] = v_mul(v.c[i], invScale2);
         const V s = dot3(L[i], L[3]);
         // |cos| >= minCosine without a square root
-        v.ok = v_and(v.ok, v_ge(sq(s), v_mul(vset(minCosine * minCosine), v_mul(n2[i], n2[3]))));
-        v.cosSign[i] = v_select(v_lt(s, zero), vset(-1.0), vset(1.0));
+        v.ok = v_and(v.ok, lanes_ge(sq(s), v_mul(vset(minCosine * minCosine), v_mul(n2[i], n2[3]))));
+        v.cosSign[i] = v_select(lanes_lt(s, zero), vset(-1.0), vset(1.0));
         inv3[i] = v_div(vset(1.0), s);
         v.b[i] = v_mul(v_mul(n2[i], n2[3]), sq(inv3[i]));
         v.along[i] = v_mul(len3, inv3[i]);
@@ -121,17 +122,17 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
 {
     const V zero = vx_setzero_f64();
     const V scale = v_max(v_abs(X[0]), v_max(v_abs(X[1]), v_abs(X[2])));
-    const V quadratic = v_gt(v_abs(X[2]), v_mul(vset(1e-14), scale));
+    const LaneMask quadratic = lanes_gt(v_abs(X[2]), v_mul(vset(1e-14), scale));
     const V disc = v_max(v_sub(v_mul(X[1], X[1]), v_mul(vset(4.0), v_mul(X[2], X[0]))), zero);
     const V root = v_sqrt(disc);
-    const V q = v_mul(vset(-0.5), v_add(X[1], v_select(v_lt(X[1], zero), v_sub(zero, root), root)));
+    const V q = v_mul(vset(-0.5), v_add(X[1], v_select(lanes_lt(X[1], zero), v_sub(zero, root), root)));
     // q / X2 and X0 / q from one division by q X2; the linear root -X0 / X1 shares it
-    const V qNonZero = v_ne(q, zero);
+    const LaneMask qNonZero = lanes_ne(q, zero);
     const V den = v_select(quadratic, v_select(qNonZero, v_mul(q, X[2]), X[2]), X[1]);
     const V inv = v_div(vset(1.0), den);
     const V q0 = v_select(qNonZero, v_mul(v_mul(q, q), inv), v_mul(q, inv));
     const V q1 = v_select(qNonZero, v_mul(v_mul(X[0], X[2]), inv), q0);
-    const V linear = v_select(v_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
+    const V linear = v_select(lanes_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
     r0 = v_select(quadratic, q0, linear);
     r1 = v_select(quadratic, q1, linear);
 }
@@ -166,7 +167,7 @@ inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 // one division and a short dependency chain, where LDL^T chains four divisions one after the other
 // (the polish is latency-bound). `ok`: det N > 0 and finite, as for the positive definite N of the
 // polish; the step is inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
-inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], V& ok)
+inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], LaneMask& ok)
 {
     const V s0 = v_sub(v_mul(N[0][0], N[1][1]), v_mul(N[1][0], N[0][1]));
     const V s1 = v_sub(v_mul(N[0][0], N[1][2]), v_mul(N[1][0], N[0][2]));
@@ -183,7 +184,7 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], V& ok)
     const V det = v_add(v_add(v_sub(v_mul(s0, c5), v_mul(s1, c4)), v_add(v_mul(s2, c3), v_mul(s3, c2))),
                         v_sub(v_mul(s5, c0), v_mul(s4, c1)));
     const V inv = v_div(vset(1.0), det);  // off the chain of the adjugate products below
-    ok = v_and(v_gt(det, vx_setzero_f64()), v_lt(det, vset(HUGE_VAL)));
+    ok = v_and(lanes_gt(det, vx_setzero_f64()), lanes_lt(det, vset(HUGE_VAL)));
     // the upper triangle of adj N (symmetric as N is)
     const V a00 = v_add(v_sub(v_mul(N[1][1], c5), v_mul(N[1][2], c4)), v_mul(N[1][3], c3));
     const V a01 = v_sub(v_sub(v_mul(N[0][2], c4), v_mul(N[0][1], c5)), v_mul(N[0][3], c3));
@@ -206,8 +207,9 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], V& ok)
 struct PolishItem
 {
     const LaneInvariants* inv;
-    V z[4], r[6], cost, active;
-    V ok;  // lanes where the solution exists (kept by the polish)
+    V z[4], r[6], cost;
+    LaneMask active;
+    LaneMask ok;  // lanes where the solution exists (kept by the polish)
 };
 
 // One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
@@ -219,7 +221,7 @@ void polishStep(PolishItem& item)
     V* z = item.z;
     V* r = item.r;
     V& cost = item.cost;
-    V& active = item.active;
+    LaneMask& active = item.active;
     const V zero = vx_setzero_f64();
     // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
     // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
@@ -249,7 +251,8 @@ void polishStep(PolishItem& item)
     const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
     for (int m = 0; m < 4; m++)
         N[m][m] = v_add(N[m][m], damping);
-    V step[4], spd;
+    V step[4];
+    LaneMask spd;
     solveSymmetric4(N, g, step, spd);
     V znew[4], rnew[6];
     for (int m = 0; m < 4; m++)
@@ -261,14 +264,14 @@ void polishStep(PolishItem& item)
         stepNorm = v_max(stepNorm, v_abs(step[m]));
         zNorm = v_max(zNorm, v_abs(z[m]));
     }
-    const V tiny = v_and(v_le(stepNorm, v_mul(vset(2e-6), zNorm)), v_lt(newCost, vset(HUGE_VAL)));
-    const V accept = v_and(v_and(active, spd), v_or(v_lt(newCost, cost), tiny));
+    const LaneMask tiny = v_and(lanes_le(stepNorm, v_mul(vset(2e-6), zNorm)), lanes_lt(newCost, vset(HUGE_VAL)));
+    const LaneMask accept = v_and(v_and(active, spd), v_or(lanes_lt(newCost, cost), tiny));
     for (int m = 0; m < 4; m++)
         z[m] = v_select(accept, znew[m], z[m]);
     for (int e = 0; e < 6; e++)
         r[e] = v_select(accept, rnew[e], r[e]);
     cost = v_select(accept, newCost, cost);
-    active = v_and(accept, v_gt(cost, zero));
+    active = v_and(accept, lanes_gt(cost, zero));
 }
 
 // One block of kLanes tuples between the formula and the output: its invariants, rays, and the
@@ -294,7 +297,7 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         for (int k = 0; k < 3; k++)
             nanIfNotFinite = v_fma(P[i][k], zero, v_fma(L[i][k], zero, nanIfNotFinite));
     v = invariants(P, L, minCosine);
-    v.ok = v_and(v.ok, v_eq(nanIfNotFinite, zero));
+    v.ok = v_and(v.ok, lanes_eq(nanIfNotFinite, zero));
 
     V X[4][3];
     quadricCoefficients(v.a, v.b, v.c, v.d, X);
@@ -360,7 +363,7 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         V best = inf, bestIndex = vset(-1.0);
         for (int m = 0; m < 16; m++)
         {
-            const V better = v_lt(cost[m], best);
+            const LaneMask better = lanes_lt(cost[m], best);
             best = v_select(better, cost[m], best);
             bestIndex = v_select(better, vset(m), bestIndex);
         }
@@ -368,17 +371,17 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         V rest = bestIndex;
         for (int i = 3; i >= 0; i--)
         {
-            const V bit = v_ge(rest, vset(1 << i));
+            const LaneMask bit = lanes_ge(rest, vset(1 << i));
             rest = v_sub(rest, v_select(bit, vset(1 << i), zero));
             item.z[i] = v_select(bit, zr[i][1], zr[i][0]);
         }
         if (s + 1 < solutions)
             for (int m = 0; m < 16; m++)
-                cost[m] = v_select(v_eq(bestIndex, vset(m)), inf, cost[m]);
+                cost[m] = v_select(lanes_eq(bestIndex, vset(m)), inf, cost[m]);
         item.inv = &v;
-        item.ok = v_and(v.ok, v_lt(best, inf));
+        item.ok = v_and(v.ok, lanes_lt(best, inf));
         item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
-        item.active = v_and(item.ok, v_gt(item.cost, zero));  // a zero cost is polished already
+        item.active = v_and(item.ok, lanes_gt(item.cost, zero));  // a zero cost is polished already
     }
 }
 
@@ -394,11 +397,11 @@ void finishBlock(const Block& block, int solutions, double out[][14][kLanes])
         const PolishItem& item = block.items[s];
         const V* z = item.z;
         // camera-frame points: z_i is the depth along L_3, X_i = z_i sqrt(scale2) |L_3| / (L_i . L_3) L_i
-        V ok = v_and(item.ok, v_gt(z[3], zero));
+        LaneMask ok = v_and(item.ok, lanes_gt(z[3], zero));
         V lambda[4];
         for (int i = 0; i < 3; i++)
         {
-            ok = v_and(ok, v_gt(v_mul(z[i], v.cosSign[i]), zero));
+            ok = v_and(ok, lanes_gt(v_mul(z[i], v.cosSign[i]), zero));
             lambda[i] = v_mul(v_mul(z[i], scale), v.along[i]);
         }
         lambda[3] = v_mul(v_mul(z[3], scale), v.along3);
