@@ -250,6 +250,34 @@ TEST(Poly4_Batch, degenerate_tuples_are_invalid)
     }
 }
 
+// The kernels have no separate finiteness check: a NaN or an infinity in any of the 24 inputs of a
+// tuple has to fail the invariants' own checks, on every path, for solveP4PBatch to name that tuple.
+TEST(Poly4_Batch, every_non_finite_coordinate_is_named)
+{
+    Mat P, L;
+    randomQuads(11, 0.0, 21, P, L);  // 11 tuples: a full block and a tail on every path
+    std::vector<int> paths = supportedSimdPaths();
+    paths.push_back(poly4::P4P_BATCH_SCALAR);
+    const double bad[] = {std::numeric_limits<double>::quiet_NaN(), HUGE_VAL, -HUGE_VAL};
+    const int saved = poly4::getP4PBatchPath();
+    for (int path : paths)
+    {
+        poly4::setP4PBatchPath(path);
+        for (int coordinate = 0; coordinate < 24; coordinate++)
+            for (double value : bad)
+                for (int tuple : {2, 10})
+                {
+                    Mat Pb = P.clone(), Lb = L.clone(), X, E;
+                    (coordinate < 12 ? Pb : Lb).at<double>(tuple, coordinate % 12) = value;
+                    const std::string expected = "NaN or Inf in 4-tuple " + std::to_string(tuple);
+                    SCOPED_TRACE(std::string(poly4::p4pBatchPathName(path)) + " coordinate " + std::to_string(coordinate) +
+                                 " value " + std::to_string(value));
+                    expectCvError([&] { poly4::solveP4PBatch(Pb, Lb, X, E); }, expected.c_str());
+                }
+    }
+    poly4::setP4PBatchPath(saved);
+}
+
 TEST(Poly4_Batch, bad_arguments)
 {
     Mat P, L, X, E;

@@ -292,12 +292,9 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         for (int k = 0; k < 3; k++)
             block.L[i][k] = L[i][k];
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
-    V nanIfNotFinite = zero;  // x * 0 is 0 for finite x, NaN for an infinity or a NaN
-    for (int i = 0; i < 4; i++)
-        for (int k = 0; k < 3; k++)
-            nanIfNotFinite = v_fma(P[i][k], zero, v_fma(L[i][k], zero, nanIfNotFinite));
+    // a NaN or an infinity among the inputs fails v.ok by itself: every coordinate of P enters the
+    // squared distances summed into scale2 (NaN or +inf then), every coordinate of L its |L_i|^2
     v = invariants(P, L, minCosine);
-    v.ok = v_and(v.ok, lanes_eq(nanIfNotFinite, zero));
 
     V X[4][3];
     quadricCoefficients(v.a, v.b, v.c, v.d, X);
