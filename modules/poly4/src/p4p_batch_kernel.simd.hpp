@@ -51,6 +51,15 @@ constexpr int kBlocksInFlight = 2;
 inline V vset(double v) { return vx_setall_f64(v); }
 inline V dot3(const V a[3], const V b[3]) { return v_add(v_add(v_mul(a[0], b[0]), v_mul(a[1], b[1])), v_mul(a[2], b[2])); }
 inline V sq(const V& a) { return v_mul(a, a); }
+// +inf in the NaN lanes of x: x86's min returns its second operand when either one is NaN
+inline V nanToInf(const V& x)
+{
+#if CV_SSE2 || CV_AVX2 || CV_AVX_512F
+    return v_min(x, vset(HUGE_VAL));
+#else
+    return v_select(lanes_eq(x, x), x, vset(HUGE_VAL));
+#endif
+}
 
 struct LaneInvariants
 {
@@ -334,8 +343,7 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
                 ec[i][2 * si + s3] = sq(v_fma(cross, zr[3][s3], v_add(base, z3sq[s3])));  // residualC
         }
     }
-    // cost[m], bit i of m the root of z_i: partial sums shared along the bits (a NaN cost never wins
-    // the strict comparisons below, so it ranks last without a check)
+    // cost[m], bit i of m the root of z_i: partial sums shared along the bits
     V costA[8], costC[16];
     for (int m = 0; m < 8; m++)
     {
@@ -355,15 +363,23 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         cost[m] = v_add(costA[m & 7], costC[m]);
     for (int s = 0; s < solutions; s++)
     {
-        // the s-th best combination: the first minimum of the costs not taken yet; its index's bits
-        // pick the roots
-        V best = inf, bestIndex = vset(-1.0);
+        // the s-th best combination: the first minimum of the costs not taken yet, from a tree of
+        // pairwise minima over neighbouring indices (4 compares deep, not 16; at a tie the lower index
+        // wins, as in a scan); a NaN cost counts as +inf. Its index's bits pick the roots.
+        V c[16], id[16];
         for (int m = 0; m < 16; m++)
         {
-            const LaneMask better = lanes_lt(cost[m], best);
-            best = v_select(better, cost[m], best);
-            bestIndex = v_select(better, vset(m), bestIndex);
+            c[m] = nanToInf(cost[m]);
+            id[m] = vset(m);
         }
+        for (int w = 8; w >= 1; w /= 2)
+            for (int m = 0; m < w; m++)
+            {
+                const LaneMask better = lanes_lt(c[2 * m + 1], c[2 * m]);
+                c[m] = v_select(better, c[2 * m + 1], c[2 * m]);
+                id[m] = v_select(better, id[2 * m + 1], id[2 * m]);
+            }
+        const V best = c[0], bestIndex = id[0];
         PolishItem& item = block.items[s];
         V rest = bestIndex;
         for (int i = 3; i >= 0; i--)
