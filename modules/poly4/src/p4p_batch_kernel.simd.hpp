@@ -365,32 +365,34 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
     {
         // the s-th best combination: the first minimum of the costs not taken yet, from a tree of
         // pairwise minima over neighbouring indices (4 compares deep, not 16; at a tie the lower index
-        // wins, as in a scan); a NaN cost counts as +inf. Its index's bits pick the roots.
-        V c[16], id[16];
+        // wins, as in a scan); a NaN cost counts as +inf. The pairs of level i differ in bit i of the
+        // index, the root of z_i: the winners' depths are picked along the tree, and the index itself
+        // is only followed when a later solution has to skip it.
+        const bool skipLater = s + 1 < solutions;
+        V c[16], id[16], zs[4][8];
         for (int m = 0; m < 16; m++)
         {
             c[m] = nanToInf(cost[m]);
             id[m] = vset(m);
         }
-        for (int w = 8; w >= 1; w /= 2)
+        for (int w = 8, level = 0; w >= 1; w /= 2, level++)
             for (int m = 0; m < w; m++)
             {
                 const LaneMask better = lanes_lt(c[2 * m + 1], c[2 * m]);
                 c[m] = v_select(better, c[2 * m + 1], c[2 * m]);
-                id[m] = v_select(better, id[2 * m + 1], id[2 * m]);
+                if (skipLater)
+                    id[m] = v_select(better, id[2 * m + 1], id[2 * m]);
+                for (int i = 0; i < level; i++)
+                    zs[i][m] = v_select(better, zs[i][2 * m + 1], zs[i][2 * m]);
+                zs[level][m] = v_select(better, zr[level][1], zr[level][0]);
             }
-        const V best = c[0], bestIndex = id[0];
+        const V best = c[0];
         PolishItem& item = block.items[s];
-        V rest = bestIndex;
-        for (int i = 3; i >= 0; i--)
-        {
-            const LaneMask bit = lanes_ge(rest, vset(1 << i));
-            rest = v_sub(rest, v_select(bit, vset(1 << i), zero));
-            item.z[i] = v_select(bit, zr[i][1], zr[i][0]);
-        }
-        if (s + 1 < solutions)
+        for (int i = 0; i < 4; i++)
+            item.z[i] = zs[i][0];
+        if (skipLater)
             for (int m = 0; m < 16; m++)
-                cost[m] = v_select(lanes_eq(bestIndex, vset(m)), inf, cost[m]);
+                cost[m] = v_select(lanes_eq(id[0], vset(m)), inf, cost[m]);
         item.inv = &v;
         item.ok = v_and(v.ok, lanes_lt(best, inf));
         item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
