@@ -6,6 +6,7 @@
 #include "p4p_batch_kernel.hpp"
 #include "scalar_ops.hpp"
 #include "simd/lane_mask.hpp"
+#include <cstring>
 
 namespace cv { namespace POLY4_SIMD_NAMESPACE {
 
@@ -400,9 +401,10 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
     }
 }
 
-// The polished solutions of a block as output rows: out[s][0..11] the camera points of solution s,
-// out[s][12] its residual, out[s][13] validity.
-void finishBlock(const Block& block, int solutions, double out[][14][kLanes])
+// The polished solutions of a block, written as the output rows of its first `lanes` tuples (row
+// (begin + l) * solutions + s: 12 coordinates of camera points, the residual, validity). The 12
+// coordinates leave the lanes as three 4-channel interleaves, whose 4-number pieces are the rows.
+void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& args, int begin, int lanes)
 {
     const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     const LaneInvariants& v = block.v;
@@ -420,11 +422,24 @@ void finishBlock(const Block& block, int solutions, double out[][14][kLanes])
             lambda[i] = v_mul(v_mul(z[i], scale), v.along[i]);
         }
         lambda[3] = v_mul(v_mul(z[3], scale), v.along3);
+        V coordinates[12];
         for (int i = 0; i < 4; i++)
             for (int k = 0; k < 3; k++)
-                v_store(out[s][3 * i + k], v_select(ok, v_mul(block.L[i][k], lambda[i]), zero));
-        v_store(out[s][12], v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf));
-        v_store(out[s][13], v_select(ok, vset(1.0), zero));
+                coordinates[3 * i + k] = v_select(ok, v_mul(block.L[i][k], lambda[i]), zero);
+        alignas(64) double pieces[3][4 * kLanes], residual[kLanes], valid[kLanes];
+        for (int p = 0; p < 3; p++)
+            v_store_interleave(pieces[p], coordinates[4 * p], coordinates[4 * p + 1], coordinates[4 * p + 2],
+                               coordinates[4 * p + 3]);
+        v_store(residual, v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf));
+        v_store(valid, v_select(ok, vset(1.0), zero));
+        for (int l = 0; l < lanes; l++)
+        {
+            const int row = (begin + l) * solutions + s;
+            for (int p = 0; p < 3; p++)
+                std::memcpy(args.cameraPoints + 12 * row + 4 * p, pieces[p] + 4 * l, 4 * sizeof(double));
+            args.residuals[row] = residual[l];
+            args.valid[row] = valid[l] != 0 ? 1 : 0;
+        }
     }
 }
 
@@ -444,7 +459,6 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
 {
     const int S = args.solutions;
     alignas(64) double in[24][kLanes];
-    alignas(64) double out[16][14][kLanes];
     // structure of arrays: a full block gathers coordinate k of its kLanes tuples (stride 12) straight
     // into registers, a short tail goes through `in` and repeats its last tuple in the unused lanes
     alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
@@ -495,16 +509,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
         polishBlocks(blocks, count, S, args.polishIterations);
         for (int q = 0; q < count; q++)
         {
-            finishBlock(blocks[q], S, out);
-            for (int l = 0; l < lanes[q]; l++)
-                for (int s = 0; s < S; s++)
-                {
-                    const int row = (begin[q] + l) * S + s;
-                    for (int k = 0; k < 12; k++)
-                        args.cameraPoints[12 * row + k] = out[s][k][l];
-                    args.residuals[row] = out[s][12][l];
-                    args.valid[row] = out[s][13][l] != 0 ? 1 : 0;
-                }
+            finishBlock(blocks[q], S, args, begin[q], lanes[q]);
         }
     }
 }
