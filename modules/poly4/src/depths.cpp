@@ -7,7 +7,7 @@ namespace cv { namespace poly4 {
 
 namespace {
 
-const double kTinyStep = 1e-6;  // relative step always taken by the polish (p4p_batch_kernel.simd.hpp too)
+const double kTinyStep = 1e-6;  // relative step (2-norms) always taken by the polish (p4p_batch_kernel.simd.hpp too)
 
 // Both roots of X2 x^2 + X1 x + X0 in the cancellation-free form; a negative discriminant (noise)
 // is clamped to a double root, a vanishing leading coefficient gives the linear root twice.
@@ -56,9 +56,10 @@ void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
                 JtJ(a, b) = JtJ(b, a) = s;
             }
         }
-        const double damping = 1e-12 * (JtJ(0, 0) + JtJ(1, 1) + JtJ(2, 2) + JtJ(3, 3));
+        // a little damping, relative to each diagonal entry (p4p_batch_kernel.simd.hpp too): near-singular
+        // J^T J stay positive definite, and both solvers take the step
         for (int a = 0; a < 4; a++)
-            JtJ(a, a) += damping;
+            JtJ(a, a) *= 1 + 1e-12;
         Vec4d step;
         if (!solve(JtJ, Jtr, step, DECOMP_CHOLESKY))
             break;
@@ -68,13 +69,13 @@ void polishDepths(const P4PInvariants& inv, double z[4], int iterations)
         const double newCost = detail::equations4SumSquares(inv, znew);
         // near a minimum the cost cannot tell steps below ~1e-8 apart: take those regardless, so that
         // the polish converges to the stationary point instead of stopping on rounding noise
-        double stepNorm = 0, zNorm = 0;
+        double stepNorm2 = 0, zNorm2 = 0;
         for (int a = 0; a < 4; a++)
         {
-            stepNorm = std::max(stepNorm, std::abs(step[a]));
-            zNorm = std::max(zNorm, std::abs(z[a]));
+            stepNorm2 += step[a] * step[a];
+            zNorm2 += z[a] * z[a];
         }
-        if (!(newCost < cost) && !(stepNorm <= kTinyStep * zNorm && std::isfinite(newCost)))
+        if (!(newCost < cost) && !(stepNorm2 <= kTinyStep * kTinyStep * zNorm2 && std::isfinite(newCost)))
             break;
         std::copy(znew, znew + 4, z);
         cost = newCost;

@@ -65,6 +65,7 @@ inline V nanToInf(const V& x)
 struct LaneInvariants
 {
     V a[3], b[3], c[3], d[3], scale2;
+    V twoD[3];     // 2 d_i
     V cosSign[3];  // sign of L_i . L_3
     V along[3];    // |L_3| / (L_i . L_3): camera point i is z_i * sqrt(scale2) * along_i * L_i
     V along3;      // 1 / |L_3|
@@ -122,6 +123,7 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
     {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
         v.d[i] = v_mul(v_mul(dot3(L[j], L[k]), n2[3]), v_mul(inv3[j], inv3[k]));
+        v.twoD[i] = v_add(v.d[i], v.d[i]);
     }
     return v;
 }
@@ -148,36 +150,39 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
 }
 
 // the two kinds of equation (4), lane-wise: a_i involves only z_j, z_k; c_i only z_i, z_3
+// (Horner in z_j and z_i: five and three operations, three deep)
 inline V residualA(const LaneInvariants& v, int i, const V& zj, const V& zk)
 {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
-    return v_sub(v_sub(v_add(v_mul(v_mul(v.b[j], zj), zj), v_mul(v_mul(v.b[k], zk), zk)),
-                       v_mul(v_mul(v_mul(vset(2.0), v.d[i]), zj), zk)),
-                 v.a[i]);
+    // zj (b_j zj - 2 d_i zk) + (b_k zk^2 - a_i)
+    return v_fma(zj, fms(v.b[j], zj, v_mul(v.twoD[i], zk)), fms(v_mul(v.b[k], zk), zk, v.a[i]));
 }
 
-inline V residualC(const LaneInvariants& v, int i, const V& zi, const V& z3)
+inline V residualC(const LaneInvariants& v, int i, const V& zi, const V& z3, const V& twoZ3)
 {
-    return v_sub(v_sub(v_add(v_mul(z3, z3), v_mul(v_mul(v.b[i], zi), zi)), v_mul(v_mul(vset(2.0), zi), z3)), v.c[i]);
+    // zi (b_i zi - 2 z3) + (z3^2 - c_i)
+    return v_fma(zi, fms(v.b[i], zi, twoZ3), fms(z3, z3, v.c[i]));
 }
 
 // the six residuals of equations (4) (p4pEquationResiduals) and their sum of squares
 inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 {
+    const V twoZ3 = v_add(z[3], z[3]);
     for (int i = 0; i < 3; i++)
     {
         r[i] = residualA(v, i, z[(i + 1) % 3], z[(i + 2) % 3]);
-        r[3 + i] = residualC(v, i, z[i], z[3]);
+        r[3 + i] = residualC(v, i, z[i], z[3], twoZ3);
     }
     // a tree, not a chain: the polish waits for this sum
     return v_add(v_add(v_fma(r[0], r[0], sq(r[1])), v_fma(r[2], r[2], sq(r[3]))), v_fma(r[4], r[4], sq(r[5])));
 }
 
 // N x = g for a symmetric 4x4 N by its adjugate (Laplace expansion in complementary 2x2 minors):
-// one division and a short dependency chain, where LDL^T chains four divisions one after the other
-// (the polish is latency-bound). `ok`: det N > 0 and finite, as for the positive definite N of the
-// polish; the step is inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
-inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], LaneMask& ok)
+// x = u / det N with u = adj(N) g, returned as u and 1 / det N, which the caller folds into its own
+// products. One division and a short dependency chain, where LDL^T chains four divisions one after
+// the other. `ok`: det N > 0 and finite, as for the positive definite N of the polish; the step is
+// inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
+inline void solveSymmetric4(const V N[4][4], const V g[4], V u[4], V& inv, LaneMask& ok)
 {
     const V s0 = v_sub(v_mul(N[0][0], N[1][1]), v_mul(N[1][0], N[0][1]));
     const V s1 = v_sub(v_mul(N[0][0], N[1][2]), v_mul(N[1][0], N[0][2]));
@@ -193,7 +198,7 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], LaneMask& ok)
     const V c0 = v_sub(v_mul(N[2][0], N[3][1]), v_mul(N[3][0], N[2][1]));
     const V det = v_add(v_add(v_sub(v_mul(s0, c5), v_mul(s1, c4)), v_add(v_mul(s2, c3), v_mul(s3, c2))),
                         v_sub(v_mul(s5, c0), v_mul(s4, c1)));
-    const V inv = v_div(vset(1.0), det);  // off the chain of the adjugate products below
+    inv = v_div(vset(1.0), det);  // off the chain of the adjugate products below
     ok = v_and(lanes_gt(det, vx_setzero_f64()), lanes_lt(det, vset(HUGE_VAL)));
     // the upper triangle of adj N (symmetric as N is)
     const V a00 = v_add(v_sub(v_mul(N[1][1], c5), v_mul(N[1][2], c4)), v_mul(N[1][3], c3));
@@ -206,10 +211,10 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V x[4], LaneMask& ok)
     const V a22 = v_add(v_sub(v_mul(N[3][0], s4), v_mul(N[3][1], s2)), v_mul(N[3][3], s0));
     const V a23 = v_sub(v_sub(v_mul(N[2][1], s2), v_mul(N[2][0], s4)), v_mul(N[2][3], s0));
     const V a33 = v_add(v_sub(v_mul(N[2][0], s3), v_mul(N[2][1], s1)), v_mul(N[2][2], s0));
-    x[0] = v_mul(v_add(v_add(v_mul(a00, g[0]), v_mul(a01, g[1])), v_add(v_mul(a02, g[2]), v_mul(a03, g[3]))), inv);
-    x[1] = v_mul(v_add(v_add(v_mul(a01, g[0]), v_mul(a11, g[1])), v_add(v_mul(a12, g[2]), v_mul(a13, g[3]))), inv);
-    x[2] = v_mul(v_add(v_add(v_mul(a02, g[0]), v_mul(a12, g[1])), v_add(v_mul(a22, g[2]), v_mul(a23, g[3]))), inv);
-    x[3] = v_mul(v_add(v_add(v_mul(a03, g[0]), v_mul(a13, g[1])), v_add(v_mul(a23, g[2]), v_mul(a33, g[3]))), inv);
+    u[0] = v_add(v_add(v_mul(a00, g[0]), v_mul(a01, g[1])), v_add(v_mul(a02, g[2]), v_mul(a03, g[3])));
+    u[1] = v_add(v_add(v_mul(a01, g[0]), v_mul(a11, g[1])), v_add(v_mul(a12, g[2]), v_mul(a13, g[3])));
+    u[2] = v_add(v_add(v_mul(a02, g[0]), v_mul(a12, g[1])), v_add(v_mul(a22, g[2]), v_mul(a23, g[3])));
+    u[3] = v_add(v_add(v_mul(a03, g[0]), v_mul(a13, g[1])), v_add(v_mul(a23, g[2]), v_mul(a33, g[3])));
 }
 
 // One solution of a block under the polish: depths, residuals of (4), their cost, and the lanes still
@@ -258,23 +263,22 @@ void polishStep(PolishItem& item)
             N[m][n] = N[n][m] = v_mul(A[3 - m - n], B[3 - m - n]);
     N[3][3] = v_add(v_add(sq(D[0]), sq(D[1])), sq(D[2]));
     g[3] = v_add(v_add(v_mul(D[0], r[3]), v_mul(D[1], r[4])), v_mul(D[2], r[5]));
-    const V damping = v_mul(vset(1e-12), v_add(v_add(N[0][0], N[1][1]), v_add(N[2][2], N[3][3])));
+    // a little damping (as in depths.cpp), relative to each diagonal entry: near-singular N stay
+    // positive definite, so that both the adjugate and depths.cpp's Cholesky take their step
     for (int m = 0; m < 4; m++)
-        N[m][m] = v_add(N[m][m], damping);
-    V step[4];
+        N[m][m] = v_mul(N[m][m], vset(1 + 1e-12));
+    V u[4], inv;
     LaneMask spd;
-    solveSymmetric4(N, g, step, spd);
+    solveSymmetric4(N, g, u, inv, spd);
+    // the step is -h u, h = inv / 2; tiny: |step|_2 <= 1e-6 |z|_2 (kTinyStep of depths.cpp)
+    const V h = v_mul(vset(-0.5), inv);
     V znew[4], rnew[6];
     for (int m = 0; m < 4; m++)
-        znew[m] = v_fma(vset(-0.5), step[m], z[m]);
+        znew[m] = v_fma(h, u[m], z[m]);
     const V newCost = equations4(v, znew, rnew);
-    V stepNorm = v_abs(step[0]), zNorm = v_abs(z[0]);  // stepNorm: twice the step's
-    for (int m = 1; m < 4; m++)
-    {
-        stepNorm = v_max(stepNorm, v_abs(step[m]));
-        zNorm = v_max(zNorm, v_abs(z[m]));
-    }
-    const LaneMask tiny = v_and(lanes_le(stepNorm, v_mul(vset(2e-6), zNorm)), lanes_lt(newCost, vset(HUGE_VAL)));
+    const V u2 = v_add(v_fma(u[0], u[0], sq(u[1])), v_fma(u[2], u[2], sq(u[3])));
+    const V z2 = v_add(v_fma(z[0], z[0], sq(z[1])), v_fma(z[2], z[2], sq(z[3])));
+    const LaneMask tiny = v_and(lanes_le(v_mul(sq(h), u2), v_mul(vset(1e-12), z2)), lanes_lt(newCost, vset(HUGE_VAL)));
     const LaneMask accept = v_and(v_and(active, spd), v_or(lanes_lt(newCost, cost), tiny));
     for (int m = 0; m < 4; m++)
         z[m] = v_select(accept, znew[m], z[m]);
