@@ -150,28 +150,29 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
 }
 
 // the two kinds of equation (4), lane-wise: a_i involves only z_j, z_k; c_i only z_i, z_3
-// (Horner in z_j and z_i: five and three operations, three deep)
-inline V residualA(const LaneInvariants& v, int i, const V& zj, const V& zk)
+// (Horner in z_j and z_i, from bz_m = b_m z_m: three operations each, three deep)
+inline V residualA(const LaneInvariants& v, int i, const V z[4], const V bz[3])
 {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     // zj (b_j zj - 2 d_i zk) + (b_k zk^2 - a_i)
-    return v_fma(zj, fms(v.b[j], zj, v_mul(v.twoD[i], zk)), fms(v_mul(v.b[k], zk), zk, v.a[i]));
+    return v_fma(z[j], v_sub(bz[j], v_mul(v.twoD[i], z[k])), fms(bz[k], z[k], v.a[i]));
 }
 
-inline V residualC(const LaneInvariants& v, int i, const V& zi, const V& z3, const V& twoZ3)
+inline V residualC(const LaneInvariants& v, int i, const V z[4], const V bz[3], const V& twoZ3)
 {
     // zi (b_i zi - 2 z3) + (z3^2 - c_i)
-    return v_fma(zi, fms(v.b[i], zi, twoZ3), fms(z3, z3, v.c[i]));
+    return v_fma(z[i], v_sub(bz[i], twoZ3), fms(z[3], z[3], v.c[i]));
 }
 
 // the six residuals of equations (4) (p4pEquationResiduals) and their sum of squares
 inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
 {
     const V twoZ3 = v_add(z[3], z[3]);
+    const V bz[3] = {v_mul(v.b[0], z[0]), v_mul(v.b[1], z[1]), v_mul(v.b[2], z[2])};
     for (int i = 0; i < 3; i++)
     {
-        r[i] = residualA(v, i, z[(i + 1) % 3], z[(i + 2) % 3]);
-        r[3 + i] = residualC(v, i, z[i], z[3], twoZ3);
+        r[i] = residualA(v, i, z, bz);
+        r[3 + i] = residualC(v, i, z, bz, twoZ3);
     }
     // a tree, not a chain: the polish waits for this sum
     return v_add(v_add(v_fma(r[0], r[0], sq(r[1])), v_fma(r[2], r[2], sq(r[3]))), v_fma(r[4], r[4], sq(r[5])));
@@ -241,12 +242,13 @@ void polishStep(PolishItem& item)
     // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
     // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
     V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
+    const V bz[3] = {v_mul(v.b[0], z[0]), v_mul(v.b[1], z[1]), v_mul(v.b[2], z[2])};
     for (int i = 0; i < 3; i++)
     {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
-        A[i] = v_sub(v_mul(v.b[j], z[j]), v_mul(v.d[i], z[k]));
-        B[i] = v_sub(v_mul(v.b[k], z[k]), v_mul(v.d[i], z[j]));
-        C[i] = v_sub(v_mul(v.b[i], z[i]), z[3]);
+        A[i] = v_sub(bz[j], v_mul(v.d[i], z[k]));
+        B[i] = v_sub(bz[k], v_mul(v.d[i], z[j]));
+        C[i] = v_sub(bz[i], z[3]);
         D[i] = v_sub(z[3], z[i]);
     }
     // column m < 3 gets A from row (m+2)%3, B from row (m+1)%3, C from row 3+m
