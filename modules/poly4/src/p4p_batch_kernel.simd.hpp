@@ -332,22 +332,22 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
     for (int i = 0; i < 3; i++)
         for (int r = 0; r < 2; r++)
             bz2[i][r] = v_mul(v.b[i], sq(zr[i][r]));
+    const V twoZ3[2] = {v_add(zr[3][0], zr[3][0]), v_add(zr[3][1], zr[3][1])};
     V ea[3][4], ec[3][4];
     for (int i = 0; i < 3; i++)
     {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
-        const V minus2d = v_mul(vset(-2.0), v.d[i]);
         for (int sj = 0; sj < 2; sj++)
         {
-            const V base = v_sub(bz2[j][sj], v.a[i]), cross = v_mul(minus2d, zr[j][sj]);
+            const V base = v_sub(bz2[j][sj], v.a[i]), cross = v_mul(v.twoD[i], zr[j][sj]);
             for (int sk = 0; sk < 2; sk++)
-                ea[i][2 * sj + sk] = sq(v_fma(cross, zr[k][sk], v_add(base, bz2[k][sk])));  // residualA
+                ea[i][2 * sj + sk] = sq(v_sub(v_add(base, bz2[k][sk]), v_mul(cross, zr[k][sk])));  // residualA
         }
         for (int si = 0; si < 2; si++)
         {
-            const V base = v_sub(bz2[i][si], v.c[i]), cross = v_mul(vset(-2.0), zr[i][si]);
+            const V base = v_sub(bz2[i][si], v.c[i]);
             for (int s3 = 0; s3 < 2; s3++)
-                ec[i][2 * si + s3] = sq(v_fma(cross, zr[3][s3], v_add(base, z3sq[s3])));  // residualC
+                ec[i][2 * si + s3] = sq(v_sub(v_add(base, z3sq[s3]), v_mul(zr[i][si], twoZ3[s3])));  // residualC
         }
     }
     // cost[m], bit i of m the root of z_i: partial sums shared along the bits
