@@ -231,7 +231,7 @@ struct PolishItem
 // One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
 // tiny (depths.cpp). Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from
 // them directly.
-void polishStep(PolishItem& item)
+void polishStep(PolishItem& item, bool last)
 {
     const LaneInvariants& v = *item.inv;
     V* z = item.z;
@@ -284,8 +284,9 @@ void polishStep(PolishItem& item)
     const LaneMask accept = v_and(v_and(active, spd), v_or(lanes_lt(newCost, cost), tiny));
     for (int m = 0; m < 4; m++)
         z[m] = v_select(accept, znew[m], z[m]);
-    for (int e = 0; e < 6; e++)
-        r[e] = v_select(accept, rnew[e], r[e]);
+    if (!last)  // the residuals only feed the next step
+        for (int e = 0; e < 6; e++)
+            r[e] = v_select(accept, rnew[e], r[e]);
     cost = v_select(accept, newCost, cost);
     active = v_and(accept, lanes_gt(cost, zero));
 }
@@ -456,7 +457,7 @@ void polishBlocks(Block* blocks, int count, int solutions, int iterations)
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
             for (int q = 0; q < count; q++)
-                polishStep(blocks[q].items[s]);
+                polishStep(blocks[q].items[s], it + 1 == iterations);
 }
 
 }  // namespace
