@@ -137,12 +137,14 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
     const LaneMask quadratic = lanes_gt(v_abs(X[2]), v_mul(vset(1e-14), scale));
     const V disc = v_max(v_sub(v_mul(X[1], X[1]), v_mul(vset(4.0), v_mul(X[2], X[0]))), zero);
     const V root = v_sqrt(disc);
-    const V q = v_mul(vset(-0.5), v_add(X[1], v_select(lanes_lt(X[1], zero), v_sub(zero, root), root)));
-    // q / X2 and X0 / q from one division by q X2; the linear root -X0 / X1 shares it
+    // copysign(root, X1) as depths.cpp: root has no sign bit, X1 gives its own
+    const V q = v_mul(vset(-0.5), v_add(X[1], v_or(root, v_and(X[1], vset(-0.0)))));
+    // q / X2 and X0 / q from one division by q X2 (by X2 alone when q = 0: q0 = q^2 / X2 = 0 either
+    // way); the linear root -X0 / X1 shares it
     const LaneMask qNonZero = lanes_ne(q, zero);
     const V den = v_select(quadratic, v_select(qNonZero, v_mul(q, X[2]), X[2]), X[1]);
     const V inv = v_div(vset(1.0), den);
-    const V q0 = v_select(qNonZero, v_mul(v_mul(q, q), inv), v_mul(q, inv));
+    const V q0 = v_mul(v_mul(q, q), inv);
     const V q1 = v_select(qNonZero, v_mul(v_mul(X[0], X[2]), inv), q0);
     const V linear = v_select(lanes_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
     r0 = v_select(quadratic, q0, linear);
@@ -381,7 +383,8 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         for (int m = 0; m < 16; m++)
         {
             c[m] = nanToInf(cost[m]);
-            id[m] = vset(m);
+            if (skipLater)
+                id[m] = vset(m);
         }
         for (int w = 8, level = 0; w >= 1; w /= 2, level++)
             for (int m = 0; m < w; m++)
