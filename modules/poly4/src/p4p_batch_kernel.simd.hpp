@@ -180,44 +180,38 @@ inline V equations4(const LaneInvariants& v, const V z[4], V r[6])
     return v_add(v_add(v_fma(r[0], r[0], sq(r[1])), v_fma(r[2], r[2], sq(r[3]))), v_fma(r[4], r[4], sq(r[5])));
 }
 
-// N x = g for a symmetric 4x4 N by its adjugate (Laplace expansion in complementary 2x2 minors):
-// x = u / det N with u = adj(N) g, returned as u and 1 / det N, which the caller folds into its own
-// products. One division and a short dependency chain, where LDL^T chains four divisions one after
-// the other. `ok`: det N > 0 and finite, as for the positive definite N of the polish; the step is
-// inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
+// N x = g for a symmetric positive definite 4x4 N, by the Schur complement of its leading 3x3 block
+// M (with the adjugate of M, c = N[0..2][3], n = N[3][3]): with p = adj(M) c, q = adj(M) g[0..2],
+// S = det M n - c.p (= det N) and T = det M g3 - c.q, x3 = T / S and x[0..2] = (q S - p T) / (det M S).
+// Returned as u and inv = 1 / (det M S) with x = u inv, which the caller folds into its own products:
+// one division, and 49 operations where the full 4x4 adjugate took 76 (the polish is bound by the
+// multiplier ports). `ok`: det M > 0, det N > 0 and finite, as for the positive definite N of the
+// polish; the step is inexact by ~cond(N) eps either way, which Gauss-Newton absorbs.
 inline void solveSymmetric4(const V N[4][4], const V g[4], V u[4], V& inv, LaneMask& ok)
 {
-    const V s0 = v_sub(v_mul(N[0][0], N[1][1]), v_mul(N[1][0], N[0][1]));
-    const V s1 = v_sub(v_mul(N[0][0], N[1][2]), v_mul(N[1][0], N[0][2]));
-    const V s2 = v_sub(v_mul(N[0][0], N[1][3]), v_mul(N[1][0], N[0][3]));
-    const V s3 = v_sub(v_mul(N[0][1], N[1][2]), v_mul(N[1][1], N[0][2]));
-    const V s4 = v_sub(v_mul(N[0][1], N[1][3]), v_mul(N[1][1], N[0][3]));
-    const V s5 = v_sub(v_mul(N[0][2], N[1][3]), v_mul(N[1][2], N[0][3]));
-    const V c5 = v_sub(v_mul(N[2][2], N[3][3]), v_mul(N[3][2], N[2][3]));
-    const V c4 = v_sub(v_mul(N[2][1], N[3][3]), v_mul(N[3][1], N[2][3]));
-    const V c3 = v_sub(v_mul(N[2][1], N[3][2]), v_mul(N[3][1], N[2][2]));
-    const V c2 = v_sub(v_mul(N[2][0], N[3][3]), v_mul(N[3][0], N[2][3]));
-    const V c1 = v_sub(v_mul(N[2][0], N[3][2]), v_mul(N[3][0], N[2][2]));
-    const V c0 = v_sub(v_mul(N[2][0], N[3][1]), v_mul(N[3][0], N[2][1]));
-    const V det = v_add(v_add(v_sub(v_mul(s0, c5), v_mul(s1, c4)), v_add(v_mul(s2, c3), v_mul(s3, c2))),
-                        v_sub(v_mul(s5, c0), v_mul(s4, c1)));
-    inv = v_div(vset(1.0), det);  // off the chain of the adjugate products below
-    ok = v_and(lanes_gt(det, vx_setzero_f64()), lanes_lt(det, vset(HUGE_VAL)));
-    // the upper triangle of adj N (symmetric as N is)
-    const V a00 = v_add(v_sub(v_mul(N[1][1], c5), v_mul(N[1][2], c4)), v_mul(N[1][3], c3));
-    const V a01 = v_sub(v_sub(v_mul(N[0][2], c4), v_mul(N[0][1], c5)), v_mul(N[0][3], c3));
-    const V a02 = v_add(v_sub(v_mul(N[3][1], s5), v_mul(N[3][2], s4)), v_mul(N[3][3], s3));
-    const V a03 = v_sub(v_sub(v_mul(N[2][2], s4), v_mul(N[2][1], s5)), v_mul(N[2][3], s3));
-    const V a11 = v_add(v_sub(v_mul(N[0][0], c5), v_mul(N[0][2], c2)), v_mul(N[0][3], c1));
-    const V a12 = v_sub(v_sub(v_mul(N[3][2], s2), v_mul(N[3][0], s5)), v_mul(N[3][3], s1));
-    const V a13 = v_add(v_sub(v_mul(N[2][0], s5), v_mul(N[2][2], s2)), v_mul(N[2][3], s1));
-    const V a22 = v_add(v_sub(v_mul(N[3][0], s4), v_mul(N[3][1], s2)), v_mul(N[3][3], s0));
-    const V a23 = v_sub(v_sub(v_mul(N[2][1], s2), v_mul(N[2][0], s4)), v_mul(N[2][3], s0));
-    const V a33 = v_add(v_sub(v_mul(N[2][0], s3), v_mul(N[2][1], s1)), v_mul(N[2][2], s0));
-    u[0] = v_add(v_add(v_mul(a00, g[0]), v_mul(a01, g[1])), v_add(v_mul(a02, g[2]), v_mul(a03, g[3])));
-    u[1] = v_add(v_add(v_mul(a01, g[0]), v_mul(a11, g[1])), v_add(v_mul(a12, g[2]), v_mul(a13, g[3])));
-    u[2] = v_add(v_add(v_mul(a02, g[0]), v_mul(a12, g[1])), v_add(v_mul(a22, g[2]), v_mul(a23, g[3])));
-    u[3] = v_add(v_add(v_mul(a03, g[0]), v_mul(a13, g[1])), v_add(v_mul(a23, g[2]), v_mul(a33, g[3])));
+    // adj(M), symmetric
+    const V A00 = v_sub(v_mul(N[1][1], N[2][2]), v_mul(N[1][2], N[1][2]));
+    const V A01 = v_sub(v_mul(N[0][2], N[1][2]), v_mul(N[0][1], N[2][2]));
+    const V A02 = v_sub(v_mul(N[0][1], N[1][2]), v_mul(N[0][2], N[1][1]));
+    const V A11 = v_sub(v_mul(N[0][0], N[2][2]), v_mul(N[0][2], N[0][2]));
+    const V A12 = v_sub(v_mul(N[0][1], N[0][2]), v_mul(N[0][0], N[1][2]));
+    const V A22 = v_sub(v_mul(N[0][0], N[1][1]), v_mul(N[0][1], N[0][1]));
+    const V detM = v_add(v_add(v_mul(N[0][0], A00), v_mul(N[0][1], A01)), v_mul(N[0][2], A02));
+    const V c[3] = {N[0][3], N[1][3], N[2][3]};
+    const V p[3] = {v_add(v_add(v_mul(A00, c[0]), v_mul(A01, c[1])), v_mul(A02, c[2])),
+                    v_add(v_add(v_mul(A01, c[0]), v_mul(A11, c[1])), v_mul(A12, c[2])),
+                    v_add(v_add(v_mul(A02, c[0]), v_mul(A12, c[1])), v_mul(A22, c[2]))};
+    const V q[3] = {v_add(v_add(v_mul(A00, g[0]), v_mul(A01, g[1])), v_mul(A02, g[2])),
+                    v_add(v_add(v_mul(A01, g[0]), v_mul(A11, g[1])), v_mul(A12, g[2])),
+                    v_add(v_add(v_mul(A02, g[0]), v_mul(A12, g[1])), v_mul(A22, g[2]))};
+    const V S = v_sub(v_mul(detM, N[3][3]), v_add(v_add(v_mul(c[0], p[0]), v_mul(c[1], p[1])), v_mul(c[2], p[2])));
+    const V T = v_sub(v_mul(detM, g[3]), v_add(v_add(v_mul(c[0], q[0]), v_mul(c[1], q[1])), v_mul(c[2], q[2])));
+    const V den = v_mul(detM, S);
+    inv = v_div(vset(1.0), den);  // off the chain of the products below
+    ok = v_and(v_and(lanes_gt(detM, vx_setzero_f64()), lanes_gt(S, vx_setzero_f64())), lanes_lt(den, vset(HUGE_VAL)));
+    for (int i = 0; i < 3; i++)
+        u[i] = v_sub(v_mul(q[i], S), v_mul(p[i], T));
+    u[3] = v_mul(T, detM);
 }
 
 // One solution of a block under the polish: depths, residuals of (4), their cost, and the lanes still
