@@ -262,7 +262,7 @@ void polishStep(PolishItem& item, bool last)
     N[3][3] = v_add(v_add(sq(D[0]), sq(D[1])), sq(D[2]));
     g[3] = v_add(v_add(v_mul(D[0], r[3]), v_mul(D[1], r[4])), v_mul(D[2], r[5]));
     // a little damping (as in depths.cpp), relative to each diagonal entry: near-singular N stay
-    // positive definite, so that both the adjugate and depths.cpp's Cholesky take their step
+    // positive definite, so that both solveSymmetric4 and depths.cpp's Cholesky take their step
     for (int m = 0; m < 4; m++)
         N[m][m] = v_mul(N[m][m], vset(1 + 1e-12));
     V u[4], inv;
