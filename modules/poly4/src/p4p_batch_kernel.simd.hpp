@@ -23,6 +23,18 @@ inline v_float64 fms(const v_float64& a, const v_float64& b, const v_float64& c)
     return v_sub(v_mul(a, b), c);
 #endif
 }
+// c - a*b, likewise
+inline v_float64 fnma(const v_float64& a, const v_float64& b, const v_float64& c)
+{
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+    return v_float64(_mm512_fnmadd_pd(a.val, b.val, c.val));
+#elif CV_SIMD_WIDTH == 32 && CV_AVX2 && CV_FMA3
+    return v_float64(_mm256_fnmadd_pd(a.val, b.val, c.val));
+#else
+    return v_sub(c, v_mul(a, b));
+#endif
+}
+inline v_float64 twice(const v_float64& a) { return v_add(a, a); }
 inline v_float64 mul(const v_float64& a, const v_float64& b) { return v_mul(a, b); }
 inline v_float64 add(const v_float64& a, const v_float64& b) { return v_add(a, b); }
 inline v_float64 sub(const v_float64& a, const v_float64& b) { return v_sub(a, b); }

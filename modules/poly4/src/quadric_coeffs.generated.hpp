@@ -5,9 +5,12 @@
 // sub-polynomial keeps its integer content as a factor instead of multiplying its terms by
 // constants, and sub-polynomials shared among the coefficients and among the four quadrics are
 // computed once (Q_1 and Q_2 are Q_0 under the index transpositions tau01, tau02, Definition 3.5).
-// 733 arithmetic operations for all twelve coefficients.
+// 733 arithmetic operations for all twelve coefficients; the products by -2 are folded into
+// their fma as twice(x) = x + x (fms(a, b, twice(x)), fnma(a, twice(x), c) = c - a b): exact, and an
+// addition in place of a multiplication.
 // The generator checked Example 3.8 and that the DAG expands exactly to the appendix polynomials.
-// T needs fma, fms(T,T,T); mul, add, sub(T,T); neg(T); constant<T>(double): found by overload resolution.
+// T needs fma, fms, fnma(T,T,T); mul, add, sub(T,T); neg, twice(T); constant<T>(double): found by
+// overload resolution.
 #ifndef OPENCV_POLY4_QUADRIC_COEFFS_GENERATED_HPP
 #define OPENCV_POLY4_QUADRIC_COEFFS_GENERATED_HPP
 
@@ -19,27 +22,27 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
 {
     const T& a0 = a[0]; const T& a1 = a[1]; const T& a2 = a[2]; const T& b0 = b[0]; const T& b1 = b[1]; const T& b2 = b[2];
     const T& c0 = c[0]; const T& c1 = c[1]; const T& c2 = c[2]; const T& d0 = d[0]; const T& d1 = d[1]; const T& d2 = d[2];
-    const T t0 = mul(d2, constant<T>(-2.0));
+    const T t0 = twice(d2);
     const T t1 = mul(d1, b1);
     const T t2 = mul(b1, b2);
     const T t3 = mul(d2, t2);
     const T t4 = fms(d0, t1, t3);
-    const T t5 = fma(a1, fma(d0, fma(d0, t0, t1), t3), fms(a0, t4, mul(a2, t4)));
+    const T t5 = fma(a1, fma(d0, fnma(d0, t0, t1), t3), fms(a0, t4, mul(a2, t4)));
     const T t6 = add(b1, constant<T>(-2.0));
     const T t7 = mul(d1, t6);
     const T t8 = mul(b2, t6);
     const T t9 = fma(d2, t8, t2);
     const T t10 = mul(a1, t9);
-    const T t11 = mul(t1, constant<T>(-2.0));
+    const T t11 = twice(t1);
     const T t12 = fms(d0, t1, t2);
     const T t13 = fms(d2, t2, t2);
     const T t14 = mul(a1, t13);
-    const T t15 = fma(a0, fma(a0, t13, mul(t14, constant<T>(-2.0))), mul(a1, t14));
+    const T t15 = fma(a0, fms(a0, t13, twice(t14)), mul(a1, t14));
     const T t16 = add(d2, constant<T>(-2.0));
     const T t17 = mul(t16, constant<T>(2.0));
-    const T t18 = fma(d2, t2, mul(t2, constant<T>(-2.0)));
-    X[0][0] = fma(c0, fma(c0, t5, fma(c1, mul(t5, constant<T>(-2.0)), fms(a2, fma(a2, fma(d0, mul(t7, constant<T>(-2.0)), fms(d2, t8, t2)), mul(fma(a1, fms(d0, fma(d1, t6, mul(d0, constant<T>(2.0))), t2), mul(a0, fma(d0, t7, t2))), constant<T>(2.0))), fma(a0, fma(a0, t9, mul(t10, constant<T>(-2.0))), mul(a1, t10))))), fma(c1, fms(c1, t5, fms(a2, fma(a1, mul(fma(d0, fma(d0, constant<T>(-2.0), t1), t2), constant<T>(2.0)), fma(a2, fma(d0, t11, fma(d2, t2, t2)), mul(mul(a0, t12), constant<T>(2.0)))), t15)), mul(a2, fms(a2, fma(a1, fms(d0, fma(d0, t17, t1), t18), fms(a0, fma(d0, t1, t18), mul(a2, t12))), t15))));
-    const T t19 = fma(d0, b0, mul(mul(d1, d2), constant<T>(-2.0)));
+    const T t18 = fms(d2, t2, twice(t2));
+    X[0][0] = fma(c0, fma(c0, t5, fnma(c1, twice(t5), fms(a2, fma(a2, fnma(d0, twice(t7), fms(d2, t8, t2)), mul(fma(a1, fms(d0, fma(d1, t6, mul(d0, constant<T>(2.0))), t2), mul(a0, fma(d0, t7, t2))), constant<T>(2.0))), fma(a0, fms(a0, t9, twice(t10)), mul(a1, t10))))), fma(c1, fms(c1, t5, fms(a2, fma(a1, mul(fma(d0, fma(d0, constant<T>(-2.0), t1), t2), constant<T>(2.0)), fma(a2, fnma(d0, t11, fma(d2, t2, t2)), mul(mul(a0, t12), constant<T>(2.0)))), t15)), mul(a2, fms(a2, fma(a1, fms(d0, fma(d0, t17, t1), t18), fms(a0, fma(d0, t1, t18), mul(a2, t12))), t15))));
+    const T t19 = fms(d0, b0, twice(mul(d1, d2)));
     const T t20 = mul(d2, b2);
     const T t21 = mul(b0, t2);
     const T t22 = fms(d2, t20, t21);
@@ -66,20 +69,20 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t43 = mul(d1, t42);
     const T t44 = fms(a1, fma(d0, fms(d0, t40, mul(d1, t37)), t41), mul(a0, fma(d1, fms(d0, t37, t43), t41)));
     const T t45 = fms(b0, t25, b1);
-    const T t46 = mul(b0, constant<T>(-2.0));
-    const T t47 = mul(d0, fma(d2, b0, t46));
+    const T t46 = twice(b0);
+    const T t47 = mul(d0, fms(d2, b0, t46));
     const T t48 = mul(b2, add(b0, b1));
-    const T t49 = fma(d0, fma(d1, mul(t45, constant<T>(-2.0)), t47), fma(d2, fms(d1, t1, t48), mul(t30, constant<T>(-2.0))));
+    const T t49 = fma(d0, fnma(d1, twice(t45), t47), fms(d2, fms(d1, t1, t48), twice(t30)));
     const T t50 = fms(d2, t16, t45);
     const T t51 = fms(d2, t21, t21);
     const T t52 = mul(d0, t34);
-    const T t53 = mul(b2, constant<T>(-2.0));
+    const T t53 = twice(b2);
     const T t54 = mul(b2, t45);
-    const T t55 = fms(d2, fma(d2, b2, t53), t54);
+    const T t55 = fms(d2, fms(d2, b2, t53), t54);
     const T t56 = mul(d2, t55);
     const T t57 = mul(a1, t56);
-    const T t58 = fma(a0, fma(a0, t56, mul(t57, constant<T>(-2.0))), mul(a1, t57));
-    X[0][1] = mul(fma(c0, fma(c0, t24, mul(fms(c1, t24, fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t26), t27), fma(d2, fma(d2, b2, t29), t30)), t35)), constant<T>(-2.0))), fms(c1, fma(c1, t24, mul(fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t37), t27), fma(d2, fms(d2, b2, t38), t30)), t44), constant<T>(-2.0))), fma(a2, fma(a2, t49, mul(fma(a0, fms(d1, fma(d0, t50, t43), t51), mul(a1, fma(d0, fms(d1, t50, t52), t51))), constant<T>(-2.0))), t58))), constant<T>(2.0));
+    const T t58 = fma(a0, fms(a0, t56, twice(t57)), mul(a1, t57));
+    X[0][1] = mul(fma(c0, fms(c0, t24, twice(fms(c1, t24, fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t26), t27), fma(d2, fma(d2, b2, t29), t30)), t35)))), fms(c1, fms(c1, t24, twice(fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t37), t27), fma(d2, fms(d2, b2, t38), t30)), t44))), fma(a2, fms(a2, t49, twice(fma(a0, fms(d1, fma(d0, t50, t43), t51), mul(a1, fma(d0, fms(d1, t50, t52), t51))))), t58))), constant<T>(2.0));
     const T t59 = mul(b2, t39);
     const T t60 = fma(d2, t59, t32);
     const T t61 = mul(b0, b0);
@@ -89,15 +92,15 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t65 = fms(d1, t64, mul(b0, t21));
     const T t66 = fma(d0, t62, t65);
     const T t67 = fms(d2, t32, t32);
-    const T t68 = mul(t50, constant<T>(-2.0));
-    const T t69 = mul(t32, constant<T>(-2.0));
-    const T t70 = fma(d2, t32, t69);
+    const T t68 = twice(t50);
+    const T t69 = twice(t32);
+    const T t70 = fms(d2, t32, t69);
     const T t71 = mul(b0, t54);
     const T t72 = mul(b0, t45);
     const T t73 = mul(d0, mul(d1, t72));
     const T t74 = mul(d1, b0);
-    const T t75 = mul(t74, constant<T>(-2.0));
-    X[0][2] = mul(fms(c1, fma(d2, fma(d0, fma(d1, mul(t40, constant<T>(-2.0)), mul(d0, mul(b0, t39))), fma(d2, t60, fms(d1, mul(d1, mul(b1, t39)), mul(b0, mul(b1, t59))))), t66), fma(c0, fms(d2, fma(d0, fma(d1, mul(t34, constant<T>(-2.0)), t62), fma(d2, t67, t65)), t66), fma(a0, fms(d2, fma(d1, fma(d1, t68, t47), fms(d2, t70, t71)), t73), fma(a2, fms(d0, fms(d1, fma(d2, mul(d2, b0), t72), mul(d0, fms(d2, t61, t61))), fms(d2, fma(d1, t64, fms(d2, t32, mul(b0, t48))), t65)), mul(a1, fms(d2, fma(d2, fms(d0, t74, t70), fma(d0, t75, t71)), t73)))))), constant<T>(4.0));
+    const T t75 = twice(t74);
+    X[0][2] = mul(fms(c1, fma(d2, fma(d0, fnma(d1, twice(t40), mul(d0, mul(b0, t39))), fma(d2, t60, fms(d1, mul(d1, mul(b1, t39)), mul(b0, mul(b1, t59))))), t66), fma(c0, fms(d2, fma(d0, fnma(d1, twice(t34), t62), fma(d2, t67, t65)), t66), fma(a0, fms(d2, fma(d1, fnma(d1, t68, t47), fms(d2, t70, t71)), t73), fma(a2, fms(d0, fms(d1, fma(d2, mul(d2, b0), t72), mul(d0, fms(d2, t61, t61))), fms(d2, fma(d1, t64, fms(d2, t32, mul(b0, t48))), t65)), mul(a1, fms(d2, fma(d2, fms(d0, t74, t70), fnma(d0, t75, t71)), t73)))))), constant<T>(4.0));
     const T t76 = mul(d2, t32);
     const T t77 = fms(d0, t74, t76);
     const T t78 = fma(a0, fma(d1, t19, t76), fms(a1, t77, mul(a2, t77)));
@@ -105,21 +108,21 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t80 = mul(a1, t60);
     const T t81 = fms(d0, t74, t32);
     const T t82 = mul(a1, t67);
-    const T t83 = fma(a0, fma(a0, t67, mul(t82, constant<T>(-2.0))), mul(a1, t82));
-    X[1][0] = fma(c1, fma(c0, mul(t78, constant<T>(-2.0)), fma(c1, t78, fms(a2, fma(a2, fma(d0, mul(t79, constant<T>(-2.0)), fms(d2, t59, t32)), mul(fma(a0, fms(d1, fma(d0, t39, mul(d1, constant<T>(2.0))), t32), mul(a1, fma(d0, t79, t32))), constant<T>(2.0))), fma(a0, fma(a0, t60, mul(t80, constant<T>(-2.0))), mul(a1, t80))))), fma(c0, fms(c0, t78, fms(a2, fma(a0, mul(fma(d1, fma(d0, b0, mul(d1, constant<T>(-2.0))), t32), constant<T>(2.0)), fma(a2, fma(d0, t75, fma(d2, t32, t32)), mul(mul(a1, t81), constant<T>(2.0)))), t83)), mul(a2, fms(a2, fma(a0, fms(d1, fma(d1, t17, t27), t70), fms(a1, fma(d0, t74, t70), mul(a2, t81))), t83))));
-    X[1][1] = mul(fma(c0, fma(c0, t24, mul(fma(c1, t24, fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t26), t27), fma(d2, fms(d2, b2, t29), t30)), t35)), constant<T>(-2.0))), fms(c1, fma(c1, t24, mul(fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t37), t27), fma(d2, fma(d2, b2, t38), t30)), t44), constant<T>(2.0))), fma(a2, fma(a2, t49, mul(fma(a0, fma(d1, fms(d0, t50, t43), t51), mul(a1, fms(d0, fma(d1, t50, t52), t51))), constant<T>(-2.0))), t58))), constant<T>(2.0));
+    const T t83 = fma(a0, fms(a0, t67, twice(t82)), mul(a1, t82));
+    X[1][0] = fma(c1, fnma(c0, twice(t78), fma(c1, t78, fms(a2, fma(a2, fnma(d0, twice(t79), fms(d2, t59, t32)), mul(fma(a0, fms(d1, fma(d0, t39, mul(d1, constant<T>(2.0))), t32), mul(a1, fma(d0, t79, t32))), constant<T>(2.0))), fma(a0, fms(a0, t60, twice(t80)), mul(a1, t80))))), fma(c0, fms(c0, t78, fms(a2, fma(a0, mul(fma(d1, fms(d0, b0, twice(d1)), t32), constant<T>(2.0)), fma(a2, fnma(d0, t75, fma(d2, t32, t32)), mul(mul(a1, t81), constant<T>(2.0)))), t83)), mul(a2, fms(a2, fma(a0, fms(d1, fma(d1, t17, t27), t70), fms(a1, fma(d0, t74, t70), mul(a2, t81))), t83))));
+    X[1][1] = mul(fma(c0, fms(c0, t24, twice(fma(c1, t24, fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t26), t27), fma(d2, fms(d2, b2, t29), t30)), t35)))), fms(c1, fma(c1, t24, mul(fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t37), t27), fma(d2, fma(d2, b2, t38), t30)), t44), constant<T>(2.0))), fma(a2, fms(a2, t49, twice(fma(a0, fma(d1, fms(d0, t50, t43), t51), mul(a1, fms(d0, fma(d1, t50, t52), t51))))), t58))), constant<T>(2.0));
     const T t84 = mul(b0, t6);
     const T t85 = mul(d0, t63);
     const T t86 = mul(d1, mul(b1, b1));
     const T t87 = fms(d1, t86, mul(b0, mul(b1, t2)));
     const T t88 = fma(d0, t85, t87);
-    const T t89 = mul(b1, constant<T>(-2.0));
+    const T t89 = twice(b1);
     const T t90 = mul(b1, t54);
     const T t91 = mul(b1, t45);
     const T t92 = mul(d0, mul(d1, t91));
     const T t93 = mul(d2, b1);
-    X[1][2] = mul(fms(c0, fma(d2, fma(d0, fma(d1, mul(t31, constant<T>(-2.0)), mul(d0, t84)), fma(d2, t9, fms(d1, mul(d1, mul(b1, t6)), mul(b0, mul(b1, t8))))), t88), fma(c1, fms(d2, fma(d0, fma(d1, mul(t42, constant<T>(-2.0)), t85), fma(d2, t13, t87)), t88), fma(a1, fms(d2, fma(d0, fma(d0, t68, mul(d1, fma(d2, b1, t89))), fms(d2, t18, t90)), t92), fma(a2, fms(d0, fms(d1, fma(d2, t93, t91), mul(d0, fms(d2, t63, t63))), fms(d2, fma(d1, t86, fms(d2, t2, mul(b1, t48))), t87)), mul(a0, fms(d2, fma(d2, fms(d0, t1, t18), fma(d0, t11, t90)), t92)))))), constant<T>(4.0));
-    const T t94 = fma(d2, t0, t63);
+    X[1][2] = mul(fms(c0, fma(d2, fma(d0, fnma(d1, twice(t31), mul(d0, t84)), fma(d2, t9, fms(d1, mul(d1, mul(b1, t6)), mul(b0, mul(b1, t8))))), t88), fma(c1, fms(d2, fma(d0, fnma(d1, twice(t42), t85), fma(d2, t13, t87)), t88), fma(a1, fms(d2, fma(d0, fnma(d0, t68, mul(d1, fms(d2, b1, t89))), fms(d2, t18, t90)), t92), fma(a2, fms(d0, fms(d1, fma(d2, t93, t91), mul(d0, fms(d2, t63, t63))), fms(d2, fma(d1, t86, fms(d2, t2, mul(b1, t48))), t87)), mul(a0, fms(d2, fma(d2, fms(d0, t1, t18), fnma(d0, t11, t90)), t92)))))), constant<T>(4.0));
+    const T t94 = fnma(d2, t0, t63);
     const T t95 = mul(d1, t93);
     const T t96 = fms(d0, t63, t95);
     const T t97 = fma(a1, fma(d0, t94, t95), fms(a0, t96, mul(a2, t96)));
@@ -130,10 +133,10 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t102 = fms(d1, t93, t63);
     const T t103 = fms(d0, t63, t63);
     const T t104 = mul(a2, t103);
-    const T t105 = fma(a1, fma(a1, t103, mul(t104, constant<T>(-2.0))), mul(a2, t104));
+    const T t105 = fma(a1, fms(a1, t103, twice(t104)), mul(a2, t104));
     const T t106 = add(d0, constant<T>(-2.0));
-    const T t107 = mul(t63, constant<T>(-2.0));
-    X[2][0] = fma(c2, fma(c1, mul(t97, constant<T>(-2.0)), fma(c2, t97, fms(a0, fma(a0, fms(d0, t84, fma(d1, mul(t98, constant<T>(2.0)), t63)), mul(fma(a1, fms(d2, fma(d1, t6, t99), t63), mul(a2, fma(d1, t98, t63))), constant<T>(2.0))), fma(a1, fma(a1, t100, mul(t101, constant<T>(-2.0))), mul(a2, t101))))), fma(c1, fms(c1, t97, fms(a0, fma(a0, fma(d0, t63, fma(d1, mul(t93, constant<T>(-2.0)), t63)), mul(fma(a1, fma(d2, fma(d1, b1, t0), t63), mul(a2, t102)), constant<T>(2.0))), t105)), mul(a0, fms(a0, fma(a1, fms(d2, fma(d2, mul(t106, constant<T>(2.0)), t1), fma(d0, t63, t107)), fms(a2, fma(d0, t63, fma(d1, t93, t107)), mul(a0, t102))), t105))));
+    const T t107 = twice(t63);
+    X[2][0] = fma(c2, fnma(c1, twice(t97), fma(c2, t97, fms(a0, fma(a0, fms(d0, t84, fma(d1, mul(t98, constant<T>(2.0)), t63)), mul(fma(a1, fms(d2, fma(d1, t6, t99), t63), mul(a2, fma(d1, t98, t63))), constant<T>(2.0))), fma(a1, fms(a1, t100, twice(t101)), mul(a2, t101))))), fma(c1, fms(c1, t97, fms(a0, fma(a0, fma(d0, t63, fnma(d1, twice(t93), t63)), mul(fma(a1, fma(d2, fms(d1, b1, t0), t63), mul(a2, t102)), constant<T>(2.0))), t105)), mul(a0, fms(a0, fma(a1, fms(d2, fma(d2, mul(t106, constant<T>(2.0)), t1), fms(d0, t63, t107)), fms(a2, fma(d0, t63, fms(d1, t93, t107)), mul(a0, t102))), t105))));
     const T t108 = mul(d0, t23);
     const T t109 = add(b2, constant<T>(-1.0));
     const T t110 = mul(b1, t109);
@@ -147,11 +150,11 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t118 = add(b1, b2);
     const T t119 = fms(d0, t106, t117);
     const T t120 = fms(d0, t21, t21);
-    const T t121 = mul(d0, fms(d0, fma(d0, b0, t46), mul(b0, t117)));
+    const T t121 = mul(d0, fms(d0, fms(d0, b0, t46), mul(b0, t117)));
     const T t122 = mul(a2, t121);
-    X[2][1] = mul(fma(c1, fma(c1, t108, mul(fma(c2, t108, fma(a0, fma(d0, fms(d0, b0, fma(d1, t99, t111)), fma(d1, fma(d2, t110, t1), t22)), fma(a1, fma(d2, fms(d2, fma(d0, t112, b2), mul(d1, t110)), t113), mul(a2, fms(d1, fms(d1, t114, mul(d2, t110)), t113))))), constant<T>(-2.0))), fms(c2, fma(c2, t108, mul(fms(a0, fms(d0, fma(d0, b0, fma(d1, t0, t29)), fms(d1, fms(d2, t28, t1), t22)), fms(a2, fma(d1, fms(d1, fma(d0, t6, b1), mul(d2, t28)), t115), mul(a1, fma(d2, fms(d1, t28, t116), t115)))), constant<T>(-2.0))), fma(a0, fma(a0, fma(d1, fma(d2, mul(t117, constant<T>(-2.0)), mul(d1, fma(d0, b1, t89))), fma(d0, fms(d2, t20, mul(b0, t118)), mul(t22, constant<T>(-2.0)))), mul(fma(a1, fma(d2, fms(d1, t119, t116), t120), mul(a2, fms(d1, fma(d2, t119, mul(d1, t114)), t120))), constant<T>(-2.0))), fma(a1, fma(a1, t121, mul(t122, constant<T>(-2.0))), mul(a2, t122))))), constant<T>(2.0));
+    X[2][1] = mul(fma(c1, fms(c1, t108, twice(fma(c2, t108, fma(a0, fma(d0, fms(d0, b0, fma(d1, t99, t111)), fma(d1, fma(d2, t110, t1), t22)), fma(a1, fma(d2, fms(d2, fma(d0, t112, b2), mul(d1, t110)), t113), mul(a2, fms(d1, fms(d1, t114, mul(d2, t110)), t113))))))), fms(c2, fms(c2, t108, twice(fms(a0, fms(d0, fma(d0, b0, fnma(d1, t0, t29)), fms(d1, fms(d2, t28, t1), t22)), fms(a2, fma(d1, fms(d1, fma(d0, t6, b1), mul(d2, t28)), t115), mul(a1, fma(d2, fms(d1, t28, t116), t115)))))), fma(a0, fms(a0, fma(d1, fnma(d2, twice(t117), mul(d1, fms(d0, b1, t89))), fms(d0, fms(d2, t20, mul(b0, t118)), twice(t22))), twice(fma(a1, fma(d2, fms(d1, t119, t116), t120), mul(a2, fms(d1, fma(d2, t119, mul(d1, t114)), t120))))), fma(a1, fms(a1, t121, twice(t122)), mul(a2, t122))))), constant<T>(2.0));
     const T t123 = mul(b1, t112);
-    const T t124 = mul(t20, constant<T>(-2.0));
+    const T t124 = twice(t20);
     const T t125 = mul(b2, t112);
     const T t126 = mul(d1, t2);
     const T t127 = mul(b2, b2);
@@ -162,29 +165,29 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t132 = mul(b2, t117);
     const T t133 = mul(b0, t132);
     const T t134 = mul(d1, mul(d2, t132));
-    X[2][2] = mul(fms(c1, fma(d0, fma(d0, fma(d0, mul(b0, t112), fma(d1, mul(mul(d2, t112), constant<T>(-2.0)), t32)), fma(d1, fma(d1, t123, t124), fms(d2, mul(d2, t125), mul(b0, mul(b1, t125))))), t130), fma(c2, fms(d0, fma(d0, fms(d0, t32, fma(d1, t131, t32)), fma(d1, fma(d1, t2, t131), t129)), t130), fma(a2, fms(d0, fma(d1, fma(d1, mul(t119, constant<T>(-2.0)), mul(d2, fma(d0, b2, t53))), fms(d0, fma(d0, t32, t69), t133)), t134), fms(a0, fma(d0, fms(d0, fms(d1, t20, t32), fma(d1, t126, fms(d2, t128, mul(b0, mul(b2, t118))))), fma(d1, fma(d2, t132, t126), t129)), mul(a1, fma(d0, fms(d0, fms(d0, t32, fma(d1, t20, mul(t32, constant<T>(2.0)))), fma(d1, t124, t133)), t134)))))), constant<T>(4.0));
+    X[2][2] = mul(fms(c1, fma(d0, fma(d0, fma(d0, mul(b0, t112), fnma(d1, twice(mul(d2, t112)), t32)), fma(d1, fms(d1, t123, t124), fms(d2, mul(d2, t125), mul(b0, mul(b1, t125))))), t130), fma(c2, fms(d0, fma(d0, fms(d0, t32, fma(d1, t131, t32)), fma(d1, fma(d1, t2, t131), t129)), t130), fma(a2, fms(d0, fma(d1, fnma(d1, twice(t119), mul(d2, fms(d0, b2, t53))), fms(d0, fms(d0, t32, t69), t133)), t134), fms(a0, fma(d0, fms(d0, fms(d1, t20, t32), fma(d1, t126, fms(d2, t128, mul(b0, mul(b2, t118))))), fma(d1, fma(d2, t132, t126), t129)), mul(a1, fma(d0, fms(d0, fms(d0, t32, fma(d1, t20, mul(t32, constant<T>(2.0)))), fnma(d1, t124, t133)), t134)))))), constant<T>(4.0));
     const T t135 = fma(d2, constant<T>(-2.0), b1);
-    const T t136 = fma(d2, t69, t21);
+    const T t136 = fnma(d2, t69, t21);
     const T t137 = fms(d1, t63, t76);
     const T t138 = fms(d1, t63, t21);
     const T t139 = mul(a2, t138);
     const T t140 = mul(a1, t33);
-    const T t141 = fma(d1, fma(d1, t89, t63), t21);
-    const T t142 = fma(d2, fma(d2, t53, t32), t21);
-    X[3][0] = neg(fms(c0, fma(c0, fms(c1, fms(d2, fma(d2, mul(fma(d1, constant<T>(-2.0), b2), constant<T>(2.0)), t32), fma(d1, t107, t21)), fms(c2, fms(d1, fma(d1, mul(t135, constant<T>(2.0)), t63), t136), fms(c0, t137, fms(a1, fma(d1, t63, t136), mul(a2, fma(d1, t107, fma(d2, t32, t21))))))), fms(c1, fma(c2, mul(fms(d1, fma(d2, mul(sub(d1, d2), constant<T>(2.0)), t63), t76), constant<T>(-2.0)), fma(c1, t138, mul(fma(a1, fma(d1, t94, t76), t139), constant<T>(-2.0)))), fma(c2, fma(c2, t33, mul(fma(a2, fma(d1, fma(d1, t0, t63), t76), t140), constant<T>(-2.0))), fms(a1, fma(a1, t33, mul(mul(a2, t137), constant<T>(-2.0))), mul(a2, t139))))), fms(c1, fma(c2, fms(c1, t141, fma(c2, t142, mul(fms(a1, t142, mul(a2, t141)), constant<T>(-2.0)))), fms(c1, mul(a1, t138), mul(a1, fma(a1, t142, mul(t139, constant<T>(2.0)))))), fma(c2, fms(c2, mul(a2, t33), mul(a2, fma(a2, t141, mul(t140, constant<T>(2.0))))), mul(a1, mul(a2, fms(a1, t33, t139)))))));
+    const T t141 = fma(d1, fnma(d1, t89, t63), t21);
+    const T t142 = fma(d2, fnma(d2, t53, t32), t21);
+    X[3][0] = neg(fms(c0, fma(c0, fms(c1, fms(d2, fma(d2, mul(fma(d1, constant<T>(-2.0), b2), constant<T>(2.0)), t32), fnma(d1, t107, t21)), fms(c2, fms(d1, fma(d1, mul(t135, constant<T>(2.0)), t63), t136), fms(c0, t137, fms(a1, fma(d1, t63, t136), mul(a2, fnma(d1, t107, fma(d2, t32, t21))))))), fms(c1, fnma(c2, twice(fms(d1, fma(d2, mul(sub(d1, d2), constant<T>(2.0)), t63), t76)), fms(c1, t138, twice(fma(a1, fma(d1, t94, t76), t139)))), fma(c2, fms(c2, t33, twice(fma(a2, fma(d1, fnma(d1, t0, t63), t76), t140))), fms(a1, fms(a1, t33, twice(mul(a2, t137))), mul(a2, t139))))), fms(c1, fma(c2, fms(c1, t141, fms(c2, t142, twice(fms(a1, t142, mul(a2, t141))))), fms(c1, mul(a1, t138), mul(a1, fma(a1, t142, mul(t139, constant<T>(2.0)))))), fma(c2, fms(c2, mul(a2, t33), mul(a2, fma(a2, t141, mul(t140, constant<T>(2.0))))), mul(a1, mul(a2, fms(a1, t33, t139)))))));
     const T t143 = mul(b0, t109);
     const T t144 = mul(b0, sub(b1, b2));
     const T t145 = add(d1, t16);
     const T t146 = fms(b0, t109, b2);
     const T t147 = fms(d1, add(d1, constant<T>(-2.0)), t146);
     const T t148 = sub(d2, b1);
-    const T t149 = fms(d1, fma(d1, b1, t89), mul(b1, t146));
+    const T t149 = fms(d1, fms(d1, b1, t89), mul(b1, t146));
     const T t150 = add(d1, t112);
     const T t151 = mul(a2, t149);
     const T t152 = add(d2, t6);
     const T t153 = mul(a1, t55);
-    X[3][1] = mul(fms(c0, fma(c0, fms(d1, fma(d1, t135, mul(fms(d2, d2, t26), constant<T>(2.0))), fms(d2, fma(d2, b2, mul(t143, constant<T>(-2.0))), t144)), mul(fms(c1, fms(d2, fms(d1, t145, fma(d2, b2, t146)), t138), fma(c2, fms(d1, fms(d2, t145, fma(d1, b1, t45)), t33), fms(a1, fma(d1, t50, fms(d2, t143, t111)), mul(a2, fma(d2, t147, fms(d1, t26, t29)))))), constant<T>(2.0))), fms(c1, fma(c2, mul(fma(d1, fms(d1, t148, fms(d2, d2, t63)), mul(d2, fms(d2, b2, t32))), constant<T>(-2.0)), fma(c1, t149, mul(fms(a1, fms(d2, fms(d2, t150, t143), fms(d1, t63, t63)), t151), constant<T>(2.0)))), fma(c2, fma(c2, t55, mul(fms(a2, fms(d1, fms(d1, t152, t26), t67), t153), constant<T>(2.0))), fms(a1, fma(a2, mul(fms(d1, t26, fma(d2, t143, t144)), constant<T>(-2.0)), t153), mul(a2, t151))))), constant<T>(-2.0));
-    X[3][2] = mul(fms(c0, fma(d1, fms(d1, t148, fms(d2, d2, fma(b0, t25, b1))), fms(d2, fms(d2, b2, fma(b0, t109, b2)), t144)), fms(c1, fms(d2, t147, t149), fma(c2, fms(d1, t50, t55), fms(a1, fms(d2, fma(d2, t150, mul(t150, constant<T>(-2.0))), fma(d1, t45, fms(b0, fms(b1, t112, t112), t123))), mul(a2, fms(d1, fma(d1, t152, mul(t152, constant<T>(-2.0))), fma(d2, t146, fms(b0, fma(b1, t109, mul(t109, constant<T>(-2.0))), t8)))))))), constant<T>(-4.0));
+    X[3][1] = mul(fms(c0, fma(c0, fms(d1, fma(d1, t135, mul(fms(d2, d2, t26), constant<T>(2.0))), fms(d2, fms(d2, b2, twice(t143)), t144)), mul(fms(c1, fms(d2, fms(d1, t145, fma(d2, b2, t146)), t138), fma(c2, fms(d1, fms(d2, t145, fma(d1, b1, t45)), t33), fms(a1, fma(d1, t50, fms(d2, t143, t111)), mul(a2, fma(d2, t147, fms(d1, t26, t29)))))), constant<T>(2.0))), fms(c1, fnma(c2, twice(fma(d1, fms(d1, t148, fms(d2, d2, t63)), mul(d2, fms(d2, b2, t32)))), fma(c1, t149, mul(fms(a1, fms(d2, fms(d2, t150, t143), fms(d1, t63, t63)), t151), constant<T>(2.0)))), fma(c2, fma(c2, t55, mul(fms(a2, fms(d1, fms(d1, t152, t26), t67), t153), constant<T>(2.0))), fms(a1, fnma(a2, twice(fms(d1, t26, fma(d2, t143, t144))), t153), mul(a2, t151))))), constant<T>(-2.0));
+    X[3][2] = mul(fms(c0, fma(d1, fms(d1, t148, fms(d2, d2, fma(b0, t25, b1))), fms(d2, fms(d2, b2, fma(b0, t109, b2)), t144)), fms(c1, fms(d2, t147, t149), fma(c2, fms(d1, t50, t55), fms(a1, fms(d2, fms(d2, t150, twice(t150)), fma(d1, t45, fms(b0, fms(b1, t112, t112), t123))), mul(a2, fms(d1, fms(d1, t152, twice(t152)), fma(d2, t146, fms(b0, fms(b1, t109, twice(t109)), t8)))))))), constant<T>(-4.0));
 }
 
 }}}  // namespace cv::poly4::detail

@@ -11,6 +11,8 @@ template <> inline double constant<double>(double v) { return v; }
 // contracts this into one instruction where the target has it.
 inline double fma(double a, double b, double c) { return a * b + c; }
 inline double fms(double a, double b, double c) { return a * b - c; }
+inline double fnma(double a, double b, double c) { return c - a * b; }
+inline double twice(double a) { return a + a; }
 inline double mul(double a, double b) { return a * b; }
 inline double add(double a, double b) { return a + b; }
 inline double sub(double a, double b) { return a - b; }
