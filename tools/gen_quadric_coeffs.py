@@ -14,7 +14,8 @@ What it does:
     Q2(16/9) = 0; it refuses to write anything if one fails;
  3. writes the twelve coefficients of Q_0..Q_3 as one expression DAG: multivariate Horner schemes
     (`fma(v, P1, P0)` = v*P1 + P0) whose sub-polynomials keep their integer content as a factor, with
-    identical sub-polynomials computed once, and checks that the DAG expands exactly to the appendix.
+    identical sub-polynomials computed once and the products by -2 folded into their fma as additions
+    (twice(x) = x + x, exact), and checks that the DAG expands exactly to the appendix.
 
 The output is a template over the scalar type: the kernel is written in calls (fma, mul, add, neg,
 constant) so the same generated text serves the scalar path (double) and the universal-intrinsics batch
