@@ -114,22 +114,24 @@ class Dag:
     by constants, and identical sub-polynomials (within and across the four quadrics) are one node."""
 
     def __init__(self):
-        self.nodes = {}  # key -> id; key = (op, operand...) with operands node keys, names or numbers
-        self.memo = {}   # polynomial (frozen terms) -> (scale, key)
+        self.memo = {}  # polynomial (frozen terms) -> (scale, key)
 
-    def node(self, *key):
-        self.nodes.setdefault(key, len(self.nodes))
+    @staticmethod
+    def node(*key):
+        """A node is its key, (op, operand...) with operands node keys, names or numbers: equal
+        sub-expressions are equal keys, so each is computed once (reachable_ops, render)."""
         return key
 
-    def scaled(self, key, s):
-        """key * s as a node (s an integer)."""
+    @staticmethod
+    def scaled(key, s):
+        """key * s as a node (s an integer; key None stands for 1)."""
         if key is None:
-            return self.node("const", s)
+            return ("const", s)
         if s == 1:
             return key
         if s == -1:
-            return self.node("neg", key)
-        return self.node("mul", key, self.node("const", s))
+            return ("neg", key)
+        return ("mul", key, ("const", s))
 
     def emit(self, terms):
         """(s, key) with polynomial = s * value(key); key None stands for 1."""
@@ -186,9 +188,6 @@ class Dag:
             return content * s0, self.node("fma", var, k if n1 is None else self.node("mul", n1, k), n0)
         return content, self.node("fma", var, self.scaled(n1, s1), self.scaled(n0, s0))
 
-    def cost(self):
-        return sum(1 for k in self.nodes if k[0] not in ("var", "const"))
-
 
 def target_polys(polys):
     out = []
@@ -232,20 +231,9 @@ def fold_minus_two(roots):
     return [[(s, rw(key)) for s, key in q] for q in roots]
 
 
-def scaled_root(key, s):
-    """s * key as a node (s an integer), like Dag.scaled."""
-    if key is None:
-        return ("const", s)
-    if s == 1:
-        return key
-    if s == -1:
-        return ("neg", key)
-    return ("mul", key, ("const", s))
-
-
 def reachable_ops(roots):
     """The operation nodes the twelve coefficients need, each once."""
-    seen, stack = set(), [scaled_root(k, s) for q in roots for s, k in q]
+    seen, stack = set(), [Dag.scaled(k, s) for q in roots for s, k in q]
     while stack:
         key = stack.pop()
         if not isinstance(key, tuple) or key[0] in ("var", "const") or key in seen:
@@ -310,7 +298,7 @@ def render(roots):
 
     for q, quadric in enumerate(roots):
         for k, (s, key) in enumerate(quadric):
-            lines.append(f"    X[{q}][{k}] = {expr(scaled_root(key, s))};")
+            lines.append(f"    X[{q}][{k}] = {expr(Dag.scaled(key, s))};")
     return lines
 
 
