@@ -281,11 +281,12 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     RefineSettings refine;
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-10;
-    // a step that lowers the squared error by less than 1e-8 of where it started ends the run: such a
-    // step moved the reprojections by about 1e-4 of the starting RMS error (the square root), and a
-    // converging run's later steps move them less (the accuracy table is unchanged to 3 digits; a
-    // 4-point call at 1 px does 20% fewer instructions)
-    refine.relativeCostTolerance = 1e-8;
+    // a step that lowers the squared error by less than 1e-6 of its value before the step ends the run:
+    // such a step moved the reprojections by about 1e-3 of the RMS error (the square root), and a
+    // converging run's later steps move them less. Against the earlier rule (1e-8 of the starting
+    // error) every row of the accuracy table is unchanged to 3 digits, and a converged 4-point
+    // refinement ends one step earlier (a Jacobian, a solve and a residual evaluation fewer).
+    refine.relativeCostTolerance = 1e-6;
     RefineSettings probe = refine;
     probe.maxIterations = kMirrorProbeIterations;
 

@@ -10,7 +10,8 @@ struct RefineSettings
 {
     int maxIterations = 20;
     double parameterTolerance = 1e-10;  //!< stop when |step| <= tol * (|params| + tol)
-    //! also stop when a step changes the squared error by less than this fraction of the starting one (0: off)
+    //! also stop when a step changes the squared error by less than this fraction of its value before
+    //! the step (ceres::Solver::Options::function_tolerance's meaning; 0: off)
     double relativeCostTolerance = 0;
     int loss = 0;                       //!< a cv::poly4::RefineLoss
     double lossScale = 1.0;             //!< pixels

@@ -99,10 +99,33 @@ struct PoseReprojection
     int n;
     const CameraModel* cam;
     Matx33d R0;
+    // The stop on a small cost change is relative to the cost before the step, as ceres::Solve's
+    // function_tolerance is: TinySolver's is absolute, so every evaluation with a Jacobian (TinySolver
+    // makes one at each point it moves to, before the next step) sets it from that point's residuals.
+    // (A null `functionTolerance`: no such stop.)
+    double relativeCostTolerance = 0;
+    double* functionTolerance = nullptr;
 
     int NumResiduals() const { return 2 * n; }
 
     bool operator()(const double* x, double* residuals, double* jacobian) const
+    {
+        evaluate(x, residuals, jacobian);
+        if (jacobian && functionTolerance)
+        {
+            // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
+            double r2 = 0;
+            for (int i = 0; i < 2 * n; i++)
+                r2 += residuals[i] * residuals[i];
+            const double tolerance = relativeCostTolerance * r2;
+            // (a start with a point on the camera plane has no finite cost to be relative to)
+            *functionTolerance = std::isfinite(tolerance) ? tolerance : 0;
+        }
+        return true;
+    }
+
+private:
+    void evaluate(const double* x, double* residuals, double* jacobian) const
     {
         // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
         // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0). With
@@ -186,10 +209,8 @@ struct PoseReprojection
                 col[5 * rows] = g2;
             }
         }
-        return true;
     }
 
-private:
     //! e I + f W + g w w^T with W = [w]_x, e = 1 - g th^2: exp(w) for (f, g) = (c, a), J_l for (a, b)
     static void expLike(double w0, double w1, double w2, double th2, double f, double g, double M[3][3])
     {
@@ -297,17 +318,12 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
     solver.options.cost_threshold = 0;
     Eigen::Matrix<double, 6, 1> x;
     x << 0, 0, 0, t[0], t[1], t[2];
+    solver.options.function_tolerance = 0;
     if (s.relativeCostTolerance > 0)
     {
-        // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
-        Eigen::Matrix<double, NR, 1> r0(2 * n);
-        f(x.data(), r0.data(), nullptr);
-        const double tolerance = s.relativeCostTolerance * r0.squaredNorm();
-        // (a start with a point on the camera plane has no finite cost to be relative to)
-        solver.options.function_tolerance = std::isfinite(tolerance) ? tolerance : 0;
+        f.relativeCostTolerance = s.relativeCostTolerance;
+        f.functionTolerance = &solver.options.function_tolerance;
     }
-    else
-        solver.options.function_tolerance = 0;
     solver.Solve(f, &x);
     if (squaredError)  // TinySolver's cost is half the squared residual norm, at the x it returns
         *squaredError = x.allFinite() ? 2 * solver.summary.final_cost : std::numeric_limits<double>::quiet_NaN();
