@@ -43,7 +43,6 @@ const int kRankingPoints = 64;        // seeds are ranked on at most this many o
 const double kStraddleDepth = 1e-2;
 const int kStraddleMinPoints = 6;
 const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, translation / size) are one seed
-const int kMirrorProbeIterations = 3;  // LM iterations before a planar mirror start is compared with the minima found
 const int kRefinedCandidates = 4;     // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
@@ -287,17 +286,27 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     // error) every row of the accuracy table is unchanged to 3 digits, and a converged 4-point
     // refinement ends one step earlier (a Jacobian, a solve and a residual evaluation fewer).
     refine.relativeCostTolerance = 1e-6;
-    RefineSettings probe = refine;
-    probe.maxIterations = kMirrorProbeIterations;
+    // a mirror start (below) stops where it comes within kSeedTolerance of a minimum found before, at
+    // a higher cost than that minimum's: LM only descends, so from a lower cost it is headed elsewhere
+    RefineSettings mirrorRefine = refine;
+    mirrorRefine.stopAt = [&](const Matx33d& R, const Vec3d& t, double squaredError) {
+        for (const Poly4Solution& k : solutions)
+            if (squaredError > k.rms * k.rms * (2 * n) && samePose(k.R, k.t, R, t, objectScale, kSeedTolerance))
+                return true;
+        return false;
+    };
 
     // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
-    auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t, bool refined = false) {
+    // (`refinedError`: R, t are refined already, with this final squared error)
+    auto refineAndKeep = [&](const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr) {
         Poly4Solution sol;
         sol.R = R;
         sol.t = t;
         // the refinement reports its final squared error (one evaluation of all points fewer)
         double err = std::numeric_limits<double>::quiet_NaN();
-        if (!refined)
+        if (refinedError)
+            err = *refinedError;
+        else
             refinePoseRt(P.data(), p.data(), n, cam, sol.R, sol.t, refine, &err);
         bool inFront = true;
         if (std::isfinite(err))
@@ -351,22 +360,20 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         const bool mirror = n <= kRetryMaxPoints || maxSolutions > 1;
         if (shape.planar && mirror)
         {
-            // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity
-            // (often there is no second minimum: a few probe iterations show the mirror heading for a
-            // minimum already found, and it is dropped there)
+            // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity.
+            // Often there is no second minimum and the mirror heads for a minimum already found: its
+            // refinement stops as soon as it is within kSeedTolerance of one, and it is dropped there.
             const Scratch<Poly4Solution> found(solutions.begin() + before, solutions.end(), &arena);
             for (const Poly4Solution& s : found)
             {
                 Matx33d R2;
                 Vec3d t2;
                 flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
-                // (TinySolver counts its iterations from 1: fewer than probe.maxIterations + 1 means converged)
-                const bool converged = refinePoseRt(P.data(), p.data(), n, cam, R2, t2, probe) <= probe.maxIterations;
+                double err;
                 bool known = false;
-                for (const Poly4Solution& k : solutions)
-                    known = known || samePose(k.R, k.t, R2, t2, objectScale, kSeedTolerance);
-                if (!known)
-                    refineAndKeep(R2, t2, converged);
+                refinePoseRt(P.data(), p.data(), n, cam, R2, t2, mirrorRefine, &err, &known);
+                if (!known && std::isfinite(err))  // (a failed refinement found no minimum)
+                    refineAndKeep(R2, t2, &err);
             }
         }
     };

@@ -74,13 +74,13 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
 }  // namespace
 
 int refinePoseRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                 const RefineSettings& s, double* squaredError)
+                 const RefineSettings& s, double* squaredError, bool* stopped)
 {
 #ifdef POLY4_HAVE_AVX2
     if (wideInstructionsAllowed())
-        return refineTinyAvx2(P, p, n, cam, R, t, s, squaredError);
+        return refineTinyAvx2(P, p, n, cam, R, t, s, squaredError, stopped);
 #endif
-    return refineTinyBaseline(P, p, n, cam, R, t, s, squaredError);
+    return refineTinyBaseline(P, p, n, cam, R, t, s, squaredError, stopped);
 }
 
 int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],

@@ -8,10 +8,10 @@
 namespace cv { namespace poly4 { namespace detail {
 
 int refineTinyBaseline(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                       const RefineSettings& s, double* squaredError);
+                       const RefineSettings& s, double* squaredError, bool* stopped);
 #ifdef POLY4_HAVE_AVX2
 int refineTinyAvx2(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                   const RefineSettings& s, double* squaredError);
+                   const RefineSettings& s, double* squaredError, bool* stopped);
 #endif
 
 }}}  // namespace cv::poly4::detail

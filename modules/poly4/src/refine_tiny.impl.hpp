@@ -105,18 +105,32 @@ struct PoseReprojection
     // (A null `functionTolerance`: no such stop.)
     double relativeCostTolerance = 0;
     double* functionTolerance = nullptr;
+    // RefineSettings::stopAt, checked at the same evaluations (those at each point TinySolver moves
+    // to): where it holds, the cost threshold becomes infinite, which TinySolver tests right after
+    // that evaluation, and ends the run there
+    const std::function<bool(const Matx33d&, const Vec3d&, double)>* stopAt = nullptr;
+    double* costThreshold = nullptr;
+    bool* stopped = nullptr;
 
     int NumResiduals() const { return 2 * n; }
 
     bool operator()(const double* x, double* residuals, double* jacobian) const
     {
-        evaluate(x, residuals, jacobian);
-        if (jacobian && functionTolerance)
+        Matx33d R;
+        evaluate(x, residuals, jacobian, R);
+        if (!jacobian || !(functionTolerance || stopAt))
+            return true;
+        double r2 = 0;
+        for (int i = 0; i < 2 * n; i++)
+            r2 += residuals[i] * residuals[i];
+        if (stopAt && (*stopAt)(R, Vec3d(x[3], x[4], x[5]), r2))
+        {
+            *costThreshold = std::numeric_limits<double>::infinity();
+            *stopped = true;
+        }
+        if (functionTolerance)
         {
             // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
-            double r2 = 0;
-            for (int i = 0; i < 2 * n; i++)
-                r2 += residuals[i] * residuals[i];
             const double tolerance = relativeCostTolerance * r2;
             // (a start with a point on the camera plane has no finite cost to be relative to)
             *functionTolerance = std::isfinite(tolerance) ? tolerance : 0;
@@ -125,7 +139,8 @@ struct PoseReprojection
     }
 
 private:
-    void evaluate(const double* x, double* residuals, double* jacobian) const
+    //! the residuals, the Jacobian if asked for, and the rotation R = exp(w) R0 at x
+    void evaluate(const double* x, double* residuals, double* jacobian, Matx33d& Rx) const
     {
         // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
         // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0). With
@@ -152,7 +167,7 @@ private:
         double R[3][3];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
-                R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
+                Rx(i, j) = R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
         double Jl[3][3];
         expLike(w0, w1, w2, th2, a, b, Jl);
         const double t0 = x[3], t1 = x[4], t2 = x[5];
@@ -297,7 +312,7 @@ const int kPooledSolverPoints = 2048;
 
 template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s,
-               double* squaredError)
+               double* squaredError, bool* stopped)
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
     PoseSolver<NR> local;
@@ -324,7 +339,16 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
         f.relativeCostTolerance = s.relativeCostTolerance;
         f.functionTolerance = &solver.options.function_tolerance;
     }
+    bool stoppedAt = false;
+    if (s.stopAt)
+    {
+        f.stopAt = &s.stopAt;
+        f.costThreshold = &solver.options.cost_threshold;
+        f.stopped = &stoppedAt;
+    }
     solver.Solve(f, &x);
+    if (stopped)
+        *stopped = stoppedAt;
     if (squaredError)  // TinySolver's cost is half the squared residual norm, at the x it returns
         *squaredError = x.allFinite() ? 2 * solver.summary.final_cost : std::numeric_limits<double>::quiet_NaN();
     if (!x.allFinite())
@@ -339,11 +363,11 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
 }  // namespace
 
 int POLY4_REFINE_TINY_NAME(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                           const RefineSettings& s, double* squaredError)
+                           const RefineSettings& s, double* squaredError, bool* stopped)
 {
     // a fixed-size problem for 4 points: no allocation inside the solver
-    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s, squaredError)
-                  : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s, squaredError);
+    return n == 4 ? refineTiny<8>(P, p, n, cam, R, t, s, squaredError, stopped)
+                  : refineTiny<Eigen::Dynamic>(P, p, n, cam, R, t, s, squaredError, stopped);
 }
 
 }}}  // namespace cv::poly4::detail
