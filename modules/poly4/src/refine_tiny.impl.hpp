@@ -99,18 +99,19 @@ struct PoseReprojection
     int n;
     const CameraModel* cam;
     Matx33d R0;
-    // The stop on a small cost change is relative to the cost before the step, as ceres::Solve's
-    // function_tolerance is: TinySolver's is absolute, so every evaluation with a Jacobian (TinySolver
-    // makes one at each point it moves to, before the next step) sets it from that point's residuals.
-    // (A null `functionTolerance`: no such stop.)
+    // Two stops TinySolver does not have, made through its options (the functor holds pointers to them):
+    // - a cost change below relativeCostTolerance of the cost before the step (ceres::Solve's
+    //   function_tolerance; TinySolver's is absolute): each evaluation with a Jacobian, which TinySolver
+    //   makes at every point it moves to before the next step, sets the tolerance from that point's cost;
+    // - RefineSettings::stopAt, checked at the start and at each trial point that lowers the cost (one
+    //   TinySolver accepts): an infinite cost threshold ends the run right after the first evaluation,
+    //   an infinite function tolerance right after a trial's (before the Jacobian there).
     double relativeCostTolerance = 0;
-    double* functionTolerance = nullptr;
-    // RefineSettings::stopAt, checked at the same evaluations (those at each point TinySolver moves
-    // to): where it holds, the cost threshold becomes infinite, which TinySolver tests right after
-    // that evaluation, and ends the run there
-    const std::function<bool(const Matx33d&, const Vec3d&, double)>* stopAt = nullptr;
+    double* functionTolerance = nullptr;  // null: neither stop
     double* costThreshold = nullptr;
+    const std::function<bool(const Matx33d&, const Vec3d&, double)>* stopAt = nullptr;
     bool* stopped = nullptr;
+    mutable double currentCost = std::numeric_limits<double>::quiet_NaN();  // |r|^2 where TinySolver is
 
     int NumResiduals() const { return 2 * n; }
 
@@ -118,22 +119,24 @@ struct PoseReprojection
     {
         Matx33d R;
         evaluate(x, residuals, jacobian, R);
-        if (!jacobian || !(functionTolerance || stopAt))
+        if (!functionTolerance)
             return true;
         double r2 = 0;
         for (int i = 0; i < 2 * n; i++)
             r2 += residuals[i] * residuals[i];
-        if (stopAt && (*stopAt)(R, Vec3d(x[3], x[4], x[5]), r2))
+        // (the first evaluation is the start: no cost yet)
+        const bool check = stopAt && (std::isnan(currentCost) ? true : !jacobian && r2 < currentCost);
+        if (jacobian)
         {
-            *costThreshold = std::numeric_limits<double>::infinity();
-            *stopped = true;
-        }
-        if (functionTolerance)
-        {
-            // TinySolver compares the change of the doubled cost |r|^2 with an absolute tolerance
+            currentCost = r2;
             const double tolerance = relativeCostTolerance * r2;
             // (a start with a point on the camera plane has no finite cost to be relative to)
             *functionTolerance = std::isfinite(tolerance) ? tolerance : 0;
+        }
+        if (check && (*stopAt)(R, Vec3d(x[3], x[4], x[5]), r2))
+        {
+            *functionTolerance = *costThreshold = std::numeric_limits<double>::infinity();
+            *stopped = true;
         }
         return true;
     }
@@ -324,9 +327,9 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
             pooled = &perThread;
     }
     PoseSolver<NR>& solver = pooled ? *pooled : local;
-    // scale-free stopping: the relative step size, the cost change relative to the starting cost, and
-    // the iteration count end the run (the absolute cost and gradient thresholds of TinySolver would
-    // stop early at tiny focal lengths)
+    // scale-free stopping: the relative step size, the cost change relative to the cost before the
+    // step, and the iteration count end the run (the absolute cost and gradient thresholds of
+    // TinySolver would stop early at tiny focal lengths)
     solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
     solver.options.parameter_tolerance = s.parameterTolerance;
     solver.options.gradient_tolerance = 0;
@@ -334,16 +337,14 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
     Eigen::Matrix<double, 6, 1> x;
     x << 0, 0, 0, t[0], t[1], t[2];
     solver.options.function_tolerance = 0;
-    if (s.relativeCostTolerance > 0)
+    bool stoppedAt = false;
+    if (s.relativeCostTolerance > 0 || s.stopAt)
     {
         f.relativeCostTolerance = s.relativeCostTolerance;
         f.functionTolerance = &solver.options.function_tolerance;
-    }
-    bool stoppedAt = false;
-    if (s.stopAt)
-    {
-        f.stopAt = &s.stopAt;
         f.costThreshold = &solver.options.cost_threshold;
+        if (s.stopAt)
+            f.stopAt = &s.stopAt;
         f.stopped = &stoppedAt;
     }
     solver.Solve(f, &x);
