@@ -25,6 +25,13 @@
 #error "define POLY4_REFINE_TINY_NAME before including refine_tiny.impl.hpp"
 #endif
 
+// (fully unrolled loops: GCC keeps the triangular loops of a 6x6 factorization as loops)
+#if defined(__GNUC__)
+#define POLY4_UNROLL _Pragma("GCC unroll 8")
+#else
+#define POLY4_UNROLL
+#endif
+
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
@@ -180,7 +187,7 @@ private:
         const bool distorted = cam->distorted;
         int first = 0;
 #if CV_SIMD && CV_SIMD_64F
-        // (the fixed-size 4-point functor stays scalar: fully unrolled, it costs fewer instructions)
+        // (the fixed-size 4-point functor stays scalar: it costs fewer instructions)
         if (!distorted && NR == Eigen::Dynamic)
         {
             const double tv[3] = {t0, t1, t2};
@@ -249,7 +256,8 @@ private:
 // TinySolver's linear solver for its damped 6x6 normal equations, which are symmetric positive
 // definite: LDL^T without pivoting, one division per pivot and no square root. (Eigen's default, LDLT
 // with pivoting, and LLT cost more: a 4-point tag solvePnP took 5.3 and 5.2 us against 5.0.) A
-// non-positive pivot gives a NaN step, which TinySolver rejects, raising the damping.
+// non-positive pivot gives a NaN step, which TinySolver rejects, raising the damping. Unrolled, a
+// factorization and solve is about 150 instructions instead of 600 (a 4-point tag call 2.93 -> 2.67 us).
 class NormalEquationsLDLT
 {
 public:
@@ -257,10 +265,12 @@ public:
     typedef Eigen::Matrix<double, 6, 1> Vector;
     void compute(const Matrix& A)
     {
+        POLY4_UNROLL
         for (int j = 0; j < 6; j++)
         {
             double w[6];  // w_k = L_jk D_k
             double d = A(j, j);
+            POLY4_UNROLL
             for (int k = 0; k < j; k++)
             {
                 w[k] = L_[j][k] * D_[k];
@@ -268,9 +278,11 @@ public:
             }
             D_[j] = d;
             invD_[j] = d > 0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
+            POLY4_UNROLL
             for (int i = j + 1; i < 6; i++)
             {
                 double v = A(i, j);
+                POLY4_UNROLL
                 for (int k = 0; k < j; k++)
                     v -= L_[i][k] * w[k];
                 L_[i][j] = v * invD_[j];
@@ -280,17 +292,21 @@ public:
     Vector solve(const Vector& b) const
     {
         double y[6];
+        POLY4_UNROLL
         for (int i = 0; i < 6; i++)
         {
             double v = b[i];
+            POLY4_UNROLL
             for (int k = 0; k < i; k++)
                 v -= L_[i][k] * y[k];
             y[i] = v;
         }
         Vector x;
+        POLY4_UNROLL
         for (int i = 5; i >= 0; i--)
         {
             double v = y[i] * invD_[i];
+            POLY4_UNROLL
             for (int k = i + 1; k < 6; k++)
                 v -= L_[k][i] * x[k];
             x[i] = v;
