@@ -187,8 +187,8 @@ private:
         const bool distorted = cam->distorted;
         int first = 0;
 #if CV_SIMD && CV_SIMD_64F
-        // (the fixed-size 4-point functor stays scalar: it costs fewer instructions)
-        if (!distorted && NR == Eigen::Dynamic)
+        // (4 points too: once the LDL^T solve was unrolled, the lanes made a 4-point tag call 2.67 -> 2.54 us)
+        if (!distorted)
         {
             const double tv[3] = {t0, t1, t2};
             first = projectPointLanes(P, p, n, R, tv, Jl, fx, fy, cx, cy, residuals, jacobian);
