@@ -13,7 +13,6 @@
 #include "refine.hpp"
 
 #include <ceres/jet.h>
-#include <ceres/rotation.h>
 // GCC 12 cannot see that TinySolver::Update sets cost_ whenever the functor succeeds (ours always
 // does) and warns inside tiny_solver.h
 #pragma GCC diagnostic push
@@ -93,9 +92,11 @@ int projectPointLanes(const Vec3d* P, const Vec2d* p, int n, const double R[3][3
 #endif
 
 // All points in one functor with an analytic Jacobian, for ceres::TinySolver. The parameters are
-// x = (w, t) with R = exp(w) R0 about the starting rotation R0, so the rotation Jacobian is
-// -[R P]_x J_l(w) (J_l: the left Jacobian of SO(3)); the distortion's 2x2 Jacobian comes from a
-// Jet<double, 2> pass through the same camera model the residual uses.
+// x = (w, t) with R = cay(w) R0 about the starting rotation R0, cay the Cayley map of the rotation
+// vector's rational form (no trigonometry: the exponential map's sincos per evaluation was 4% of a
+// 4-point call), so the rotation Jacobian is -[R P]_x J(w) with J the Cayley map's left Jacobian;
+// the distortion's 2x2 Jacobian comes from a Jet<double, 2> pass through the same camera model the
+// residual uses.
 template <int NR>
 struct PoseReprojection
 {
@@ -149,37 +150,19 @@ struct PoseReprojection
     }
 
 private:
-    //! the residuals, the Jacobian if asked for, and the rotation R = exp(w) R0 at x
+    //! the residuals, the Jacobian if asked for, and the rotation R = cay(w) R0 at x
     void evaluate(const double* x, double* residuals, double* jacobian, Matx33d& Rx) const
     {
-        // exp(w) = I + c W + a W^2 and the left Jacobian J_l = I + a W + b W^2 share one sincos:
-        // c = sin th / th, a = (1 - cos th) / th^2, b = (th - sin th) / th^3 (series near 0). With
-        // W^2 = w w^T - th^2 I both are e I + f W + g w w^T, nine scalars each (plain doubles: Matx
-        // temporaries made this functor twice as long)
         const double w0 = x[0], w1 = x[1], w2 = x[2];
-        const double th2 = w0 * w0 + w1 * w1 + w2 * w2;
-        double c, a, b;
-        if (th2 < 1e-6)
-        {
-            c = 1 - th2 / 6;
-            a = 0.5 - th2 / 24;
-            b = 1.0 / 6 - th2 / 120;
-        }
-        else
-        {
-            const double th = std::sqrt(th2), sn = std::sin(th), cs = std::cos(th);
-            c = sn / th;
-            a = (1 - cs) / th2;
-            b = (th - sn) / (th2 * th);
-        }
         double E[3][3];
-        expLike(w0, w1, w2, th2, c, a, E);
+        cayley(x, E);
         double R[3][3];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 Rx(i, j) = R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
-        double Jl[3][3];
-        expLike(w0, w1, w2, th2, a, b, Jl);
+        // the angular velocity of R is J dw with J = (I + W / 2) / (1 + |w|^2 / 4), W = [w]_x
+        const double s = 1 / (1 + 0.25 * (w0 * w0 + w1 * w1 + w2 * w2)), h = 0.5 * s;
+        const double Jl[3][3] = {{s, -h * w2, h * w1}, {h * w2, s, -h * w0}, {-h * w1, h * w0, s}};
         const double t0 = x[3], t1 = x[4], t2 = x[5];
         const int rows = 2 * n;
         // the camera's scalars in locals: the stores into `jacobian` could otherwise alias them
@@ -236,9 +219,15 @@ private:
         }
     }
 
-    //! e I + f W + g w w^T with W = [w]_x, e = 1 - g th^2: exp(w) for (f, g) = (c, a), J_l for (a, b)
-    static void expLike(double w0, double w1, double w2, double th2, double f, double g, double M[3][3])
+public:
+    //! the Cayley map of the rotation vector w = x[0..2]: ((1 - |w|^2/4) I + W + w w^T / 2) / (1 + |w|^2/4)
+    //! with W = [w]_x, the rotation by 2 atan(|w| / 2) about w (plain doubles: Matx temporaries made
+    //! this functor twice as long)
+    static void cayley(const double* x, double M[3][3])
     {
+        const double w0 = x[0], w1 = x[1], w2 = x[2];
+        const double th2 = w0 * w0 + w1 * w1 + w2 * w2;
+        const double f = 1 / (1 + 0.25 * th2), g = 0.5 * f;
         const double e = 1 - g * th2;
         M[0][0] = e + g * w0 * w0;
         M[1][1] = e + g * w1 * w1;
@@ -370,8 +359,9 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
         *squaredError = x.allFinite() ? 2 * solver.summary.final_cost : std::numeric_limits<double>::quiet_NaN();
     if (!x.allFinite())
         return solver.summary.iterations;
-    Matx33d E;
-    ceres::AngleAxisToRotationMatrix(x.data(), ceres::RowMajorAdapter3x3(E.val));
+    double C[3][3];
+    PoseReprojection<NR>::cayley(x.data(), C);
+    const Matx33d E(&C[0][0]);
     R = E * f.R0;
     t = Vec3d(x[3], x[4], x[5]);
     return solver.summary.iterations;
