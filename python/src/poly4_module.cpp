@@ -70,13 +70,13 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
             return cv::Mat();
         badArgument(func, std::string(name) + " is None");
     }
-    if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
-        badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
     py::object contiguous;
     if (py::isinstance<py::array>(obj) && (py::reinterpret_borrow<py::array>(obj).flags() & py::array::c_style))
         contiguous = py::reinterpret_borrow<py::object>(obj);  // the common case: no conversion call into numpy
     else
     {
+        if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+            badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
         try
         {
             contiguous = py::array::ensure(obj, py::array::c_style);

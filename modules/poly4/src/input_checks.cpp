@@ -30,7 +30,7 @@ void copyToDouble(const Mat& m, int count, double* dst)
 // N points of D coordinates from any layout cv::solvePnP takes, converted to double. Every accepted
 // layout of continuous data is the same run of N * D numbers, so it is read in place.
 template <int D>
-void readPoints(const char* func, const char* name, InputArray arr, std::vector<Vec<double, D>>& out)
+void readPoints(const char* func, const char* name, InputArray arr, std::pmr::vector<Vec<double, D>>& out)
 {
     if (arr.empty())
         fail(Error::StsBadArg, func, format("%s is empty", name));

@@ -4,12 +4,20 @@
 
 #include <opencv2/core.hpp>
 
+#include <memory_resource>
+#include <vector>
+
 namespace cv { namespace poly4 { namespace detail {
 
 struct PnPInput
 {
-    std::vector<Vec3d> objectPoints;
-    std::vector<Vec2d> imagePoints;  //!< pixels, as given
+    //! the point arrays draw from `memory` (a caller's stack arena spares a 4-point call two allocations)
+    explicit PnPInput(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+        : objectPoints(memory), imagePoints(memory)
+    {
+    }
+    std::pmr::vector<Vec3d> objectPoints;
+    std::pmr::vector<Vec2d> imagePoints;  //!< pixels, as given
     Matx33d cameraMatrix;
     Vec<double, 14> distCoeffs;      //!< k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x tau_y, zeros where not given
 };

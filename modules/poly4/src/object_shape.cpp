@@ -9,17 +9,18 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-ObjectShape objectShape(const std::vector<Vec3d>& P)
+ObjectShape objectShape(const Vec3d* P, int n)
 {
     ObjectShape shape;
-    for (const Vec3d& p : P)
-        shape.centre += p;
-    shape.centre *= 1.0 / P.size();
+    for (int i = 0; i < n; i++)
+        shape.centre += P[i];
+    shape.centre *= 1.0 / n;
     // the scatter matrix in six independent sums (a 3x3 Eigen accumulation was one long dependency
     // chain: 15 ns a point)
     double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
-    for (const Vec3d& p : P)
+    for (int i = 0; i < n; i++)
     {
+        const Vec3d& p = P[i];
         const double x = p[0] - shape.centre[0], y = p[1] - shape.centre[1], z = p[2] - shape.centre[2];
         sxx += x * x;
         sxy += x * y;
@@ -120,7 +121,7 @@ Eigen::Matrix<double, 9, 1> smallestEigenvector(const Eigen::Matrix<double, 9, 9
 // homography from the object plane to the normalized image, H ~ [r1 r2 t], gives each point's camera
 // depth up to one common factor, (H (a, b, 1))_3. Mixed signs mean that no pose with every point in
 // front of the camera explains the image (cv::projectPoints mirrors points behind the camera).
-bool straddlesCameraPlane(const std::vector<Vec3d>& P, const Vec2d* xy, const int* used, int count,
+bool straddlesCameraPlane(const Vec3d* P, const Vec2d* xy, const int* used, int count,
                           const ObjectShape& shape, double minDepth)
 {
     const int n = count;

@@ -17,7 +17,7 @@ struct ObjectShape
     bool collinear, planar;
 };
 
-ObjectShape objectShape(const std::vector<Vec3d>& P);
+ObjectShape objectShape(const Vec3d* P, int n);
 
 //! Whether two of the four points (nearly) coincide, relative to the largest distance.
 bool hasCoincidentPoints(const Vec3d P[4]);
@@ -25,7 +25,7 @@ bool hasCoincidentPoints(const Vec3d P[4]);
 /** Whether the image of a planar object needs the plane to cross the camera plane z = 0 (checked on
 the `count` points `used`, normalized rays xy indexed as P): some point's depth from the plane-to-image homography has the
 other sign than the deepest point's, by more than minDepth of it. */
-bool straddlesCameraPlane(const std::vector<Vec3d>& P, const Vec2d* xy, const int* used, int count,
+bool straddlesCameraPlane(const Vec3d* P, const Vec2d* xy, const int* used, int count,
                           const ObjectShape& shape, double minDepth);
 
 //! The other local minimum of a planar target's pose (the two-fold ambiguity), from R, t.

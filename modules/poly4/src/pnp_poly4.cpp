@@ -140,7 +140,7 @@ struct PoseCandidate
 class SeedBatch
 {
 public:
-    SeedBatch(const std::vector<Vec3d>& P, const Scratch<Vec2d>& xy, const Scratch<Vec4i>& subsets, int S,
+    SeedBatch(const Vec3d* P, const Scratch<Vec2d>& xy, const Scratch<Vec4i>& subsets, int S,
               std::pmr::memory_resource* arena)
         : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_), order_(arena)
     {
@@ -262,15 +262,15 @@ struct Scored
 std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, const double* guess)
 {
     const int n = static_cast<int>(in.objectPoints.size());
-    const std::vector<Vec3d>& P = in.objectPoints;
-    const std::vector<Vec2d>& p = in.imagePoints;
+    const Scratch<Vec3d>& P = in.objectPoints;
+    const Scratch<Vec2d>& p = in.imagePoints;
     alignas(64) unsigned char arenaBytes[kArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     CameraModel cam;
     cam.set(in.cameraMatrix, in.distCoeffs);
     std::vector<Poly4Solution> solutions;
     solutions.reserve(2 * kRefinedCandidates + 2);
-    const ObjectShape shape = objectShape(P);
+    const ObjectShape shape = objectShape(P.data(), n);
     if (shape.collinear || (n == 4 && hasCoincidentPoints(P.data())))
         return solutions;
 
@@ -288,10 +288,18 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     refine.relativeCostTolerance = 1e-6;
     // a mirror start (below) stops where it comes within kSeedTolerance of a minimum found before, at
     // a higher cost than that minimum's: LM only descends, so from a lower cost it is headed elsewhere
+    // (one captured reference: std::function keeps that without a heap allocation)
+    const struct
+    {
+        const std::vector<Poly4Solution>& minima;
+        double scale;
+        int points;
+    } known{solutions, objectScale, n};
     RefineSettings mirrorRefine = refine;
-    mirrorRefine.stopAt = [&](const Matx33d& R, const Vec3d& t, double squaredError) {
-        for (const Poly4Solution& k : solutions)
-            if (squaredError > k.rms * k.rms * (2 * n) && samePose(k.R, k.t, R, t, objectScale, kSeedTolerance))
+    mirrorRefine.stopAt = [&known](const Matx33d& R, const Vec3d& t, double squaredError) {
+        for (const Poly4Solution& k : known.minima)
+            if (squaredError > k.rms * k.rms * (2 * known.points) &&
+                samePose(k.R, k.t, R, t, known.scale, kSeedTolerance))
                 return true;
         return false;
     };
@@ -412,7 +420,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
                 reliable[i] = i;
         }
         if (shape.planar && static_cast<int>(reliable.size()) >= kStraddleMinPoints &&
-            straddlesCameraPlane(P, xy.data(), reliable.data(), static_cast<int>(reliable.size()), shape, kStraddleDepth))
+            straddlesCameraPlane(P.data(), xy.data(), reliable.data(), static_cast<int>(reliable.size()), shape, kStraddleDepth))
             return solutions;  // some points are behind the camera: no valid pose
         const int nr = static_cast<int>(reliable.size());
         Scratch<Vec3d> Pr(nr, &arena);
@@ -461,7 +469,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         const int all = INT_MAX;
         const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-        const SeedBatch first(P, xy, subsets, kFirstPassSolutions, &arena);
+        const SeedBatch first(P.data(), xy, subsets, kFirstPassSolutions, &arena);
         Scratch<Scored> candidates(&arena);
         candidates.reserve(first.size());
         scoreSeeds(first, 0, firstPoses, candidates);
@@ -477,7 +485,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
         }
         if (retry && !(bestSigma() <= kDeepRetrySigma))
         {
-            const SeedBatch second(P, xy, subsets, kSecondPassSolutions, &arena);
+            const SeedBatch second(P.data(), xy, subsets, kSecondPassSolutions, &arena);
             candidates.clear();
             scoreSeeds(second, 0, maxSolutions > 1 ? all : kSecondPassPoses, candidates);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));

@@ -80,7 +80,10 @@ std::vector<detail::Poly4Solution> runPoly4(const char* func, InputArray objectP
                                             InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
                                             InputArray rvec, InputArray tvec, int maxSolutions)
 {
-    detail::PnPInput input;
+    // (the points of a small problem on the stack, past it on the heap)
+    alignas(16) unsigned char arenaBytes[1024];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    detail::PnPInput input(&arena);
     detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
     double guess[6];
     if (useExtrinsicGuess)
