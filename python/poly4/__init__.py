@@ -80,12 +80,13 @@ def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tve
     if flags != SOLVEPNP_POLY4:
         return _CV2["solvePnP"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                 useExtrinsicGuess, flags)
+    if rvec is None and tvec is None:  # (the common call: the C++ tuple as it is)
+        return _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, None, None,
+                               bool(useExtrinsicGuess))
     ok, r, t = _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                bool(useExtrinsicGuess))
     if not ok:
         return False, rvec, tvec
-    if rvec is None and tvec is None:
-        return True, r, t
     return True, _into(rvec, r, "poly4.solvePnP", "rvec"), _into(tvec, t, "poly4.solvePnP", "tvec")
 
 

@@ -126,6 +126,19 @@ py::array matToArray(const cv::Mat& m)
     return out;
 }
 
+// A new (3, 1) float64 array from numpy's C API, as pybind11's array constructor makes it but without
+// its shape and stride vectors (two heap allocations each): solvePnP returns two per call.
+py::array_t<double> newColumn3()
+{
+    auto& api = py::detail::npy_api::get();
+    Py_intptr_t shape[2] = {3, 1}, strides[2] = {sizeof(double), sizeof(double)};
+    PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, api.PyArray_DescrFromType_(api.NPY_DOUBLE_), 2, shape,
+                                            strides, nullptr, 0, nullptr);
+    if (!a)
+        throw py::error_already_set();
+    return py::reinterpret_steal<py::array_t<double>>(a);
+}
+
 // the arrays of one pose problem, held for as long as the C++ call runs
 struct PnPArgs
 {
@@ -184,7 +197,7 @@ PYBIND11_MODULE(_poly4, m)
         [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
             PnPArgs a("poly4.solvePnP", o, i, k, d, r, t, guess);
             // the results are written straight into the (3, 1) float64 arrays returned
-            py::array_t<double> rout({3, 1}), tout({3, 1});
+            py::array_t<double> rout = newColumn3(), tout = newColumn3();
             cv::Mat R(3, 1, CV_64F, rout.mutable_data()), T(3, 1, CV_64F, tout.mutable_data());
             if (guess)
             {
