@@ -2,7 +2,6 @@
 // the mirror pose of a planar target.
 #include "precomp.hpp"
 #include "object_shape.hpp"
-#include "rotation.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -186,13 +185,16 @@ void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCent
 {
     const Vec3d c = R * objectCentre + t, v = c * (1.0 / norm(c));
     const Vec3d n = R * objectNormal, n2 = 2 * n.dot(v) * v - n;
-    const Vec3d axis = n.cross(n2);
-    const double s = norm(axis), angle = std::atan2(s, n.dot(n2));
+    // the least rotation taking the unit vector n to n2: I + [a]_x + [a]_x^2 / (1 + cos) with
+    // a = n x n2 (sin times the axis), cos = n . n2, no trigonometry; n2 = -n (the line of sight in
+    // the plane) has no least rotation and keeps R, as a vanishing turn does
+    const Vec3d a = n.cross(n2);
+    const double cs = n.dot(n2);
     Matx33d Q = Matx33d::eye();
-    if (s > 1e-12)
+    if (cs > -1 + 1e-12)
     {
-        const Vec3d aa = axis * (angle / s);
-        Q = rotationOf(aa.val);
+        const Matx33d A(0, -a[2], a[1], a[2], 0, -a[0], -a[1], a[0], 0);
+        Q += A + A * A * (1 / (1 + cs));
     }
     R2 = Q * R;
     t2 = c - R2 * objectCentre;
