@@ -14,7 +14,7 @@ int main(int argc, char** argv)
     const int cases = argc > 1 ? std::atoi(argv[1]) : 1000;
     const double noises[] = {0.0, 0.5, 1.0, 2.0};
     std::printf("%d cases per row; f = 800 px, object of size 2 at depth 4-8, Gaussian pixel noise\n\n", cases);
-    for (Scene scene : {SCENE_NONPLANAR, SCENE_PLANAR, SCENE_TAG})
+    for (Scene scene : {SCENE_NONPLANAR, SCENE_PLANAR, SCENE_TAG, SCENE_FAR_TAG})
     {
         std::printf("### %s\n\n", sceneName(scene));
         std::printf("| method | noise px | rms median | rms p90 | rms p99 | rot median deg | rot p90 deg | rot p99 deg | us per call |\n");

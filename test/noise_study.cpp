@@ -34,7 +34,10 @@ double rotationErrorDeg(const Matx33d& A, const Matx33d& B)
 
 const char* sceneName(Scene scene)
 {
-    return scene == SCENE_NONPLANAR ? "non-planar" : scene == SCENE_PLANAR ? "planar" : "planar tag";
+    return scene == SCENE_NONPLANAR ? "non-planar"
+         : scene == SCENE_PLANAR    ? "planar"
+         : scene == SCENE_TAG       ? "planar tag"
+                                    : "planar tag, far (depth 15-40)";
 }
 
 double percentile(std::vector<double> v, double q)
@@ -54,7 +57,8 @@ std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, u
                                         {"EPNP", SOLVEPNP_EPNP, {}, {}, 0}};
     if (scene != SCENE_NONPLANAR)
         methods.push_back({"IPPE", SOLVEPNP_IPPE, {}, {}, 0});
-    if (scene == SCENE_TAG)
+    const bool tag = scene == SCENE_TAG || scene == SCENE_FAR_TAG;
+    if (tag)
         methods.push_back({"IPPE_SQUARE", SOLVEPNP_IPPE_SQUARE, {}, {}, 0});
     const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
     RNG rng(seed);
@@ -62,14 +66,14 @@ std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, u
     for (int c = 0; c < cases; c++)
     {
         std::vector<Point3d> obj(4);
-        if (scene == SCENE_TAG)
+        if (tag)
             obj = {{-1, 1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, -1, 0}};
         else
             for (Point3d& p : obj)
                 p = Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0),
                             scene == SCENE_PLANAR ? 0.0 : rng.uniform(-1.0, 1.0));
         const Matx33d R = randomRotation(rng);
-        const double depth = rng.uniform(4.0, 8.0);
+        const double depth = scene == SCENE_FAR_TAG ? rng.uniform(15.0, 40.0) : rng.uniform(4.0, 8.0);
         const Vec3d t(rng.uniform(-0.3, 0.3) * depth, rng.uniform(-0.2, 0.2) * depth, depth);
         Vec3d rvecTrue;
         Rodrigues(R, rvecTrue);

@@ -11,7 +11,8 @@ enum Scene
 {
     SCENE_NONPLANAR = 0,  //!< 4 points uniform in [-1,1]^3
     SCENE_PLANAR = 1,     //!< 4 points uniform in [-1,1]^2 x {0}
-    SCENE_TAG = 2         //!< the corners of a 2 x 2 square, in cv::SOLVEPNP_IPPE_SQUARE order
+    SCENE_TAG = 2,        //!< the corners of a 2 x 2 square, in cv::SOLVEPNP_IPPE_SQUARE order
+    SCENE_FAR_TAG = 3     //!< the same square at depth 15-40 (40-110 px wide): the mirror ambiguity's range
 };
 
 struct MethodStats
@@ -24,8 +25,9 @@ struct MethodStats
 };
 
 /** Runs `cases` random cases: f = 800 px, cx = 320, cy = 240, a uniformly random rotation, the object
-centre at depth 4-8 and inside the field of view, Gaussian pixel noise of `noisePx`. Methods: POLY4,
-AP3P, SQPNP, EPNP and, for planar scenes, IPPE (and IPPE_SQUARE for the tag). The same cases for every
+centre at depth 4-8 (15-40 for the far tag) and inside the field of view, Gaussian pixel noise of
+`noisePx`. Methods: POLY4, AP3P, SQPNP, EPNP and, for planar scenes, IPPE (and IPPE_SQUARE for the
+tags). The same cases for every
 method (one RNG seeded by `seed`). */
 std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, unsigned long long seed);
 
