@@ -197,8 +197,8 @@ TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
             vector<Point2d> proj;
             projectPoints(obj, rI[i], tI[i], K, noArray(), proj);
             const double rms = norm(proj, img, NORM_L2) / std::sqrt(8.0);
-            // (the refinement stops once a step lowers the squared error by less than 1e-6 of it, so
-            // the best RMS is within a fraction of that of its minimum's)
+            // (the refinement stops once a step lowers the squared error by less than 1e-6 of it: the
+            // best RMS may sit up to about that fraction above its minimum's)
             EXPECT_LE(err[0], rms * (1 + 1e-6)) << "POLY4's best is the best minimum";
             const bool distinct = minima.empty() || norm(rI[i], minima[0]) > 1e-4;
             if (distinct && rms <= 2 * err[0] + 0.8)  // the keep rule: 2 x best + 0.1% of f

@@ -18,8 +18,8 @@ struct RefineSettings
     int loss = 0;                       //!< a cv::poly4::RefineLoss
     double lossScale = 1.0;             //!< pixels
     //! if set (trivial loss only): the refinement stops as soon as it is at a pose (R, t), of this sum
-    //! of squared pixel errors, for which this returns true; checked at the start and after every
-    //! accepted step (a start heading for a minimum found before stops on the way there)
+    //! of squared pixel errors, for which this returns true; checked at the start and at every trial
+    //! point that lowers the error (a start heading for a minimum found before stops on the way there)
     std::function<bool(const Matx33d& R, const Vec3d& t, double squaredError)> stopAt;
 };
 
