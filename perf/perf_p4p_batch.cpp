@@ -8,7 +8,7 @@ void P4PBatch_solveP4PBatch(benchmark::State& state, int path, int n, int polish
 {
     Mat P, L, X, E, ok;
     makeQuads(n, 20261213, P, L);
-    const int saved = poly4::getP4PBatchPath();
+    const int saved = poly4::getRequestedP4PBatchPath();
     poly4::setP4PBatchPath(path);
     X.create(n, 12, CV_64F);
     E.create(n, 1, CV_64F);
@@ -29,7 +29,7 @@ void P4PBatch_p4pBatchPoses(benchmark::State& state, int path, int n)
     Mat P, L, X, E, ok, poses;
     makeQuads(n, 20261214, P, L);
     poly4::solveP4PBatch(P, L, X, E, ok);
-    const int saved = poly4::getP4PBatchPath();
+    const int saved = poly4::getRequestedP4PBatchPath();
     poly4::setP4PBatchPath(path);
     for (auto _ : state)
     {

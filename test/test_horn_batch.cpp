@@ -10,7 +10,7 @@ using poly4_data::randomQuads;
 
 struct PathGuard
 {
-    int saved = poly4::getP4PBatchPath();
+    int saved = poly4::getRequestedP4PBatchPath();
     ~PathGuard() { poly4::setP4PBatchPath(saved); }
 };
 

@@ -18,7 +18,7 @@ std::vector<int> supportedSimdPaths()
 
 struct PathGuard
 {
-    int saved = poly4::getP4PBatchPath();
+    int saved = poly4::getRequestedP4PBatchPath();
     ~PathGuard() { poly4::setP4PBatchPath(saved); }
 };
 
@@ -259,7 +259,7 @@ TEST(Poly4_Batch, every_non_finite_coordinate_is_named)
     std::vector<int> paths = supportedSimdPaths();
     paths.push_back(poly4::P4P_BATCH_SCALAR);
     const double bad[] = {std::numeric_limits<double>::quiet_NaN(), HUGE_VAL, -HUGE_VAL};
-    const int saved = poly4::getP4PBatchPath();
+    const int saved = poly4::getRequestedP4PBatchPath();
     for (int path : paths)
     {
         poly4::setP4PBatchPath(path);
@@ -314,6 +314,23 @@ TEST(Poly4_Batch, auto_picks_the_widest_supported_path)
         EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX2);
 }
 
+// the requested path is what a caller saves and restores: AUTO stays AUTO (restoring the resolved path
+// would force it on every batch size)
+TEST(Poly4_Batch, requested_path_round_trips_auto)
+{
+    PathGuard guard;
+    poly4::setP4PBatchPath(poly4::P4P_BATCH_AUTO);
+    EXPECT_EQ(poly4::getRequestedP4PBatchPath(), poly4::P4P_BATCH_AUTO);
+    const int resolved = poly4::getP4PBatchPath();
+    const int saved = poly4::getRequestedP4PBatchPath();
+    poly4::setP4PBatchPath(poly4::P4P_BATCH_SCALAR);
+    EXPECT_EQ(poly4::getRequestedP4PBatchPath(), poly4::P4P_BATCH_SCALAR);
+    EXPECT_EQ(poly4::getP4PBatchPath(), poly4::P4P_BATCH_SCALAR);
+    poly4::setP4PBatchPath(saved);
+    EXPECT_EQ(poly4::getRequestedP4PBatchPath(), poly4::P4P_BATCH_AUTO);
+    EXPECT_EQ(poly4::getP4PBatchPath(), resolved);
+}
+
 // CTest runs this with POLY4_BATCH_PATH set (test/CMakeLists.txt); alone it has nothing to check
 TEST(Poly4_Batch, environment_variable_chooses_the_path)
 {
@@ -331,6 +348,7 @@ TEST(Poly4_Batch, environment_variable_chooses_the_path)
         return;
     }
     EXPECT_EQ(poly4::getP4PBatchPath(), expected);
+    EXPECT_EQ(poly4::getRequestedP4PBatchPath(), expected);
     Mat P, L, X, E;
     randomQuads(50, 0.0, 21, P, L);
     EXPECT_EQ(poly4::solveP4PBatch(P, L, X, E), 50);

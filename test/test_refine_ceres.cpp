@@ -135,7 +135,7 @@ TEST(Poly4_RefineCeres, baseline_and_avx2_builds_reach_the_same_minimum)
 {
     if (!poly4::isP4PBatchPathSupported(poly4::P4P_BATCH_AVX2))
         GTEST_SKIP() << "no AVX2 + FMA on this CPU or build";
-    const int saved = poly4::getP4PBatchPath();
+    const int saved = poly4::getRequestedP4PBatchPath();
     const vector<double> dist = {-0.1, 0.02, 0.001, -0.001, 0.01};
     const TermCriteria criteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12);
     double worst = 0;

@@ -15,7 +15,8 @@ __all__ = [
     "SOLVEPNP_POLY4", "REFINE_LOSS_TRIVIAL", "REFINE_LOSS_HUBER", "REFINE_LOSS_CAUCHY",
     "P4P_BATCH_AUTO", "P4P_BATCH_SCALAR", "P4P_BATCH_SIMD128", "P4P_BATCH_AVX2", "P4P_BATCH_AVX512",
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
-    "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "isP4PBatchPathSupported", "p4pBatchPathName",
+    "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
+    "isP4PBatchPathSupported", "p4pBatchPathName",
     "patch_cv2", "unpatch_cv2",
 ]
 
@@ -31,6 +32,7 @@ P4P_BATCH_AVX512 = _poly4.P4P_BATCH_AVX512
 
 setP4PBatchPath = _poly4.setP4PBatchPath
 getP4PBatchPath = _poly4.getP4PBatchPath
+getRequestedP4PBatchPath = _poly4.getRequestedP4PBatchPath
 isP4PBatchPathSupported = _poly4.isP4PBatchPathSupported
 p4pBatchPathName = _poly4.p4pBatchPathName
 

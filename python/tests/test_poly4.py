@@ -135,6 +135,18 @@ def test_batch_is_vectorized_over_many_tuples():
     np.testing.assert_allclose(Xout[ok].reshape(-1, 4, 3), X[ok], atol=1e-8)
 
 
+def test_batch_path_is_forced_and_restored():
+    saved = poly4.getRequestedP4PBatchPath()  # AUTO unless POLY4_BATCH_PATH forced one
+    try:
+        poly4.setP4PBatchPath(poly4.P4P_BATCH_SCALAR)
+        assert poly4.getRequestedP4PBatchPath() == poly4.P4P_BATCH_SCALAR
+        assert poly4.getP4PBatchPath() == poly4.P4P_BATCH_SCALAR
+    finally:
+        poly4.setP4PBatchPath(saved)
+    assert poly4.getRequestedP4PBatchPath() == saved
+    assert poly4.getP4PBatchPath() != poly4.P4P_BATCH_AUTO
+
+
 def test_batch_outputs_are_fresh_arrays_of_the_documented_shapes():
     rng = np.random.default_rng(9)
     P = rng.uniform(-1, 1, (5, 4, 3))

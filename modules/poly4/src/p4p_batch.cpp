@@ -265,6 +265,11 @@ int getP4PBatchPath()
     return detail::pathFor(INT_MAX);  // what a large batch runs on
 }
 
+int getRequestedP4PBatchPath()
+{
+    return detail::requestedPath();
+}
+
 int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray cameraPoints, OutputArray residuals,
                   OutputArray valid, int solutionsPerTuple, int polishIterations, double minCosine)
 {

@@ -78,6 +78,12 @@ CV_EXPORTS void setP4PBatchPath(int path);
 //! The path solveP4PBatch runs now (never P4P_BATCH_AUTO).
 CV_EXPORTS int getP4PBatchPath();
 
+/** @brief The path asked for: P4P_BATCH_AUTO, or the one setP4PBatchPath or POLY4_BATCH_PATH forced.
+Save and restore this around a forced run. (Restoring getP4PBatchPath() instead would force the path
+that AUTO resolves to for large batches, also on the small ones, where AUTO chooses otherwise:
+solvePnP's 4 tuples run on AVX2 under AUTO and on a half-empty AVX-512 block when that is forced.) */
+CV_EXPORTS int getRequestedP4PBatchPath();
+
 //! Whether this build and this CPU can run `path`.
 CV_EXPORTS bool isP4PBatchPathSupported(int path);
 
