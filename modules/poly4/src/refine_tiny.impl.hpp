@@ -155,13 +155,12 @@ private:
     {
         const double w0 = x[0], w1 = x[1], w2 = x[2];
         double E[3][3];
-        cayley(x, E);
+        const double s = cayley(x, E), h = 0.5 * s;
         double R[3][3];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 Rx(i, j) = R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
         // the angular velocity of R is J dw with J = (I + W / 2) / (1 + |w|^2 / 4), W = [w]_x
-        const double s = 1 / (1 + 0.25 * (w0 * w0 + w1 * w1 + w2 * w2)), h = 0.5 * s;
         const double Jl[3][3] = {{s, -h * w2, h * w1}, {h * w2, s, -h * w0}, {-h * w1, h * w0, s}};
         const double t0 = x[3], t1 = x[4], t2 = x[5];
         const int rows = 2 * n;
@@ -223,7 +222,8 @@ public:
     //! the Cayley map of the rotation vector w = x[0..2]: ((1 - |w|^2/4) I + W + w w^T / 2) / (1 + |w|^2/4)
     //! with W = [w]_x, the rotation by 2 atan(|w| / 2) about w (plain doubles: Matx temporaries made
     //! this functor twice as long)
-    static void cayley(const double* x, double M[3][3])
+    //! Returns 1 / (1 + |w|^2/4), which the left Jacobian shares.
+    static double cayley(const double* x, double M[3][3])
     {
         const double w0 = x[0], w1 = x[1], w2 = x[2];
         const double th2 = w0 * w0 + w1 * w1 + w2 * w2;
@@ -239,6 +239,7 @@ public:
         M[2][0] = g02 - f * w1;
         M[1][2] = g12 - f * w0;
         M[2][1] = g12 + f * w0;
+        return f;
     }
 };
 
