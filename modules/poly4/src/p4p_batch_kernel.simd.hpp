@@ -62,6 +62,22 @@ constexpr int kLanes = CV_SIMD_WIDTH / 8;
 constexpr int kBlocksInFlight = 2;
 
 inline V vset(double v) { return vx_setall_f64(v); }
+// 1 / x. AVX-512: the 14-bit estimate and two Newton steps (within 2 ulp, so the paths still agree to
+// 1e-12). A 512-bit division blocks the divider for 16 cycles; the kernel's thirteen per block were
+// 2.4 ns of its 61 per tuple. 0 and infinity give NaN instead of infinity and 0: every such lane is
+// already one the kernel drops (a zero length, scale or pivot), or one whose NaN root v_max turns into
+// 0 as it turns an infinite root into infinity. (AVX2 has no double-precision estimate.)
+inline V reciprocal(const V& x)
+{
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+    const V one = vset(1.0);
+    V r(_mm512_rcp14_pd(x.val));
+    r = v_fma(r, fnma(x, r, one), r);
+    return v_fma(r, fnma(x, r, one), r);
+#else
+    return v_div(vset(1.0), x);
+#endif
+}
 inline V dot3(const V a[3], const V b[3]) { return v_add(v_add(v_mul(a[0], b[0]), v_mul(a[1], b[1])), v_mul(a[2], b[2])); }
 inline V sq(const V& a) { return v_mul(a, a); }
 // +inf in the NaN lanes of x: x86's min returns its second operand when either one is NaN
@@ -115,9 +131,9 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
     scale2 = v_mul(scale2, vset(1.0 / 6));
     v.ok = v_and(v.ok, v_and(lanes_gt(scale2, zero), lanes_lt(scale2, inf)));
     v.scale2 = scale2;
-    const V invScale2 = v_div(vset(1.0), scale2);
+    const V invScale2 = reciprocal(scale2);
     const V len3 = v_sqrt(n2[3]);
-    v.along3 = v_div(vset(1.0), len3);
+    v.along3 = reciprocal(len3);
     V inv3[3];  // 1 / (L_i . L_3)
     for (int i = 0; i < 3; i++)
     {
@@ -127,7 +143,7 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
         // |cos| >= minCosine without a square root
         v.ok = v_and(v.ok, lanes_ge(sq(s), v_mul(vset(minCosine * minCosine), v_mul(n2[i], n2[3]))));
         v.cosSign[i] = v_select(lanes_lt(s, zero), vset(-1.0), vset(1.0));
-        inv3[i] = v_div(vset(1.0), s);
+        inv3[i] = reciprocal(s);
         v.b[i] = v_mul(v_mul(n2[i], n2[3]), sq(inv3[i]));
         v.along[i] = v_mul(len3, inv3[i]);
     }
@@ -155,7 +171,7 @@ void quadraticRoots(const V X[3], V& r0, V& r1)
     // way); the linear root -X0 / X1 shares it
     const LaneMask qNonZero = lanes_ne(q, zero);
     const V den = v_select(quadratic, v_select(qNonZero, v_mul(q, X[2]), X[2]), X[1]);
-    const V inv = v_div(vset(1.0), den);
+    const V inv = reciprocal(den);
     const V q0 = v_mul(v_mul(q, q), inv);
     const V q1 = v_select(qNonZero, v_mul(v_mul(X[0], X[2]), inv), q0);
     const V linear = v_select(lanes_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
@@ -219,7 +235,7 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V u[4], V& inv, LaneM
     const V S = v_sub(v_mul(detM, N[3][3]), v_add(v_add(v_mul(c[0], p[0]), v_mul(c[1], p[1])), v_mul(c[2], p[2])));
     const V T = v_sub(v_mul(detM, g[3]), v_add(v_add(v_mul(c[0], q[0]), v_mul(c[1], q[1])), v_mul(c[2], q[2])));
     const V den = v_mul(detM, S);
-    inv = v_div(vset(1.0), den);  // off the chain of the products below
+    inv = reciprocal(den);  // off the chain of the products below
     ok = v_and(v_and(lanes_gt(detM, vx_setzero_f64()), lanes_gt(S, vx_setzero_f64())), lanes_lt(den, vset(HUGE_VAL)));
     for (int i = 0; i < 3; i++)
         u[i] = v_sub(v_mul(q[i], S), v_mul(p[i], T));
