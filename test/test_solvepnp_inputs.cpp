@@ -267,4 +267,46 @@ TEST(Poly4_SolvePnP, distortion_models)
     }
 }
 
+// every layout of the camera matrix and of the distortion coefficients cv::solvePnP takes gives the
+// same pose (the common ones are read in place, the others through a Mat)
+TEST(Poly4_SolvePnP, camera_matrix_and_distortion_layouts)
+{
+    Scene s(6);
+    const vector<double> d = {-0.2, 0.05, 0.001, -0.002, 0.01};
+    vector<Point2d> img;
+    projectPoints(s.obj, s.rvec, s.tvec, s.K, d, img);
+    Mat big(5, 6, CV_64F, Scalar(0));
+    Mat(s.K).copyTo(big(Rect(2, 1, 3, 3)));
+    Mat dWide(2, 10, CV_64F, Scalar(0));
+    Mat(d).reshape(1, 1).copyTo(dWide(Rect(3, 1, 5, 1)));
+    Mat Kf, df;
+    Mat(s.K).convertTo(Kf, CV_32F);
+    Mat(d).convertTo(df, CV_32F);
+    const vector<float> dvf(d.begin(), d.end());
+    const Matx<double, 1, 5> dx(d.data());
+    const Mat K64 = Mat(s.K), d64 = Mat(d), dRow = Mat(d).reshape(1, 1), Kroi = big(Rect(2, 1, 3, 3)),
+              droi = dWide(Rect(3, 1, 5, 1));
+    // (an _InputArray refers to its array: the arrays outlive the table)
+    struct Layout { const char* name; _InputArray K, dist; double tol; } layouts[] = {
+        {"Matx33d, vector<double>", s.K, d, 1e-8},
+        {"Mat 3x3 CV_64F, Mat 5x1", K64, d64, 1e-8},
+        {"Mat 3x3 CV_32F, Mat 5x1 CV_32F", Kf, df, 1e-5},
+        {"3x3 ROI of a wider Mat, 1x5 ROI", Kroi, droi, 1e-8},
+        {"Matx33d, Matx<double, 1, 5>", s.K, dx, 1e-8},
+        {"Matx33d, vector<float>", s.K, dvf, 1e-5},
+        {"Matx33d, 1x5 Mat", s.K, dRow, 1e-8},
+    };
+    for (const Layout& l : layouts)
+    {
+        Mat rvec, tvec;
+        ASSERT_TRUE(poly4::solvePnP(s.obj, img, l.K, l.dist, rvec, tvec, false, poly4::SOLVEPNP_POLY4)) << l.name;
+        expectPose(rvec, tvec, s, l.tol, l.name);
+    }
+    // and the wrong ones still name what is wrong
+    expectCvError([&] { Mat r, t; poly4::solvePnP(s.obj, img, Mat(s.K).rowRange(0, 2), d, r, t, false, poly4::SOLVEPNP_POLY4); },
+                  "cameraMatrix");
+    expectCvError([&] { Mat r, t; poly4::solvePnP(s.obj, img, s.K, vector<double>(6, 0.0), r, t, false, poly4::SOLVEPNP_POLY4); },
+                  "distCoeffs");
+}
+
 }}  // namespace opencv_test

@@ -27,11 +27,121 @@ void copyToDouble(const Mat& m, int count, double* dst)
         std::copy(src.ptr<float>(), src.ptr<float>() + count, dst);
 }
 
+// The numbers of the commonest layouts, read through the InputArray's object itself: a vector of
+// points (vector<Point3d>, vector<Point2f> ...) or a continuous 2-D Mat of N x D (1 channel) or 1 x N /
+// N x 1 (D channels), of CV_32F or CV_64F. (getMat, checkVector and the Mat header's reference count
+// were a tenth of a 4-point call.) False for anything else, empty arrays included: the general path
+// reads those, or names what is wrong with them.
+bool viewNumbers(InputArray arr, int D, const void*& data, int& n, int& depth)
+{
+    const int flags = arr.getFlags();
+    const int kind = flags & _InputArray::KIND_MASK;
+    if (kind == _InputArray::STD_VECTOR)
+    {
+        const int type = CV_MAT_TYPE(flags);
+        if (type != CV_MAKETYPE(CV_64F, D) && type != CV_MAKETYPE(CV_32F, D))
+            return false;
+        // (how OpenCV itself reads a vector of any element type: as bytes)
+        const std::vector<uchar>& v = *static_cast<const std::vector<uchar>*>(arr.getObj());
+        n = static_cast<int>(v.size() / CV_ELEM_SIZE(type));
+        data = v.data();
+        depth = CV_MAT_DEPTH(type);
+        return n > 0;
+    }
+    if (kind == _InputArray::MAT)
+    {
+        const Mat& m = *static_cast<const Mat*>(arr.getObj());
+        if (m.dims != 2 || !m.isContinuous() || (m.depth() != CV_64F && m.depth() != CV_32F))
+            return false;
+        if (m.channels() == D && (m.rows == 1 || m.cols == 1))
+            n = m.rows * m.cols;
+        else if (m.channels() == 1 && m.cols == D)
+            n = m.rows;
+        else
+            return false;
+        data = m.data;
+        depth = m.depth();
+        return n > 0;
+    }
+    return false;
+}
+
+// A continuous single-channel 2-D array of CV_32F or CV_64F numbers (a Mat, a Matx, a vector of
+// numbers as a column), read in place as viewNumbers does; false for anything else
+bool viewMatrix(InputArray arr, const void*& data, int& rows, int& cols, int& depth)
+{
+    const int flags = arr.getFlags();
+    const int kind = flags & _InputArray::KIND_MASK;
+    const int type = CV_MAT_TYPE(flags);
+    if (kind == _InputArray::MATX && (type == CV_64FC1 || type == CV_32FC1))
+    {
+        rows = arr.getSz().height;
+        cols = arr.getSz().width;
+        data = arr.getObj();
+        depth = CV_MAT_DEPTH(type);
+        return true;
+    }
+    if (kind == _InputArray::STD_VECTOR && (type == CV_64FC1 || type == CV_32FC1))
+    {
+        const std::vector<uchar>& v = *static_cast<const std::vector<uchar>*>(arr.getObj());
+        rows = static_cast<int>(v.size() / CV_ELEM_SIZE(type));
+        cols = 1;
+        data = v.data();
+        depth = CV_MAT_DEPTH(type);
+        return rows > 0;
+    }
+    if (kind == _InputArray::MAT)
+    {
+        const Mat& m = *static_cast<const Mat*>(arr.getObj());
+        if (m.dims != 2 || !m.isContinuous() || m.channels() != 1 || (m.depth() != CV_64F && m.depth() != CV_32F) ||
+            m.empty())
+            return false;
+        rows = m.rows;
+        cols = m.cols;
+        data = m.data;
+        depth = m.depth();
+        return true;
+    }
+    return false;
+}
+
+bool allowedDistortionCount(int count)
+{
+    return count == 4 || count == 5 || count == 8 || count == 12 || count == 14;
+}
+
+void copyNumbers(const void* src, int depth, int count, double* dst)
+{
+    if (depth == CV_64F)
+        std::copy(static_cast<const double*>(src), static_cast<const double*>(src) + count, dst);
+    else
+        std::copy(static_cast<const float*>(src), static_cast<const float*>(src) + count, dst);
+}
+
+template <int D>
+void checkFinite(const char* func, const char* name, const double* values, int n)
+{
+    for (int i = 0; i < n * D; i++)
+        if (!std::isfinite(values[i]))
+            fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / D));
+}
+
 // N points of D coordinates from any layout cv::solvePnP takes, converted to double. Every accepted
 // layout of continuous data is the same run of N * D numbers, so it is read in place.
 template <int D>
 void readPoints(const char* func, const char* name, InputArray arr, std::pmr::vector<Vec<double, D>>& out)
 {
+    {
+        const void* data;
+        int count, depth;
+        if (viewNumbers(arr, D, data, count, depth))
+        {
+            out.resize(count);
+            copyNumbers(data, depth, count * D, out[0].val);
+            checkFinite<D>(func, name, out[0].val, count);
+            return;
+        }
+    }
     if (arr.empty())
         fail(Error::StsBadArg, func, format("%s is empty", name));
     if (arr.dims() > 2)
@@ -48,9 +158,7 @@ void readPoints(const char* func, const char* name, InputArray arr, std::pmr::ve
     out.resize(n);
     double* dst = out.empty() ? nullptr : out[0].val;
     copyToDouble(m, n * D, dst);
-    for (int i = 0; i < n * D; i++)
-        if (!std::isfinite(dst[i]))
-            fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / D));
+    checkFinite<D>(func, name, dst, n);
 }
 
 }  // namespace
@@ -67,15 +175,22 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
     if (nObj < minPoints)
         fail(Error::StsBadSize, func, format("needs at least %d point correspondences (got %d)", minPoints, nObj));
 
-    if (cameraMatrix.empty())
-        fail(Error::StsBadArg, func, "cameraMatrix is empty");
-    const Mat K = cameraMatrix.getMat();
-    if (K.rows != 3 || K.cols != 3 || K.channels() != 1 || (K.depth() != CV_32F && K.depth() != CV_64F))
-        fail(Error::StsBadArg, func,
-             format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(K).c_str()));
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++)
-            out.cameraMatrix(r, c) = K.depth() == CV_64F ? K.at<double>(r, c) : K.at<float>(r, c);
+    const void* data;
+    int rows, cols, depth;
+    if (viewMatrix(cameraMatrix, data, rows, cols, depth) && rows == 3 && cols == 3)
+        copyNumbers(data, depth, 9, out.cameraMatrix.val);
+    else
+    {
+        if (cameraMatrix.empty())
+            fail(Error::StsBadArg, func, "cameraMatrix is empty");
+        const Mat K = cameraMatrix.getMat();
+        if (K.rows != 3 || K.cols != 3 || K.channels() != 1 || (K.depth() != CV_32F && K.depth() != CV_64F))
+            fail(Error::StsBadArg, func,
+                 format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(K).c_str()));
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                out.cameraMatrix(r, c) = K.depth() == CV_64F ? K.at<double>(r, c) : K.at<float>(r, c);
+    }
     for (double v : out.cameraMatrix.val)
         if (!std::isfinite(v))
             fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
@@ -85,12 +200,22 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
                     out.cameraMatrix(1, 1)));
 
     out.distCoeffs = Vec<double, 14>();
-    if (!distCoeffs.empty())
+    if ((distCoeffs.getFlags() & _InputArray::KIND_MASK) == _InputArray::NONE)
+        return;
+    if (viewMatrix(distCoeffs, data, rows, cols, depth) && (rows == 1 || cols == 1) &&
+        allowedDistortionCount(rows * cols))
+    {
+        copyNumbers(data, depth, rows * cols, out.distCoeffs.val);
+        for (double v : out.distCoeffs.val)
+            if (!std::isfinite(v))
+                fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
+    }
+    else if (!distCoeffs.empty())
     {
         const Mat D = distCoeffs.getMat();
         const int count = static_cast<int>(D.total()) * D.channels();
         if ((D.depth() != CV_32F && D.depth() != CV_64F) || (D.rows != 1 && D.cols != 1) ||
-            (count != 4 && count != 5 && count != 8 && count != 12 && count != 14))
+            !allowedDistortionCount(count))
             fail(Error::StsBadArg, func,
                  format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
                         describe(D).c_str()));
