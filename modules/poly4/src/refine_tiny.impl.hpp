@@ -24,13 +24,6 @@
 #error "define POLY4_REFINE_TINY_NAME before including refine_tiny.impl.hpp"
 #endif
 
-// (fully unrolled loops: GCC keeps the triangular loops of a 6x6 factorization as loops)
-#if defined(__GNUC__)
-#define POLY4_UNROLL _Pragma("GCC unroll 8")
-#else
-#define POLY4_UNROLL
-#endif
-
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
@@ -243,74 +236,79 @@ public:
     }
 };
 
-// TinySolver's linear solver for its damped 6x6 normal equations, which are symmetric positive
-// definite: LDL^T without pivoting, one division per pivot and no square root. (Eigen's default, LDLT
-// with pivoting, and LLT cost more: a 4-point tag solvePnP took 5.3 and 5.2 us against 5.0.) A
-// non-positive pivot gives a NaN step, which TinySolver rejects, raising the damping. Unrolled, a
-// factorization and solve is about 150 instructions instead of 600 (a 4-point tag call 2.93 -> 2.67 us).
-class NormalEquationsLDLT
+// TinySolver's linear solver for its damped 6x6 normal equations N = [A B; B^T C] (A the rotation
+// block, C the translation block), which are symmetric positive definite: block elimination with the
+// Schur complement S = C - B^T A^-1 B, each 3x3 inverse by its adjugate. Its two divisions are a short
+// chain where the six pivots of an LDL^T were a long one (pivot, division, next column): 35 -> 25 ns a
+// solve, and a 4-point solvePnP makes two to five of them. A matrix that is not positive definite (a
+// non-positive leading minor of A or of S) gives a NaN step, which TinySolver rejects, raising the
+// damping. (Eigen's LDLT with pivoting, and LLT, cost more again.)
+class NormalEquationsSchur
 {
 public:
     typedef Eigen::Matrix<double, 6, 6> Matrix;
     typedef Eigen::Matrix<double, 6, 1> Vector;
-    void compute(const Matrix& A)
+    void compute(const Matrix& N)
     {
-        POLY4_UNROLL
-        for (int j = 0; j < 6; j++)
-        {
-            double w[6];  // w_k = L_jk D_k
-            double d = A(j, j);
-            POLY4_UNROLL
-            for (int k = 0; k < j; k++)
-            {
-                w[k] = L_[j][k] * D_[k];
-                d -= L_[j][k] * w[k];
-            }
-            D_[j] = d;
-            invD_[j] = d > 0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
-            POLY4_UNROLL
-            for (int i = j + 1; i < 6; i++)
-            {
-                double v = A(i, j);
-                POLY4_UNROLL
-                for (int k = 0; k < j; k++)
-                    v -= L_[i][k] * w[k];
-                L_[i][j] = v * invD_[j];
-            }
-        }
+        ok_ = inverseSPD3(N(0, 0), N(0, 1), N(0, 2), N(1, 1), N(1, 2), N(2, 2), Ai_);
+        for (int k = 0; k < 3; k++)
+            for (int r = 0; r < 3; r++)
+                B_[k][r] = N(k, 3 + r);
+        // K = B^T A^-1 (translation rows, rotation columns)
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                K_[r][c] = B_[0][r] * Ai_[0][c] + B_[1][r] * Ai_[1][c] + B_[2][r] * Ai_[2][c];
+        double S[3][3];
+        for (int r = 0; r < 3; r++)
+            for (int c = r; c < 3; c++)
+                S[r][c] = N(3 + r, 3 + c) - (K_[r][0] * B_[0][c] + K_[r][1] * B_[1][c] + K_[r][2] * B_[2][c]);
+        ok_ = inverseSPD3(S[0][0], S[0][1], S[0][2], S[1][1], S[1][2], S[2][2], Si_) && ok_;
     }
-    Vector solve(const Vector& b) const
+    Vector solve(const Vector& g) const
     {
-        double y[6];
-        POLY4_UNROLL
-        for (int i = 0; i < 6; i++)
-        {
-            double v = b[i];
-            POLY4_UNROLL
-            for (int k = 0; k < i; k++)
-                v -= L_[i][k] * y[k];
-            y[i] = v;
-        }
         Vector x;
-        POLY4_UNROLL
-        for (int i = 5; i >= 0; i--)
+        if (!ok_)
         {
-            double v = y[i] * invD_[i];
-            POLY4_UNROLL
-            for (int k = i + 1; k < 6; k++)
-                v -= L_[k][i] * x[k];
-            x[i] = v;
+            x.setConstant(std::numeric_limits<double>::quiet_NaN());
+            return x;
         }
+        // x_t = S^-1 (g_t - K g_w), then x_w = A^-1 (g_w - B x_t)
+        double h[3], e[3];
+        for (int r = 0; r < 3; r++)
+            h[r] = g[3 + r] - (K_[r][0] * g[0] + K_[r][1] * g[1] + K_[r][2] * g[2]);
+        for (int r = 0; r < 3; r++)
+            x[3 + r] = Si_[r][0] * h[0] + Si_[r][1] * h[1] + Si_[r][2] * h[2];
+        for (int k = 0; k < 3; k++)
+            e[k] = g[k] - (B_[k][0] * x[3] + B_[k][1] * x[4] + B_[k][2] * x[5]);
+        for (int k = 0; k < 3; k++)
+            x[k] = Ai_[k][0] * e[0] + Ai_[k][1] * e[1] + Ai_[k][2] * e[2];
         return x;
     }
 
 private:
-    double L_[6][6];
-    double D_[6], invD_[6];
+    //! the inverse of the symmetric 3x3 (m00 m01 m02; . m11 m12; . . m22) by its adjugate; false unless
+    //! it is positive definite (its leading minors m00, m00 m11 - m01^2 and the determinant positive)
+    static bool inverseSPD3(double m00, double m01, double m02, double m11, double m12, double m22, double inv[3][3])
+    {
+        const double c00 = m11 * m22 - m12 * m12, c01 = m02 * m12 - m01 * m22, c02 = m01 * m12 - m02 * m11;
+        const double c11 = m00 * m22 - m02 * m02, c12 = m01 * m02 - m00 * m12, c22 = m00 * m11 - m01 * m01;
+        const double det = m00 * c00 + m01 * c01 + m02 * c02;
+        const double s = 1.0 / det;
+        inv[0][0] = c00 * s;
+        inv[0][1] = inv[1][0] = c01 * s;
+        inv[0][2] = inv[2][0] = c02 * s;
+        inv[1][1] = c11 * s;
+        inv[1][2] = inv[2][1] = c12 * s;
+        inv[2][2] = c22 * s;
+        return m00 > 0 && c22 > 0 && det > 0 && std::isfinite(s);
+    }
+
+    double Ai_[3][3], Si_[3][3], B_[3][3], K_[3][3];
+    bool ok_ = false;
 };
 
 template <int NR>
-using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsLDLT>;
+using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsSchur>;
 
 // Up to this many points, a thread keeps its TinySolver for variable sizes between calls: its
 // buffers (the 2n x 6 Jacobian among them) are reused instead of allocated, and freed memory that
