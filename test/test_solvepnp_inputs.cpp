@@ -221,6 +221,71 @@ TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
     EXPECT_LE(missed, 2);
 }
 
+// a planar target is one whatever plane it lies in: the square and 8 random points moved off z = 0 by
+// a rigid motion M give the poses of z = 0 composed with M^-1 and the same errors (the plane's normal
+// drives the mirror start, its basis the camera-plane test of >= 6 points): the square's two minima,
+// the best of the 8 points' (their other local minima near the keep rule's bound come and go with
+// the rounding of the start)
+TEST(Poly4_SolvePnPGeneric, planar_targets_in_any_plane)
+{
+    const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    Matx33d Q;
+    Rodrigues(Vec3d(0.7, -1.1, 0.4), Q);
+    const Vec3d m(0.3, -0.2, 0.5);
+    RNG rng(11);
+    double worstRotation = 0, worstError = 0;
+    int squareMinima = 0;
+    for (int n : {4, 8})
+        for (int c = 0; c < 10; c++)
+        {
+            vector<Point3d> flat, moved;
+            for (int i = 0; i < n; i++)
+            {
+                const Vec3d p = n == 4 ? Vec3d(i == 1 || i == 2 ? 1 : -1, i < 2 ? 1 : -1, 0)
+                                       : Vec3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0);
+                flat.push_back(Point3d(p));
+                moved.push_back(Point3d(Q * p + m));
+            }
+            vector<Point2d> img;
+            projectPoints(flat, Vec3d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.1), Vec3d(0.1, -0.1, 30), K,
+                          noArray(), img);
+            for (Point2d& p : img)
+                p += Point2d(rng.gaussian(0.5), rng.gaussian(0.5));
+            vector<Mat> rf, tf, rm, tm;
+            vector<double> ef, em;
+            const int nf = poly4::solvePnPGeneric(flat, img, K, noArray(), rf, tf, false, poly4::SOLVEPNP_POLY4,
+                                                  noArray(), noArray(), ef);
+            const int nm = poly4::solvePnPGeneric(moved, img, K, noArray(), rm, tm, false, poly4::SOLVEPNP_POLY4,
+                                                  noArray(), noArray(), em);
+            ASSERT_GE(nf, 1);
+            ASSERT_GE(nm, 1);
+            if (n == 4)
+            {
+                ASSERT_EQ(nm, nf) << "case " << c;
+                squareMinima += nf;
+            }
+            for (int k = 0; k < (n == 4 ? nf : 1); k++)
+            {
+                // R_m = R_f Q^T, t_m = t_f - R_m m
+                Matx33d Rf, Rm;
+                Rodrigues(rf[k], Rf);
+                Rodrigues(rm[k], Rm);
+                const Vec3d tExpected = Vec3d(tf[k]) - Rf * Q.t() * m;
+                // (each refinement stops once a step lowers the squared error by less than 1e-6 of it:
+                // the two runs, from starts apart by rounding, stop up to ~1e-4 apart along a flat
+                // direction, at errors equal to ~1e-7)
+                EXPECT_LT(norm(Rm - Rf * Q.t(), NORM_INF), 1e-3) << n << " points, case " << c << ", solution " << k;
+                EXPECT_LT(norm(Vec3d(tm[k]) - tExpected), 1e-3 * norm(tExpected)) << n << " points, case " << c;
+                EXPECT_NEAR(em[k], ef[k], 1e-6 * ef[k]) << n << " points, case " << c << ", solution " << k;
+                worstRotation = std::max(worstRotation, norm(Rm - Rf * Q.t(), NORM_INF));
+                worstError = std::max(worstError, std::abs(em[k] - ef[k]) / ef[k]);
+            }
+        }
+    std::cout << "largest differences: rotation " << worstRotation << ", relative RMS " << worstError << "; "
+              << squareMinima << " minima in 10 square cases" << std::endl;
+    EXPECT_GE(squareMinima, 13) << "the mirror was not exercised (measured: 5 of the 10 squares have two minima)";
+}
+
 TEST(Poly4_SolvePnP, use_extrinsic_guess_refines_from_the_guess)
 {
     Scene s(6);

@@ -46,6 +46,7 @@ const double kSeedTolerance = 3e-2;   // seeds closer than this (rotation, trans
 const int kRefinedCandidates = 4;     // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const double kKeepRatio = 2.0;        // solvePnPGeneric keeps rms <= kKeepRatio * best + kKeepFocal * f
 const double kKeepFocal = 1e-3;
+const double kValleyRise = 1.01;      // refined poses with at most this rise of the squared error halfway are one minimum
 
 // The working vectors of one call draw from one stack arena (the heap only once it is used up): a
 // 4-point call made ten small allocations
@@ -496,6 +497,31 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
               [](const Poly4Solution& a, const Poly4Solution& b) { return a.rms < b.rms; });
     if (solutions.empty())
         return solutions;
+    // Where the cost is flat (a planar target seen head-on, along its tilt), refinements from
+    // different starts stop apart, each where a step gained less than the stop rule: ~1e-4 apart,
+    // at errors equal to 1e-7, which samePose's 1e-6 keeps as distinct minima. Two of them are one
+    // minimum when they are within kSeedTolerance and the pose halfway between them costs no more than
+    // the higher of the two (by kValleyRise): distinct minima have a ridge between them. The lower is kept.
+    if (maxSolutions > 1)
+    {
+        std::vector<Poly4Solution> distinct;
+        for (const Poly4Solution& s : solutions)
+        {
+            bool same = false;
+            for (const Poly4Solution& k : distinct)
+                if (!same && samePose(k.R, k.t, s.R, s.t, objectScale, kSeedTolerance))
+                {
+                    Vec3d half;
+                    Rodrigues(k.R.t() * s.R, half);
+                    const Matx33d R = k.R * rotationOf((0.5 * half).val);
+                    const double halfway = reprojectionSquaredError(P.data(), p.data(), n, cam, R, 0.5 * (k.t + s.t));
+                    same = halfway <= kValleyRise * s.rms * s.rms * (2 * n);  // (s is the higher: sorted)
+                }
+            if (!same)
+                distinct.push_back(s);
+        }
+        solutions.swap(distinct);
+    }
     const double keep = kKeepRatio * solutions[0].rms + kKeepFocal * 0.5 * (cam.fx + cam.fy);
     size_t kept = 1;
     while (kept < solutions.size() && static_cast<int>(kept) < maxSolutions && solutions[kept].rms <= keep)
