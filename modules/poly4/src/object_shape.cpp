@@ -1,4 +1,4 @@
-// The geometry of the object points: principal axes, the camera-plane test for planar images, and
+// The geometry of the object points: solid, planar or collinear, the camera-plane test for planar images, and
 // the mirror pose of a planar target.
 #include "precomp.hpp"
 #include "object_shape.hpp"
@@ -28,25 +28,58 @@ ObjectShape objectShape(const Vec3d* P, int n)
         syz += y * z;
         szz += z * z;
     }
-    Eigen::Matrix3d S;
-    S << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
-    // clearly solid (neither planar nor collinear): the axes are not needed, skip the eigen-solve.
-    // With eigenvalues w0 <= w1 <= w2, w1 w2 <= tr^2 / 4 and w2 <= tr, so w0 / w2 >= 4 det / tr^3.
-    const double tr = S.trace();
-    if (4 * S.determinant() > 1e-9 * tr * tr * tr)
+    // clearly solid (neither planar nor collinear): the axes are not needed. With eigenvalues
+    // w0 <= w1 <= w2, w1 w2 <= tr^2 / 4 and w2 <= tr, so w0 / w2 >= 4 det / tr^3.
+    const double tr = sxx + syy + szz;
+    const double m2 = sxx * syy - sxy * sxy + sxx * szz - sxz * sxz + syy * szz - syz * syz;  // principal 2x2 minors
+    const double det = sxx * (syy * szz - syz * syz) - sxy * (sxy * szz - syz * sxz) + sxz * (sxy * syz - syy * sxz);
+    if (4 * det > 1e-9 * tr * tr * tr)
     {
         shape.collinear = shape.planar = false;
         return shape;
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(S);  // closed form; ascending eigenvalues
-    const Eigen::Vector3d w = eig.eigenvalues();
-    const Eigen::Matrix3d V = eig.eigenvectors();
-    shape.normal = Vec3d(V(0, 0), V(1, 0), V(2, 0));
-    shape.axis1 = Vec3d(V(0, 2), V(1, 2), V(2, 2));
-    shape.axis2 = Vec3d(V(0, 1), V(1, 1), V(2, 1));
-    shape.collinear = !(w[1] > 1e-12 * w[2]);
-    shape.planar = !(w[0] > 1e-10 * w[2]);
+    // w0 by Newton's method on the characteristic polynomial x^3 - tr x^2 + m2 x - det from 0: the
+    // polynomial is concave and increasing on [0, w0] (w0 <= tr / 3), so the steps approach w0 from
+    // below and never pass it; w0 is far below w1 here, which makes the first step nearly exact. Then
+    // w1, w2 from the quadratic left, the normal as the null vector of S - w0 I. (Eigen's closed form
+    // goes through acos and cos: 100 ns of a 2 us planar 4-point call.)
+    double w0 = 0;
+    for (int it = 0; it < 20 && m2 > 0; it++)
+    {
+        const double f = ((w0 - tr) * w0 + m2) * w0 - det, df = (3 * w0 - 2 * tr) * w0 + m2;
+        if (!(f < 0) || !(df > 0))
+            break;
+        const double step = -f / df;
+        w0 += step;
+        if (step <= 1e-15 * w0)
+            break;
+    }
+    const double sum = tr - w0, product = std::max(m2 - w0 * sum, 0.0);  // w1 + w2, w1 w2
+    const double w2 = 0.5 * (sum + std::sqrt(std::max(sum * sum - 4 * product, 0.0)));
+    const double w1 = w2 > 0 ? product / w2 : 0.0;
+    shape.collinear = !(w1 > 1e-12 * w2);
+    shape.planar = !(w0 > 1e-10 * w2);
+    // the null vector of the rank-2 T = S - w0 I: the largest cross product of two of its rows
+    const Vec3d rows[3] = {Vec3d(sxx - w0, sxy, sxz), Vec3d(sxy, syy - w0, syz), Vec3d(sxz, syz, szz - w0)};
+    Vec3d normal = rows[0].cross(rows[1]);
+    for (const Vec3d& c : {rows[0].cross(rows[2]), rows[1].cross(rows[2])})
+        if (c.dot(c) > normal.dot(normal))
+            normal = c;
+    const double length = norm(normal);
+    if (!(length > 0))
+    {
+        shape.collinear = true;  // (rank 1 or 0: collinear or all equal)
+        return shape;
+    }
+    shape.normal = normal * (1.0 / length);
+    // an orthonormal basis of the plane (the homography of straddlesCameraPlane does not depend on
+    // which one): from the coordinate axis least aligned with the normal
+    const Vec3d& u = shape.normal;
+    const Vec3d e = std::abs(u[0]) <= std::abs(u[1]) && std::abs(u[0]) <= std::abs(u[2]) ? Vec3d(1, 0, 0)
+                    : std::abs(u[1]) <= std::abs(u[2])                                  ? Vec3d(0, 1, 0)
+                                                                                        : Vec3d(0, 0, 1);
+    shape.axis1 = u.cross(e) * (1.0 / norm(u.cross(e)));
+    shape.axis2 = u.cross(shape.axis1);
     return shape;
 }
 

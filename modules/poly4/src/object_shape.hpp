@@ -9,11 +9,12 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-// Centre, principal axes and spread of the object points: collinear points (or all equal) admit a
-// rotation about their line, so no unique pose; planar points have a two-fold ambiguity.
+// Centre and spread of the object points: collinear points (or all equal) admit a rotation about
+// their line, so no unique pose; planar points have a two-fold ambiguity.
 struct ObjectShape
 {
-    Vec3d centre, normal, axis1, axis2;  // axis1, axis2 span the best-fitting plane (set only when planar or collinear)
+    Vec3d centre;
+    Vec3d normal, axis1, axis2;  // the best-fitting plane's normal and an orthonormal basis of it (set only when planar)
     bool collinear, planar;
 };
 
