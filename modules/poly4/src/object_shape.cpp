@@ -226,8 +226,17 @@ void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCent
     Matx33d Q = Matx33d::eye();
     if (cs > -1 + 1e-12)
     {
-        const Matx33d A(0, -a[2], a[1], a[2], 0, -a[0], -a[1], a[0], 0);
-        Q += A + A * A * (1 / (1 + cs));
+        // [a]_x^2 = a a^T - |a|^2 I, written out (the Matx products were 3% of a tag call)
+        const double k = 1 / (1 + cs), a2 = a.dot(a);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                Q(i, j) += k * (a[i] * a[j] - (i == j ? a2 : 0.0));
+        Q(0, 1) -= a[2];
+        Q(1, 0) += a[2];
+        Q(0, 2) += a[1];
+        Q(2, 0) -= a[1];
+        Q(1, 2) -= a[0];
+        Q(2, 1) += a[0];
     }
     R2 = Q * R;
     t2 = c - R2 * objectCentre;

@@ -58,6 +58,26 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
 // convertTo pair cost a tenth of a 4-point call)
 void writeVector3(OutputArray dst, const double v[3])
 {
+    // a plain Mat (the usual output), written through its own header: no Mat made and released
+    const int flags = dst.getFlags();
+    if ((flags & _InputArray::KIND_MASK) == _InputArray::MAT &&
+        !(flags & (_InputArray::FIXED_TYPE | _InputArray::FIXED_SIZE)))
+    {
+        Mat& m = *static_cast<Mat*>(dst.getObj());
+        const int depth = m.empty() ? CV_64F : m.depth();
+        if (depth == CV_64F || depth == CV_32F)
+        {
+            m.create(3, 1, depth);
+            for (int i = 0; i < 3; i++)
+            {
+                if (depth == CV_64F)
+                    *m.ptr<double>(i) = v[i];
+                else
+                    *m.ptr<float>(i) = static_cast<float>(v[i]);
+            }
+            return;
+        }
+    }
     const int depth = dst.empty() ? CV_64F : dst.depth();
     if (depth != CV_64F && depth != CV_32F)
     {
