@@ -248,21 +248,26 @@ class NormalEquationsSchur
 public:
     typedef Eigen::Matrix<double, 6, 6> Matrix;
     typedef Eigen::Matrix<double, 6, 1> Vector;
+    // The inverses are kept as adjugate and 1 / determinant, multiplied in late: the products that
+    // follow each adjugate do not wait for its division (two division latencies fewer on the chain)
     void compute(const Matrix& N)
     {
-        ok_ = inverseSPD3(N(0, 0), N(0, 1), N(0, 2), N(1, 1), N(1, 2), N(2, 2), Ai_);
+        const double detA = adjugateSPD3(N(0, 0), N(0, 1), N(0, 2), N(1, 1), N(1, 2), N(2, 2), adjA_);
         for (int k = 0; k < 3; k++)
             for (int r = 0; r < 3; r++)
                 B_[k][r] = N(k, 3 + r);
-        // K = B^T A^-1 (translation rows, rotation columns)
+        sA_ = 1.0 / detA;
+        // M = B^T adj(A) (translation rows, rotation columns), so that B^T A^-1 = sA M
         for (int r = 0; r < 3; r++)
             for (int c = 0; c < 3; c++)
-                K_[r][c] = B_[0][r] * Ai_[0][c] + B_[1][r] * Ai_[1][c] + B_[2][r] * Ai_[2][c];
+                M_[r][c] = B_[0][r] * adjA_[0][c] + B_[1][r] * adjA_[1][c] + B_[2][r] * adjA_[2][c];
         double S[3][3];
         for (int r = 0; r < 3; r++)
             for (int c = r; c < 3; c++)
-                S[r][c] = N(3 + r, 3 + c) - (K_[r][0] * B_[0][c] + K_[r][1] * B_[1][c] + K_[r][2] * B_[2][c]);
-        ok_ = inverseSPD3(S[0][0], S[0][1], S[0][2], S[1][1], S[1][2], S[2][2], Si_) && ok_;
+                S[r][c] = N(3 + r, 3 + c) - sA_ * (M_[r][0] * B_[0][c] + M_[r][1] * B_[1][c] + M_[r][2] * B_[2][c]);
+        const double detS = adjugateSPD3(S[0][0], S[0][1], S[0][2], S[1][1], S[1][2], S[2][2], adjS_);
+        sS_ = 1.0 / detS;
+        ok_ = detA > 0 && detS > 0 && std::isfinite(sA_) && std::isfinite(sS_);
     }
     Vector solve(const Vector& g) const
     {
@@ -272,38 +277,36 @@ public:
             x.setConstant(std::numeric_limits<double>::quiet_NaN());
             return x;
         }
-        // x_t = S^-1 (g_t - K g_w), then x_w = A^-1 (g_w - B x_t)
+        // x_t = S^-1 (g_t - B^T A^-1 g_w), then x_w = A^-1 (g_w - B x_t)
         double h[3], e[3];
         for (int r = 0; r < 3; r++)
-            h[r] = g[3 + r] - (K_[r][0] * g[0] + K_[r][1] * g[1] + K_[r][2] * g[2]);
+            h[r] = g[3 + r] - sA_ * (M_[r][0] * g[0] + M_[r][1] * g[1] + M_[r][2] * g[2]);
         for (int r = 0; r < 3; r++)
-            x[3 + r] = Si_[r][0] * h[0] + Si_[r][1] * h[1] + Si_[r][2] * h[2];
+            x[3 + r] = sS_ * (adjS_[r][0] * h[0] + adjS_[r][1] * h[1] + adjS_[r][2] * h[2]);
         for (int k = 0; k < 3; k++)
             e[k] = g[k] - (B_[k][0] * x[3] + B_[k][1] * x[4] + B_[k][2] * x[5]);
         for (int k = 0; k < 3; k++)
-            x[k] = Ai_[k][0] * e[0] + Ai_[k][1] * e[1] + Ai_[k][2] * e[2];
+            x[k] = sA_ * (adjA_[k][0] * e[0] + adjA_[k][1] * e[1] + adjA_[k][2] * e[2]);
         return x;
     }
 
 private:
-    //! the inverse of the symmetric 3x3 (m00 m01 m02; . m11 m12; . . m22) by its adjugate; false unless
-    //! it is positive definite (its leading minors m00, m00 m11 - m01^2 and the determinant positive)
-    static bool inverseSPD3(double m00, double m01, double m02, double m11, double m12, double m22, double inv[3][3])
+    //! the adjugate of the symmetric 3x3 (m00 m01 m02; . m11 m12; . . m22) and its determinant, or 0
+    //! unless it is positive definite (its leading minors m00 and m00 m11 - m01^2 positive too)
+    static double adjugateSPD3(double m00, double m01, double m02, double m11, double m12, double m22, double adj[3][3])
     {
-        const double c00 = m11 * m22 - m12 * m12, c01 = m02 * m12 - m01 * m22, c02 = m01 * m12 - m02 * m11;
-        const double c11 = m00 * m22 - m02 * m02, c12 = m01 * m02 - m00 * m12, c22 = m00 * m11 - m01 * m01;
-        const double det = m00 * c00 + m01 * c01 + m02 * c02;
-        const double s = 1.0 / det;
-        inv[0][0] = c00 * s;
-        inv[0][1] = inv[1][0] = c01 * s;
-        inv[0][2] = inv[2][0] = c02 * s;
-        inv[1][1] = c11 * s;
-        inv[1][2] = inv[2][1] = c12 * s;
-        inv[2][2] = c22 * s;
-        return m00 > 0 && c22 > 0 && det > 0 && std::isfinite(s);
+        adj[0][0] = m11 * m22 - m12 * m12;
+        adj[0][1] = adj[1][0] = m02 * m12 - m01 * m22;
+        adj[0][2] = adj[2][0] = m01 * m12 - m02 * m11;
+        adj[1][1] = m00 * m22 - m02 * m02;
+        adj[1][2] = adj[2][1] = m01 * m02 - m00 * m12;
+        adj[2][2] = m00 * m11 - m01 * m01;
+        const double det = m00 * adj[0][0] + m01 * adj[0][1] + m02 * adj[0][2];
+        return m00 > 0 && adj[2][2] > 0 && det > 0 ? det : 0.0;
     }
 
-    double Ai_[3][3], Si_[3][3], B_[3][3], K_[3][3];
+    double adjA_[3][3], adjS_[3][3], B_[3][3], M_[3][3];
+    double sA_ = 0, sS_ = 0;
     bool ok_ = false;
 };
 
