@@ -260,7 +260,7 @@ struct Scored
 
 }  // namespace
 
-std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, const double* guess)
+Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* guess, std::pmr::memory_resource* memory)
 {
     const int n = static_cast<int>(in.objectPoints.size());
     const Scratch<Vec3d>& P = in.objectPoints;
@@ -269,15 +269,16 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     CameraModel cam;
     cam.set(in.cameraMatrix, in.distCoeffs);
-    std::vector<Poly4Solution> solutions;
+    Poly4Solutions solutions(memory);
     solutions.reserve(2 * kRefinedCandidates + 2);
     const ObjectShape shape = objectShape(P.data(), n);
     if (shape.collinear || (n == 4 && hasCoincidentPoints(P.data())))
         return solutions;
 
-    double objectScale = 0;
+    double objectScale2 = 0;
     for (const Vec3d& q : P)
-        objectScale = std::max(objectScale, norm(q - P[0]));
+        objectScale2 = std::max(objectScale2, sqNorm(q - P[0]));
+    const double objectScale = std::sqrt(objectScale2);
     RefineSettings refine;
     refine.maxIterations = 30;
     refine.parameterTolerance = 1e-10;
@@ -292,7 +293,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     // (one captured reference: std::function keeps that without a heap allocation)
     const struct
     {
-        const std::vector<Poly4Solution>& minima;
+        const Poly4Solutions& minima;
         double scale;
         int points;
     } known{solutions, objectScale, n};
@@ -504,7 +505,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
     // the higher of the two (by kValleyRise): distinct minima have a ridge between them. The lower is kept.
     if (maxSolutions > 1)
     {
-        std::vector<Poly4Solution> distinct;
+        Scratch<Poly4Solution> distinct(&arena);
         for (const Poly4Solution& s : solutions)
         {
             bool same = false;
@@ -520,7 +521,7 @@ std::vector<Poly4Solution> solvePoly4(const PnPInput& in, int maxSolutions, cons
             if (!same)
                 distinct.push_back(s);
         }
-        solutions.swap(distinct);
+        solutions.assign(distinct.begin(), distinct.end());
     }
     const double keep = kKeepRatio * solutions[0].rms + kKeepFocal * 0.5 * (cam.fx + cam.fy);
     size_t kept = 1;

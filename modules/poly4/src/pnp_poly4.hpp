@@ -14,10 +14,14 @@ struct Poly4Solution
     double rms;        //!< RMS pixel reprojection error (per coordinate, as cv::solvePnPGeneric reports it)
 };
 
+typedef std::pmr::vector<Poly4Solution> Poly4Solutions;
+
 /** Solves the checked input. Returns up to maxSolutions distinct solutions, best first (see the
 solvePnPGeneric documentation for which are kept), or none for degenerate data. With `guess`
-(rvec, tvec) the pose is refined from the guess instead of solved. */
-std::vector<Poly4Solution> solvePoly4(const PnPInput& input, int maxSolutions, const double* guess = nullptr);
+(rvec, tvec) the pose is refined from the guess instead of solved. The solutions draw from `memory`
+(a caller's stack arena spares a call its one heap allocation). */
+Poly4Solutions solvePoly4(const PnPInput& input, int maxSolutions, const double* guess,
+                          std::pmr::memory_resource* memory);
 
 }}}  // namespace cv::poly4::detail
 

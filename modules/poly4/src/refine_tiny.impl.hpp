@@ -122,9 +122,13 @@ struct PoseReprojection
         evaluate(x, residuals, jacobian, R);
         if (!functionTolerance)
             return true;
-        double r2 = 0;
-        for (int i = 0; i < 2 * n; i++)
-            r2 += residuals[i] * residuals[i];
+        double r2x = 0, r2y = 0;  // (two sums: half the chain)
+        for (int i = 0; i < 2 * n; i += 2)
+        {
+            r2x += residuals[i] * residuals[i];
+            r2y += residuals[i + 1] * residuals[i + 1];
+        }
+        const double r2 = r2x + r2y;
         // (the first evaluation is the start: no cost yet)
         const bool check = stopAt && (std::isnan(currentCost) ? true : !jacobian && r2 < currentCost);
         if (jacobian)

@@ -96,19 +96,19 @@ void writeVector3(OutputArray dst, const double v[3])
     }
 }
 
-std::vector<detail::Poly4Solution> runPoly4(const char* func, InputArray objectPoints, InputArray imagePoints,
-                                            InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
-                                            InputArray rvec, InputArray tvec, int maxSolutions)
+// (the points of a small problem and the solutions on a stack arena of the caller's, past it on the heap)
+const size_t kCallArenaBytes = 4096;
+
+detail::Poly4Solutions runPoly4(const char* func, InputArray objectPoints, InputArray imagePoints,
+                                InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
+                                InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena)
 {
-    // (the points of a small problem on the stack, past it on the heap)
-    alignas(16) unsigned char arenaBytes[1024];
-    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
-    detail::PnPInput input(&arena);
+    detail::PnPInput input(arena);
     detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
     double guess[6];
     if (useExtrinsicGuess)
         detail::readPose(func, rvec, tvec, guess);
-    return detail::solvePoly4(input, maxSolutions, useExtrinsicGuess ? guess : nullptr);
+    return detail::solvePoly4(input, maxSolutions, useExtrinsicGuess ? guess : nullptr, arena);
 }
 
 }  // namespace
@@ -118,8 +118,10 @@ bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray camera
 {
     if (flags != SOLVEPNP_POLY4)
         return cv::solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, flags);
-    const std::vector<detail::Poly4Solution> solutions = runPoly4(
-        "poly4::solvePnP", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1);
+    alignas(64) unsigned char arenaBytes[kCallArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    const detail::Poly4Solutions solutions = runPoly4(
+        "poly4::solvePnP", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena);
     if (solutions.empty())
         return false;
     writeVector3(rvec, solutions[0].params);
@@ -134,9 +136,11 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
     if (flags != SOLVEPNP_POLY4)
         return cv::solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs, useExtrinsicGuess,
                                    static_cast<SolvePnPMethod>(flags), rvec, tvec, reprojectionError);
-    const std::vector<detail::Poly4Solution> solutions =
+    alignas(64) unsigned char arenaBytes[kCallArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    const detail::Poly4Solutions solutions =
         runPoly4("poly4::solvePnPGeneric", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
-                 tvec, kMaxGenericSolutions);
+                 tvec, kMaxGenericSolutions, &arena);
     std::vector<Vec3d> r, t;
     std::vector<double> rms;
     for (const detail::Poly4Solution& s : solutions)
