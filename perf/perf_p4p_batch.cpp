@@ -43,7 +43,7 @@ void P4PBatch_p4pBatchPoses(benchmark::State& state, int path, int n)
 
 const int registered = [] {
     for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
-                     poly4::P4P_BATCH_AUTO})
+                     poly4::P4P_BATCH_AVX512_256, poly4::P4P_BATCH_AUTO})
     {
         if (!poly4::isP4PBatchPathSupported(path))
             continue;
@@ -55,7 +55,7 @@ const int registered = [] {
         }
     }
     for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
-                     poly4::P4P_BATCH_AUTO})
+                     poly4::P4P_BATCH_AVX512_256, poly4::P4P_BATCH_AUTO})
         if (poly4::isP4PBatchPathSupported(path))
         {
             const std::string name = std::string("P4PBatch/p4pBatchPoses/path:") + poly4::p4pBatchPathName(path) + "/N:1024";

@@ -19,7 +19,7 @@ include(GoogleTest)
 gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60)
 
 # the environment variable that forces a path of the batch core, read once per process
-foreach(path scalar simd128 avx2 avx512)
+foreach(path scalar simd128 avx2 avx512 avx512_256)
   add_test(NAME batch_path_env_${path}
     COMMAND opencv_poly4_test --gtest_filter=Poly4_Batch.environment_variable_chooses_the_path)
   set_tests_properties(batch_path_env_${path} PROPERTIES ENVIRONMENT "POLY4_BATCH_PATH=${path}")

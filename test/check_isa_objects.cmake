@@ -6,7 +6,7 @@
 set(checked 0)
 foreach(obj IN LISTS OBJECTS)
   get_filename_component(name "${obj}" NAME)
-  if(NOT name MATCHES "(_simd128|_avx2|_avx512)\\.cpp\\.o(bj)?$")
+  if(NOT name MATCHES "(_simd128|_avx2|_avx512|_avx512_256)\\.cpp\\.o(bj)?$")
     continue()
   endif()
   execute_process(COMMAND "${NM}" -C --defined-only "${obj}" OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)

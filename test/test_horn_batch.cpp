@@ -60,7 +60,8 @@ void knownPoses(int n, uint64 seed, Mat& P, Mat& X, Mat& truth)
 std::vector<int> allSupportedPaths()
 {
     std::vector<int> paths;
-    for (int p : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512})
+    for (int p : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
+                  poly4::P4P_BATCH_AVX512_256})
         if (poly4::isP4PBatchPathSupported(p))
             paths.push_back(p);
     return paths;

@@ -10,7 +10,7 @@ using poly4_data::randomQuads;
 std::vector<int> supportedSimdPaths()
 {
     std::vector<int> paths;
-    for (int p : {poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512})
+    for (int p : {poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512, poly4::P4P_BATCH_AVX512_256})
         if (poly4::isP4PBatchPathSupported(p))
             paths.push_back(p);
     return paths;
@@ -146,7 +146,7 @@ TEST(Poly4_Batch, sizes_around_the_lane_count)
 {
     Mat P, L;
     randomQuads(40, 0.0, 5, P, L);
-    const int lanes[] = {0, 1, 2, 4, 8};
+    const int lanes[] = {0, 1, 2, 4, 8, 4};  // by path
     for (int path : supportedSimdPaths())
     {
         const int w = lanes[path];
@@ -295,7 +295,7 @@ TEST(Poly4_Batch, bad_arguments)
     Mat wide(4, 24, CV_64F), roi = wide.colRange(0, 12);  // preallocated but not continuous
     expectCvError([&] { poly4::solveP4PBatch(P, L, roi, E); }, "must be continuous");
     expectCvError([&] { poly4::setP4PBatchPath(17); }, "unknown path 17");
-    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)
+    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512_256; p++)
         if (!poly4::isP4PBatchPathSupported(p))
             expectCvError([&] { poly4::setP4PBatchPath(p); }, "not supported");
 }
@@ -338,7 +338,7 @@ TEST(Poly4_Batch, environment_variable_chooses_the_path)
     if (!env)
         GTEST_SKIP() << "POLY4_BATCH_PATH is not set";
     int expected = -1;
-    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512; p++)
+    for (int p = poly4::P4P_BATCH_SCALAR; p <= poly4::P4P_BATCH_AVX512_256; p++)
         if (std::string(env) == poly4::p4pBatchPathName(p))
             expected = p;
     ASSERT_GE(expected, 0) << env;

@@ -20,7 +20,7 @@ set(POLY4_SOURCES
 set(POLY4_SIMD_DEFINITIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp
-       src/refine_tiny_avx2.cpp)
+       src/p4p_batch_avx512_256.cpp src/refine_tiny_avx2.cpp)
   # GCC: scheduling before register allocation, aware of register pressure, and no auto-vectorization of
   # the kernels' scalar loops (tails, output rows). Batch core, ns per tuple: AVX-512 68.2 -> 66.2,
   # AVX2 112.6 -> 109.0, SSE2 208.5 -> 201.8. At -O2 (RelWithDebInfo, distribution flags) the kernels
@@ -34,6 +34,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   set_source_files_properties(src/refine_tiny_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/p4p_batch_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized${POLY4_KERNEL_TUNING}")  # GCC 12 false alarm inside avx512fintrin.h
+  set_source_files_properties(src/p4p_batch_avx512_256.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized${POLY4_KERNEL_TUNING}")
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128 POLY4_HAVE_AVX2 POLY4_HAVE_AVX512)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp)

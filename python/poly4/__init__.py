@@ -14,6 +14,7 @@ from . import _poly4
 __all__ = [
     "SOLVEPNP_POLY4", "REFINE_LOSS_TRIVIAL", "REFINE_LOSS_HUBER", "REFINE_LOSS_CAUCHY",
     "P4P_BATCH_AUTO", "P4P_BATCH_SCALAR", "P4P_BATCH_SIMD128", "P4P_BATCH_AVX2", "P4P_BATCH_AVX512",
+    "P4P_BATCH_AVX512_256",
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
@@ -29,6 +30,7 @@ P4P_BATCH_SCALAR = _poly4.P4P_BATCH_SCALAR
 P4P_BATCH_SIMD128 = _poly4.P4P_BATCH_SIMD128
 P4P_BATCH_AVX2 = _poly4.P4P_BATCH_AVX2
 P4P_BATCH_AVX512 = _poly4.P4P_BATCH_AVX512
+P4P_BATCH_AVX512_256 = _poly4.P4P_BATCH_AVX512_256
 
 setP4PBatchPath = _poly4.setP4PBatchPath
 getP4PBatchPath = _poly4.getP4PBatchPath

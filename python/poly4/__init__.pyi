@@ -15,6 +15,7 @@ P4P_BATCH_SCALAR: int
 P4P_BATCH_SIMD128: int
 P4P_BATCH_AVX2: int
 P4P_BATCH_AVX512: int
+P4P_BATCH_AVX512_256: int
 
 def solvePnP(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
              rvec: Optional[np.ndarray] = ..., tvec: Optional[np.ndarray] = ..., useExtrinsicGuess: bool = ...,

@@ -191,6 +191,7 @@ PYBIND11_MODULE(_poly4, m)
     m.attr("P4P_BATCH_SIMD128") = static_cast<int>(cv::poly4::P4P_BATCH_SIMD128);
     m.attr("P4P_BATCH_AVX2") = static_cast<int>(cv::poly4::P4P_BATCH_AVX2);
     m.attr("P4P_BATCH_AVX512") = static_cast<int>(cv::poly4::P4P_BATCH_AVX512);
+    m.attr("P4P_BATCH_AVX512_256") = static_cast<int>(cv::poly4::P4P_BATCH_AVX512_256);
 
     m.def(
         "solvePnP",

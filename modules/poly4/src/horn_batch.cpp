@@ -52,6 +52,7 @@ void runHornBatch(const HornBatchKernelArgs& args)
     {
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: hornBatchKernelAvx512(args); break;
+    case P4P_BATCH_AVX512_256: hornBatchKernelAvx512x256(args); break;
 #endif
 #ifdef POLY4_HAVE_AVX2
     case P4P_BATCH_AVX2: hornBatchKernelAvx2(args); break;

@@ -25,6 +25,7 @@ struct HornBatchKernelArgs
 void hornBatchKernelSimd128(const HornBatchKernelArgs& args);
 void hornBatchKernelAvx2(const HornBatchKernelArgs& args);
 void hornBatchKernelAvx512(const HornBatchKernelArgs& args);
+void hornBatchKernelAvx512x256(const HornBatchKernelArgs& args);
 
 }}}  // namespace cv::poly4::detail
 

@@ -51,6 +51,8 @@ void p4pBatchKernelScalar(const P4PBatchKernelArgs& a)
 
 namespace {
 
+const int kLastPath = P4P_BATCH_AVX512_256;
+
 bool compiled(int path)
 {
     switch (path)
@@ -64,6 +66,7 @@ bool compiled(int path)
 #endif
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: return true;
+    case P4P_BATCH_AVX512_256: return true;
 #endif
     default: return false;
     }
@@ -80,7 +83,8 @@ bool cpuHas(int path)
     case P4P_BATCH_SIMD128: return true;  // the baseline of the target (NEON on AArch64)
 #endif
     case P4P_BATCH_AVX2: return checkHardwareSupport(CV_CPU_AVX2) && checkHardwareSupport(CV_CPU_FMA3);
-    case P4P_BATCH_AVX512: return checkHardwareSupport(CV_CPU_AVX512_SKX);
+    case P4P_BATCH_AVX512:
+    case P4P_BATCH_AVX512_256: return checkHardwareSupport(CV_CPU_AVX512_SKX);
     default: return false;
     }
 }
@@ -95,7 +99,7 @@ int bestSupported()
 
 int pathFromName(const char* name)
 {
-    for (int p = P4P_BATCH_AUTO; p <= P4P_BATCH_AVX512; p++)
+    for (int p = P4P_BATCH_AUTO; p <= kLastPath; p++)
         if (std::strcmp(name, p4pBatchPathName(p)) == 0)
             return p;
     return -1;
@@ -130,15 +134,15 @@ bool avx2Available()
 }
 
 // The path a batch of `count` tuples runs on. One 8-lane AVX-512 block costs more than one 4-lane
-// AVX2 block (on this machine 8 x 113 ns against 4 x 170 ns): under AUTO a batch of up to 4
-// tuples, solvePnP's case, takes AVX2.
+// block (on this machine 543 ns against 423 with AVX2, 377 with AVX-512 at 256 bits): under AUTO a
+// batch of up to 4 tuples, solvePnP's case, takes the 4-lane AVX-512 build there.
 int pathFor(int count)
 {
     const int requested = requestedPath().load(std::memory_order_relaxed);
     if (requested != P4P_BATCH_AUTO)
         return requested;
     static const int best = bestSupported();
-    return best == P4P_BATCH_AVX512 && count <= 4 && avx2Available() ? P4P_BATCH_AVX2 : best;
+    return best == P4P_BATCH_AVX512 && count <= 4 ? P4P_BATCH_AVX512_256 : best;
 }
 
 }  // namespace
@@ -203,6 +207,7 @@ void runP4PBatch(const P4PBatchKernelArgs& args)
     {
 #ifdef POLY4_HAVE_AVX512
     case P4P_BATCH_AVX512: p4pBatchKernelAvx512(args); break;
+    case P4P_BATCH_AVX512_256: p4pBatchKernelAvx512x256(args); break;
 #endif
 #ifdef POLY4_HAVE_AVX2
     case P4P_BATCH_AVX2: p4pBatchKernelAvx2(args); break;
@@ -239,6 +244,7 @@ const char* p4pBatchPathName(int path)
     case P4P_BATCH_SIMD128: return "simd128";
     case P4P_BATCH_AVX2: return "avx2";
     case P4P_BATCH_AVX512: return "avx512";
+    case P4P_BATCH_AVX512_256: return "avx512_256";
     default: return "unknown";
     }
 }
@@ -252,7 +258,7 @@ bool isP4PBatchPathSupported(int path)
 
 void setP4PBatchPath(int path)
 {
-    if (path < P4P_BATCH_AUTO || path > P4P_BATCH_AVX512)
+    if (path < P4P_BATCH_AUTO || path > detail::kLastPath)
         CV_Error_(Error::StsOutOfRange, ("poly4::setP4PBatchPath: unknown path %d", path));
     if (!isP4PBatchPathSupported(path))
         CV_Error_(Error::StsNotImplemented,

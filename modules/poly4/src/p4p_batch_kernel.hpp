@@ -33,6 +33,7 @@ void p4pBatchKernelScalar(const P4PBatchKernelArgs& args);
 void p4pBatchKernelSimd128(const P4PBatchKernelArgs& args);
 void p4pBatchKernelAvx2(const P4PBatchKernelArgs& args);
 void p4pBatchKernelAvx512(const P4PBatchKernelArgs& args);
+void p4pBatchKernelAvx512x256(const P4PBatchKernelArgs& args);
 
 }}}  // namespace cv::poly4::detail
 

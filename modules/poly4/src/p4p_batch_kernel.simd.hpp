@@ -66,12 +66,18 @@ inline V vset(double v) { return vx_setall_f64(v); }
 // 1e-12). A 512-bit division blocks the divider for 16 cycles; the kernel's thirteen per block were
 // 2.4 ns of its 61 per tuple. 0 and infinity give NaN instead of infinity and 0: every such lane is
 // already one the kernel drops (a zero length, scale or pivot), or one whose NaN root v_max turns into
-// 0 as it turns an infinite root into infinity. (AVX2 has no double-precision estimate.)
+// 0 as it turns an infinite root into infinity. (AVX2 has no double-precision estimate; AVX-512VL has
+// it at 256 bits.)
 inline V reciprocal(const V& x)
 {
 #if CV_SIMD_WIDTH == 64 && CV_AVX_512F
     const V one = vset(1.0);
     V r(_mm512_rcp14_pd(x.val));
+    r = v_fma(r, fnma(x, r, one), r);
+    return v_fma(r, fnma(x, r, one), r);
+#elif CV_SIMD_WIDTH == 32 && defined(__AVX512VL__)
+    const V one = vset(1.0);
+    V r(_mm256_rcp14_pd(x.val));
     r = v_fma(r, fnma(x, r, one), r);
     return v_fma(r, fnma(x, r, one), r);
 #else

@@ -44,7 +44,9 @@
 #  if defined(__FMA__)
 #    define CV_FMA3 1
 #  endif
-#  if defined(__AVX512F__) && defined(__AVX512CD__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && defined(__AVX512VL__)
+// (POLY4_SIMD_256: a unit compiled for AVX-512 that keeps v_float64 at 256 bits)
+#  if !defined(POLY4_SIMD_256) && defined(__AVX512F__) && defined(__AVX512CD__) && defined(__AVX512BW__) && \
+      defined(__AVX512DQ__) && defined(__AVX512VL__)
 #    define CV_AVX_512F 1
 #    define CV_AVX_512CD 1
 #    define CV_AVX_512BW 1

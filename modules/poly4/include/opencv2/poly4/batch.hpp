@@ -12,11 +12,12 @@ namespace cv { namespace poly4 {
 //! Implementations of the batch core. All compute the same thing; they differ in lanes per instruction.
 enum P4PBatchPath
 {
-    P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default); up to 4 tuples take AVX2, whose 4-lane block costs less than an 8-lane AVX-512 one
+    P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default); up to 4 tuples take a 4-lane path (P4P_BATCH_AVX512_256, else AVX2), whose block costs less than an 8-lane AVX-512 one
     P4P_BATCH_SCALAR = 1,   //!< the scalar reference: computeP4PInvariants + solveP4PDepths per tuple
     P4P_BATCH_SIMD128 = 2,  //!< 2 lanes: SSE2..SSE4.2 (x86-64), NEON (AArch64)
     P4P_BATCH_AVX2 = 3,     //!< 4 lanes: AVX2 + FMA
-    P4P_BATCH_AVX512 = 4    //!< 8 lanes: AVX-512 F/CD/BW/DQ/VL (Skylake-X and later)
+    P4P_BATCH_AVX512 = 4,   //!< 8 lanes: AVX-512 F/CD/BW/DQ/VL (Skylake-X and later)
+    P4P_BATCH_AVX512_256 = 5  //!< 4 lanes on an AVX-512 CPU: 256-bit vectors, 32 registers, the reciprocal estimate (AUTO's choice for up to 4 tuples there)
 };
 
 /** @brief Solves N 4-tuples with the formula of Lehavi & Osserman: per tuple the invariants, the
@@ -69,7 +70,7 @@ CV_EXPORTS int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, Ou
 
 /** @brief Forces a path of the batch core for this process (for tests and benchmarks);
 P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
-avx2, avx512 or auto), read once at the first call, sets the initial choice. The choice covers the
+avx2, avx512, avx512_256 or auto), read once at the first call, sets the initial choice. The choice covers the
 whole solver: under P4P_BATCH_SCALAR or P4P_BATCH_SIMD128 the Levenberg-Marquardt refinement also runs
 its baseline build instead of its AVX2 + FMA one. Throws
 cv::Exception (StsNotImplemented) for a path the CPU or the build does not support. */
@@ -81,13 +82,14 @@ CV_EXPORTS int getP4PBatchPath();
 /** @brief The path asked for: P4P_BATCH_AUTO, or the one setP4PBatchPath or POLY4_BATCH_PATH forced.
 Save and restore this around a forced run. (Restoring getP4PBatchPath() instead would force the path
 that AUTO resolves to for large batches, also on the small ones, where AUTO chooses otherwise:
-solvePnP's 4 tuples run on AVX2 under AUTO and on a half-empty AVX-512 block when that is forced.) */
+solvePnP's 4 tuples run on a 4-lane path under AUTO and on a half-empty AVX-512 block when that is
+forced.) */
 CV_EXPORTS int getRequestedP4PBatchPath();
 
 //! Whether this build and this CPU can run `path`.
 CV_EXPORTS bool isP4PBatchPathSupported(int path);
 
-//! "auto", "scalar", "simd128", "avx2" or "avx512".
+//! "auto", "scalar", "simd128", "avx2", "avx512" or "avx512_256".
 CV_EXPORTS const char* p4pBatchPathName(int path);
 
 //! @}
