@@ -100,6 +100,10 @@ struct PoseReprojection
     int n;
     const CameraModel* cam;
     Matx33d R0;
+    // with 4 points, R0 P once per refinement (setStart), so that an evaluation applies cay(w) alone
+    // to them instead of forming cay(w) R0 first
+    Vec3d rotated[NR == 8 ? 4 : 1] = {};
+    bool prerotated = false;
     // Two stops TinySolver does not have, made through its options (the functor holds pointers to them):
     // - a cost change below relativeCostTolerance of the cost before the step (ceres::Solve's
     //   function_tolerance; TinySolver's is absolute): each evaluation with a Jacobian, which TinySolver
@@ -116,10 +120,20 @@ struct PoseReprojection
 
     int NumResiduals() const { return 2 * n; }
 
+    void setStart()
+    {
+        if (NR == 8 && n == 4)
+        {
+            for (int i = 0; i < 4; i++)
+                rotated[i] = R0 * P[i];
+            prerotated = true;
+        }
+    }
+
     bool operator()(const double* x, double* residuals, double* jacobian) const
     {
-        Matx33d R;
-        evaluate(x, residuals, jacobian, R);
+        double E[3][3];
+        evaluate(x, residuals, jacobian, E);
         if (!functionTolerance)
             return true;
         double r2x = 0, r2y = 0;  // (two sums: half the chain)
@@ -138,7 +152,7 @@ struct PoseReprojection
             // (a start with a point on the camera plane has no finite cost to be relative to)
             *functionTolerance = std::isfinite(tolerance) ? tolerance : 0;
         }
-        if (check && (*stopAt)(R, Vec3d(x[3], x[4], x[5]), r2))
+        if (check && (*stopAt)(Matx33d(&E[0][0]) * R0, Vec3d(x[3], x[4], x[5]), r2))
         {
             *functionTolerance = *costThreshold = std::numeric_limits<double>::infinity();
             *stopped = true;
@@ -147,16 +161,19 @@ struct PoseReprojection
     }
 
 private:
-    //! the residuals, the Jacobian if asked for, and the rotation R = cay(w) R0 at x
-    void evaluate(const double* x, double* residuals, double* jacobian, Matx33d& Rx) const
+    //! the residuals, the Jacobian if asked for, and E = cay(w) at x (the rotation is E R0)
+    void evaluate(const double* x, double* residuals, double* jacobian, double E[3][3]) const
     {
         const double w0 = x[0], w1 = x[1], w2 = x[2];
-        double E[3][3];
         const double s = cayley(x, E), h = 0.5 * s;
-        double R[3][3];
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                Rx(i, j) = R[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
+        // RP = E (R0 P): E on the rotated points, or E R0 on the points
+        double ER0[3][3];
+        if (!prerotated)
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++)
+                    ER0[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
+        const double(*R)[3] = prerotated ? E : ER0;
+        const Vec3d* Q = prerotated ? rotated : P;
         // the angular velocity of R is J dw with J = (I + W / 2) / (1 + |w|^2 / 4), W = [w]_x
         const double Jl[3][3] = {{s, -h * w2, h * w1}, {h * w2, s, -h * w0}, {-h * w1, h * w0, s}};
         const double t0 = x[3], t1 = x[4], t2 = x[5];
@@ -170,12 +187,12 @@ private:
         if (!distorted)
         {
             const double tv[3] = {t0, t1, t2};
-            first = projectPointLanes(P, p, n, R, tv, Jl, fx, fy, cx, cy, residuals, jacobian);
+            first = projectPointLanes(Q, p, n, R, tv, Jl, fx, fy, cx, cy, residuals, jacobian);
         }
 #endif
         for (int i = first; i < n; i++)
         {
-            const double P0 = P[i][0], P1 = P[i][1], P2 = P[i][2];
+            const double P0 = Q[i][0], P1 = Q[i][1], P2 = Q[i][2];
             const double RP0 = R[0][0] * P0 + R[0][1] * P1 + R[0][2] * P2;
             const double RP1 = R[1][0] * P0 + R[1][1] * P1 + R[1][2] * P2;
             const double RP2 = R[2][0] * P0 + R[2][1] * P1 + R[2][2] * P2;
@@ -329,6 +346,7 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
                double* squaredError, bool* stopped)
 {
     PoseReprojection<NR> f{P, p, n, &cam, R};
+    f.setStart();
     PoseSolver<NR> local;
     PoseSolver<NR>* pooled = nullptr;
     if constexpr (NR == Eigen::Dynamic)
