@@ -297,14 +297,6 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         double scale;
         int points;
     } known{solutions, objectScale, n};
-    RefineSettings mirrorRefine = refine;
-    mirrorRefine.stopAt = [&known](const Matx33d& R, const Vec3d& t, double squaredError) {
-        for (const Poly4Solution& k : known.minima)
-            if (squaredError > k.rms * k.rms * (2 * known.points) &&
-                samePose(k.R, k.t, R, t, known.scale, kSeedTolerance))
-                return true;
-        return false;
-    };
 
     // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
     // (`refinedError`: R, t are refined already, with this final squared error)
@@ -370,6 +362,15 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         const bool mirror = n <= kRetryMaxPoints || maxSolutions > 1;
         if (shape.planar && mirror)
         {
+            // (made here: a std::function copied and assigned on every call was 2% of a non-planar one)
+            RefineSettings mirrorRefine = refine;
+            mirrorRefine.stopAt = [&known](const Matx33d& R, const Vec3d& t, double squaredError) {
+                for (const Poly4Solution& k : known.minima)
+                    if (squaredError > k.rms * k.rms * (2 * known.points) &&
+                        samePose(k.R, k.t, R, t, known.scale, kSeedTolerance))
+                        return true;
+                return false;
+            };
             // each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity.
             // Often there is no second minimum and the mirror heads for a minimum already found: its
             // refinement stops as soon as it is within kSeedTolerance of one, and it is dropped there.
@@ -380,9 +381,9 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
                 Vec3d t2;
                 flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
                 double err;
-                bool known = false;
-                refinePoseRt(P.data(), p.data(), n, cam, R2, t2, mirrorRefine, &err, &known);
-                if (!known && std::isfinite(err))  // (a failed refinement found no minimum)
+                bool reachedKnown = false;
+                refinePoseRt(P.data(), p.data(), n, cam, R2, t2, mirrorRefine, &err, &reachedKnown);
+                if (!reachedKnown && std::isfinite(err))  // (a failed refinement found no minimum)
                     refineAndKeep(R2, t2, &err);
             }
         }
