@@ -12,11 +12,17 @@ void CameraModel::set(const Matx33d& K, const Vec<double, 14>& dist)
     fy = K(1, 1);
     cx = K(0, 2);
     cy = K(1, 2);
-    std::copy(dist.val, dist.val + 14, k);
-    distorted = std::any_of(k, k + 14, [](double v) { return v != 0; });
+    bool any = false;
+    for (int i = 0; i < 14; i++)
+    {
+        k[i] = dist.val[i];
+        any = any || k[i] != 0;
+    }
+    distorted = any;
     tilted = k[12] != 0 || k[13] != 0;
-    tilt = Matx33d::eye();
-    if (tilted)
+    if (!tilted)
+        tilt = Matx33d::eye();
+    else
     {
         // the same matrix as OpenCV's computeTiltProjectionMatrix(tau_x, tau_y)
         const double cX = std::cos(k[12]), sX = std::sin(k[12]), cY = std::cos(k[13]), sY = std::sin(k[13]);

@@ -1,6 +1,8 @@
 #include "precomp.hpp"
 #include "input_checks.hpp"
 
+#include <cstring>
+
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
@@ -121,6 +123,16 @@ void copyNumbers(const void* src, int depth, int count, double* dst)
 template <int D>
 void checkFinite(const char* func, const char* name, const double* values, int n)
 {
+    // (the exponent bits of every value at once, then the search for the first bad one)
+    uint64 bad = 0;
+    for (int i = 0; i < n * D; i++)
+    {
+        uint64 bits;
+        std::memcpy(&bits, values + i, sizeof(bits));
+        bad |= static_cast<uint64>((bits & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL);
+    }
+    if (!bad)
+        return;
     for (int i = 0; i < n * D; i++)
         if (!std::isfinite(values[i]))
             fail(Error::StsBadArg, func, format("%s contains NaN or Inf (point %d)", name, i / D));
