@@ -151,20 +151,24 @@ public:
         double* residuals = X + 12 * S * tuples_;
         AutoBuffer<unsigned char, 4 * kSecondPassSolutions> valid(S * tuples_);
         for (size_t q = 0; q < subsets.size(); q++)
+        {
+            // the subset's points and rays once, then its four cyclic rotations as two pieces each
+            double o[24], l[24];
+            for (int i = 0; i < 4; i++)
+            {
+                const int src = subsets[q][i];
+                for (int k = 0; k < 3; k++)
+                    o[3 * i + k] = o[12 + 3 * i + k] = P[src][k];
+                l[3 * i] = l[12 + 3 * i] = xy[src][0];
+                l[3 * i + 1] = l[12 + 3 * i + 1] = xy[src][1];
+                l[3 * i + 2] = l[12 + 3 * i + 2] = 1.0;
+            }
             for (int axis = 0; axis < 4; axis++)
             {
-                double* o = &objectQuads[12 * (4 * q + axis)];
-                double* l = &rayQuads[12 * (4 * q + axis)];
-                for (int i = 0; i < 4; i++)
-                {
-                    const int src = subsets[q][(axis + 1 + i) % 4];
-                    for (int k = 0; k < 3; k++)
-                        o[3 * i + k] = P[src][k];
-                    l[3 * i] = xy[src][0];
-                    l[3 * i + 1] = xy[src][1];
-                    l[3 * i + 2] = 1.0;
-                }
+                std::copy(o + 3 * (axis + 1), o + 3 * (axis + 5), &objectQuads[12 * (4 * q + axis)]);
+                std::copy(l + 3 * (axis + 1), l + 3 * (axis + 5), &rayQuads[12 * (4 * q + axis)]);
             }
+        }
         P4PBatchKernelArgs args;
         args.objectQuads = objectQuads;
         args.rayQuads = rayQuads;
