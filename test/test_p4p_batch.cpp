@@ -314,6 +314,41 @@ TEST(Poly4_Batch, auto_picks_the_widest_supported_path)
         EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX2);
 }
 
+// up to 4 tuples (solvePnP's 4 choices of L_3) AUTO runs a 4-lane path: on an AVX-512 CPU the
+// avx512_256 build, on an AVX2 one AVX2; and it gives that path's results
+TEST(Poly4_Batch, auto_takes_the_4_lane_path_for_up_to_4_tuples)
+{
+    PathGuard guard;
+    poly4::setP4PBatchPath(poly4::P4P_BATCH_AUTO);
+    const bool avx512 = poly4::isP4PBatchPathSupported(poly4::P4P_BATCH_AVX512);
+    if (avx512)
+    {
+        EXPECT_EQ(poly4::getP4PBatchPath(1), poly4::P4P_BATCH_AVX512_256);
+        EXPECT_EQ(poly4::getP4PBatchPath(4), poly4::P4P_BATCH_AVX512_256);
+        EXPECT_EQ(poly4::getP4PBatchPath(5), poly4::P4P_BATCH_AVX512);
+    }
+    else if (poly4::isP4PBatchPathSupported(poly4::P4P_BATCH_AVX2))
+        EXPECT_EQ(poly4::getP4PBatchPath(4), poly4::P4P_BATCH_AVX2);
+    EXPECT_EQ(poly4::getP4PBatchPath(), poly4::getP4PBatchPath(1 << 20));
+    expectCvError([] { poly4::getP4PBatchPath(-1); }, "batchSize must be >= 0");
+    // a forced path is every size's
+    poly4::setP4PBatchPath(poly4::P4P_BATCH_SCALAR);
+    EXPECT_EQ(poly4::getP4PBatchPath(4), poly4::P4P_BATCH_SCALAR);
+    if (!avx512)
+        GTEST_SKIP() << "no AVX-512 on this CPU or build: the path choice of small batches is AVX2's or baseline's";
+    Mat P, L;
+    randomQuads(40, 1.0, 9, P, L);
+    for (int n : {1, 3, 4, 5})
+    {
+        const Mat Pn = P.rowRange(0, n), Ln = L.rowRange(0, n);
+        const BatchResult automatic = runBatch(poly4::P4P_BATCH_AUTO, Pn, Ln);
+        const int expected = n <= 4 ? poly4::P4P_BATCH_AVX512_256 : poly4::P4P_BATCH_AVX512;
+        const BatchResult forced = runBatch(expected, Pn, Ln);
+        EXPECT_EQ(norm(automatic.X, forced.X, NORM_INF), 0) << "n = " << n;
+        EXPECT_EQ(norm(automatic.E, forced.E, NORM_INF), 0) << "n = " << n;
+    }
+}
+
 // the requested path is what a caller saves and restores: AUTO stays AUTO (restoring the resolved path
 // would force it on every batch size)
 TEST(Poly4_Batch, requested_path_round_trips_auto)

@@ -311,7 +311,7 @@ PYBIND11_MODULE(_poly4, m)
         });
 
     m.def("setP4PBatchPath", &cv::poly4::setP4PBatchPath);
-    m.def("getP4PBatchPath", &cv::poly4::getP4PBatchPath);
+    m.def("getP4PBatchPath", &cv::poly4::getP4PBatchPath, py::arg("batchSize") = INT_MAX);
     m.def("getRequestedP4PBatchPath", &cv::poly4::getRequestedP4PBatchPath);
     m.def("isP4PBatchPathSupported", &cv::poly4::isP4PBatchPathSupported);
     m.def("p4pBatchPathName", [](int p) { return std::string(cv::poly4::p4pBatchPathName(p)); });

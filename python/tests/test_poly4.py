@@ -147,6 +147,20 @@ def test_batch_path_is_forced_and_restored():
     assert poly4.getP4PBatchPath() != poly4.P4P_BATCH_AUTO
 
 
+def test_small_batches_take_a_4_lane_path_under_auto():
+    saved = poly4.getRequestedP4PBatchPath()
+    try:
+        poly4.setP4PBatchPath(poly4.P4P_BATCH_AUTO)
+        if poly4.isP4PBatchPathSupported(poly4.P4P_BATCH_AVX512):
+            assert poly4.getP4PBatchPath(batchSize=4) == poly4.P4P_BATCH_AVX512_256
+            assert poly4.getP4PBatchPath(5) == poly4.P4P_BATCH_AVX512
+        assert poly4.getP4PBatchPath() == poly4.getP4PBatchPath(1 << 20)
+        with pytest.raises(cv2.error, match="batchSize must be >= 0"):
+            poly4.getP4PBatchPath(-1)
+    finally:
+        poly4.setP4PBatchPath(saved)
+
+
 def test_batch_outputs_are_fresh_arrays_of_the_documented_shapes():
     rng = np.random.default_rng(9)
     P = rng.uniform(-1, 1, (5, 4, 3))

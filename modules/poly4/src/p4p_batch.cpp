@@ -266,9 +266,11 @@ void setP4PBatchPath(int path)
     detail::requestedPath() = path;
 }
 
-int getP4PBatchPath()
+int getP4PBatchPath(int batchSize)
 {
-    return detail::pathFor(INT_MAX);  // what a large batch runs on
+    if (batchSize < 0)
+        CV_Error_(Error::StsOutOfRange, ("poly4::getP4PBatchPath: batchSize must be >= 0 (got %d)", batchSize));
+    return detail::pathFor(batchSize);
 }
 
 int getRequestedP4PBatchPath()

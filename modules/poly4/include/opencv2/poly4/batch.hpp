@@ -76,8 +76,9 @@ its baseline build instead of its AVX2 + FMA one. Throws
 cv::Exception (StsNotImplemented) for a path the CPU or the build does not support. */
 CV_EXPORTS void setP4PBatchPath(int path);
 
-//! The path solveP4PBatch runs now (never P4P_BATCH_AUTO).
-CV_EXPORTS int getP4PBatchPath();
+/** @brief The path a batch of `batchSize` 4-tuples runs on now (never P4P_BATCH_AUTO); by default a
+large batch's. Under AUTO up to 4 tuples take a 4-lane path (see P4P_BATCH_AUTO). */
+CV_EXPORTS int getP4PBatchPath(int batchSize = INT_MAX);
 
 /** @brief The path asked for: P4P_BATCH_AUTO, or the one setP4PBatchPath or POLY4_BATCH_PATH forced.
 Save and restore this around a forced run. (Restoring getP4PBatchPath() instead would force the path
