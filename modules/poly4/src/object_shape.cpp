@@ -1,5 +1,5 @@
-// The geometry of the object points: solid, planar or collinear, the camera-plane test for planar images, and
-// the mirror pose of a planar target.
+// The geometry of the object points: solid, planar or collinear, the camera-plane test for planar
+// images, and the mirror pose of a planar target.
 #include "precomp.hpp"
 #include "object_shape.hpp"
 
@@ -40,9 +40,10 @@ ObjectShape objectShape(const Vec3d* P, int n)
     }
     // w0 by Newton's method on the characteristic polynomial x^3 - tr x^2 + m2 x - det from 0: the
     // polynomial is concave and increasing on [0, w0] (w0 <= tr / 3), so the steps approach w0 from
-    // below and never pass it; w0 is far below w1 here, which makes the first step nearly exact. Then
-    // w1, w2 from the quadratic left, the normal as the null vector of S - w0 I. (Eigen's closed form
-    // goes through acos and cos: 100 ns of a 2 us planar 4-point call.)
+    // below and never pass it; for a planar set w0 is far below w1, which makes the first step nearly
+    // exact (a nearly collinear one takes a few more). Then w1, w2 from the quadratic left, the normal as
+    // the null vector of S - w0 I. (Eigen's closed form goes through acos and cos: 100 ns of a 2 us
+    // planar 4-point call.)
     double w0 = 0;
     for (int it = 0; it < 20 && m2 > 0; it++)
     {

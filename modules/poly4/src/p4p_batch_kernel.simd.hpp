@@ -64,7 +64,7 @@ constexpr int kBlocksInFlight = 2;
 inline V vset(double v) { return vx_setall_f64(v); }
 // 1 / x. AVX-512: the 14-bit estimate and two Newton steps (within 2 ulp, so the paths still agree to
 // 1e-12). A 512-bit division blocks the divider for 16 cycles; the kernel's thirteen per block were
-// 2.4 ns of its 61 per tuple. 0 and infinity give NaN instead of infinity and 0: every such lane is
+// 2.6 ns of its 61.6 per tuple. 0 and infinity give NaN instead of infinity and 0: every such lane is
 // already one the kernel drops (a zero length, scale or pivot), or one whose NaN root v_max turns into
 // 0 as it turns an infinite root into infinity. (AVX2 has no double-precision estimate; AVX-512VL has
 // it at 256 bits.)

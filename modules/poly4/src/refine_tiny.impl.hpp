@@ -260,10 +260,11 @@ public:
 // TinySolver's linear solver for its damped 6x6 normal equations N = [A B; B^T C] (A the rotation
 // block, C the translation block), which are symmetric positive definite: block elimination with the
 // Schur complement S = C - B^T A^-1 B, each 3x3 inverse by its adjugate. Its two divisions are a short
-// chain where the six pivots of an LDL^T were a long one (pivot, division, next column): 35 -> 25 ns a
-// solve, and a 4-point solvePnP makes two to five of them. A matrix that is not positive definite (a
-// non-positive leading minor of A or of S) gives a NaN step, which TinySolver rejects, raising the
-// damping. (Eigen's LDLT with pivoting, and LLT, cost more again.)
+// chain where the six pivots of an LDL^T were a long one (pivot, division, next column); a 4-point
+// solvePnP makes two to five solves, and the tag call went 2.21 -> 2.10 us (2.02 -> 1.99 with the late
+// scaling below). A matrix that is not positive definite (a non-positive leading minor of A or of S)
+// gives a NaN step, which TinySolver rejects, raising the damping. (Eigen's LDLT with pivoting, and LLT,
+// cost more again.)
 class NormalEquationsSchur
 {
 public:
