@@ -17,17 +17,6 @@ std::string describe(const Mat& m)
     error(code, std::string(func) + ": " + what, func, __FILE__, __LINE__);
 }
 
-// The first `count` numbers of a CV_32F or CV_64F array in memory order (a non-continuous one, a
-// ROI or a strided view, is cloned first), as doubles.
-void copyToDouble(const Mat& m, int count, double* dst)
-{
-    const Mat c = m.isContinuous() ? Mat() : m.clone();
-    const Mat& src = m.isContinuous() ? m : c;
-    if (src.depth() == CV_64F)
-        std::copy(src.ptr<double>(), src.ptr<double>() + count, dst);
-    else
-        std::copy(src.ptr<float>(), src.ptr<float>() + count, dst);
-}
 
 // The numbers of the commonest layouts, read through the InputArray's object itself: a vector of
 // points (vector<Point3d>, vector<Point2f> ...) or a continuous 2-D Mat of N x D (1 channel) or 1 x N /
@@ -120,18 +109,19 @@ void copyNumbers(const void* src, int depth, int count, double* dst)
         std::copy(static_cast<const float*>(src), static_cast<const float*>(src) + count, dst);
 }
 
+// The first `count` numbers of a CV_32F or CV_64F array in memory order (a non-continuous one, a
+// ROI or a strided view, is cloned first), as doubles.
+void copyToDouble(const Mat& m, int count, double* dst)
+{
+    const Mat src = m.isContinuous() ? m : m.clone();
+    copyNumbers(src.data, src.depth(), count, dst);
+}
+
 template <int D>
 void checkFinite(const char* func, const char* name, const double* values, int n)
 {
-    // (the exponent bits of every value at once, then the search for the first bad one)
-    uint64 bad = 0;
-    for (int i = 0; i < n * D; i++)
-    {
-        uint64 bits;
-        std::memcpy(&bits, values + i, sizeof(bits));
-        bad |= static_cast<uint64>((bits & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL);
-    }
-    if (!bad)
+    // (all at once, then the search for the first bad one)
+    if (allFinite(values, static_cast<size_t>(n) * D))
         return;
     for (int i = 0; i < n * D; i++)
         if (!std::isfinite(values[i]))
@@ -203,9 +193,8 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
             for (int c = 0; c < 3; c++)
                 out.cameraMatrix(r, c) = K.depth() == CV_64F ? K.at<double>(r, c) : K.at<float>(r, c);
     }
-    for (double v : out.cameraMatrix.val)
-        if (!std::isfinite(v))
-            fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
+    if (!allFinite(out.cameraMatrix.val, 9))
+        fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
     if (!(out.cameraMatrix(0, 0) > 0) || !(out.cameraMatrix(1, 1) > 0))
         fail(Error::StsOutOfRange, func,
              format("cameraMatrix must have fx > 0 and fy > 0 (got fx = %g, fy = %g)", out.cameraMatrix(0, 0),
@@ -218,9 +207,6 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
         allowedDistortionCount(rows * cols))
     {
         copyNumbers(data, depth, rows * cols, out.distCoeffs.val);
-        for (double v : out.distCoeffs.val)
-            if (!std::isfinite(v))
-                fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
     }
     else if (!distCoeffs.empty())
     {
@@ -232,10 +218,22 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
                  format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
                         describe(D).c_str()));
         copyToDouble(D, count, out.distCoeffs.val);
-        for (double v : out.distCoeffs.val)
-            if (!std::isfinite(v))
-                fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
     }
+    if (!allFinite(out.distCoeffs.val, 14))
+        fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
+}
+
+bool allFinite(const double* values, size_t count)
+{
+    const uint64 exponent = 0x7ff0000000000000ULL;
+    uint64 bad = 0;
+    for (size_t i = 0; i < count; i++)
+    {
+        uint64 bits;
+        std::memcpy(&bits, values + i, sizeof(bits));
+        bad |= static_cast<uint64>((bits & exponent) == exponent);
+    }
+    return bad == 0;
 }
 
 void readPose(const char* func, InputArray rvec, InputArray tvec, double params[6])

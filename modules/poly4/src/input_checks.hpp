@@ -27,6 +27,10 @@ StsBadSize, StsUnmatchedSizes, StsOutOfRange) naming `func` and the argument. */
 void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
                   InputArray distCoeffs, int minPoints, PnPInput& out);
 
+//! Whether every one of the `count` numbers is finite (their exponent bits at once: cv::checkRange
+//! costs more than the batch kernel)
+bool allFinite(const double* values, size_t count);
+
 //! Reads a pose (3x1 or 1x3 CV_32F/CV_64F rvec and tvec, finite) into params = (rvec, tvec).
 void readPose(const char* func, InputArray rvec, InputArray tvec, double params[6]);
 

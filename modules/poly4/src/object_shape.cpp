@@ -79,7 +79,8 @@ ObjectShape objectShape(const Vec3d* P, int n)
     const Vec3d e = std::abs(u[0]) <= std::abs(u[1]) && std::abs(u[0]) <= std::abs(u[2]) ? Vec3d(1, 0, 0)
                     : std::abs(u[1]) <= std::abs(u[2])                                  ? Vec3d(0, 1, 0)
                                                                                         : Vec3d(0, 0, 1);
-    shape.axis1 = u.cross(e) * (1.0 / norm(u.cross(e)));
+    const Vec3d across = u.cross(e);
+    shape.axis1 = across * (1.0 / norm(across));
     shape.axis2 = u.cross(shape.axis1);
     return shape;
 }

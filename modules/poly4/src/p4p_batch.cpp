@@ -2,6 +2,7 @@
 // reference kernel.
 #include "precomp.hpp"
 #include "p4p_batch.hpp"
+#include "input_checks.hpp"
 
 #include <atomic>
 #include <climits>
@@ -168,16 +169,9 @@ Mat batchQuadsOf(InputArray a, const char* func, const char* what)
     return d.reshape(1, static_cast<int>(values / 12));
 }
 
-// the exponent bits of every value (cv::checkRange costs more than the kernel)
 bool allFiniteValues(const Mat& m)
 {
-    const uint64* bits = reinterpret_cast<const uint64*>(m.ptr<double>());
-    const size_t n = m.total();
-    const uint64 exponent = 0x7ff0000000000000ULL;
-    uint64 bad = 0;
-    for (size_t i = 0; i < n; i++)
-        bad |= static_cast<uint64>((bits[i] & exponent) == exponent);
-    return bad == 0;
+    return allFinite(m.ptr<double>(), m.total());
 }
 
 int batchPathFor(int count)

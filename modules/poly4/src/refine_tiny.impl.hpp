@@ -100,10 +100,10 @@ struct PoseReprojection
     int n;
     const CameraModel* cam;
     Matx33d R0;
-    // with 4 points, R0 P once per refinement (setStart), so that an evaluation applies cay(w) alone
-    // to them instead of forming cay(w) R0 first
-    Vec3d rotated[NR == 8 ? 4 : 1] = {};
-    bool prerotated = false;
+    // with 4 points (NR == 8, the only size of that instance), R0 P once per refinement (setStart), so
+    // that an evaluation applies cay(w) alone to them instead of forming cay(w) R0 first
+    static constexpr bool prerotated = NR == 8;
+    Vec3d rotated[prerotated ? 4 : 1] = {};
     // Two stops TinySolver does not have, made through its options (the functor holds pointers to them):
     // - a cost change below relativeCostTolerance of the cost before the step (ceres::Solve's
     //   function_tolerance; TinySolver's is absolute): each evaluation with a Jacobian, which TinySolver
@@ -122,12 +122,9 @@ struct PoseReprojection
 
     void setStart()
     {
-        if (NR == 8 && n == 4)
-        {
+        if constexpr (prerotated)
             for (int i = 0; i < 4; i++)
                 rotated[i] = R0 * P[i];
-            prerotated = true;
-        }
     }
 
     bool operator()(const double* x, double* residuals, double* jacobian) const

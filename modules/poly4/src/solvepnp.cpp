@@ -53,6 +53,20 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
     }
 }
 
+// the 3 values into the 3-vector m of the floating-point `depth` (element i in memory order when m is
+// continuous, also a 1x3 one; row i otherwise)
+void store3(Mat& m, int depth, const double v[3])
+{
+    for (int i = 0; i < 3; i++)
+    {
+        uchar* e = m.isContinuous() ? m.data + i * m.elemSize() : m.ptr(i);
+        if (depth == CV_64F)
+            *reinterpret_cast<double*>(e) = v[i];
+        else
+            *reinterpret_cast<float*>(e) = static_cast<float>(v[i]);
+    }
+}
+
 // cv::solvePnP's output convention: the depth of a preallocated output kept, CV_64F otherwise, a 3x1
 // vector (Mat::convertTo's semantics, written directly for the two floating-point depths: the
 // convertTo pair cost a tenth of a 4-point call)
@@ -68,13 +82,7 @@ void writeVector3(OutputArray dst, const double v[3])
         if (depth == CV_64F || depth == CV_32F)
         {
             m.create(3, 1, depth);
-            for (int i = 0; i < 3; i++)
-            {
-                if (depth == CV_64F)
-                    *m.ptr<double>(i) = v[i];
-                else
-                    *m.ptr<float>(i) = static_cast<float>(v[i]);
-            }
+            store3(m, depth, v);
             return;
         }
     }
@@ -86,14 +94,7 @@ void writeVector3(OutputArray dst, const double v[3])
     }
     dst.create(3, 1, depth);
     Mat m = dst.getMat();
-    for (int i = 0; i < 3; i++)
-    {
-        uchar* e = m.isContinuous() ? m.data + i * m.elemSize() : m.ptr(i);
-        if (depth == CV_64F)
-            *reinterpret_cast<double*>(e) = v[i];
-        else
-            *reinterpret_cast<float*>(e) = static_cast<float>(v[i]);
-    }
+    store3(m, depth, v);
 }
 
 // (the points of a small problem and the solutions on a stack arena of the caller's, past it on the heap)
