@@ -3,6 +3,7 @@
 // form leaves and as the P4P_BATCH_SCALAR path.
 #include "precomp.hpp"
 #include "absolute_orientation.hpp"
+#include "input_checks.hpp"
 #include "p4p_batch.hpp"
 
 namespace cv { namespace poly4 {
@@ -115,8 +116,8 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
         {
             const double* x = X.ptr<double>(t) + 12 * s;
             const uchar ok = solved.at<uchar>(t, s);
-            const bool zero = std::all_of(x, x + 12, [](double v) { return v == 0; });
-            if (!zero && !ok && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(X.row(t))))
+            if (!ok && !std::all_of(x, x + 12, [](double v) { return v == 0; }) &&
+                (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(X.ptr<double>(t), 12 * S)))
                 CV_Error_(Error::StsBadArg, ("%s: NaN or Inf in 4-tuple %d", func, t));
             found += ok;
         }

@@ -169,11 +169,6 @@ Mat batchQuadsOf(InputArray a, const char* func, const char* what)
     return d.reshape(1, static_cast<int>(values / 12));
 }
 
-bool allFiniteValues(const Mat& m)
-{
-    return allFinite(m.ptr<double>(), m.total());
-}
-
 int batchPathFor(int count)
 {
     return pathFor(count);
@@ -308,14 +303,17 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
     };
     detail::forEachBatchRange(n, run);
     // the kernels mark a tuple with NaN or Inf invalid; only then look for the culprit
+    const uchar* flags = ok.ptr<uchar>();
+    int found = 0;
     for (int t = 0; t < n; t++)
-        if (!ok.at<uchar>(t, 0) && (!detail::allFiniteValues(P.row(t)) || !detail::allFiniteValues(L.row(t))))
+    {
+        if (!flags[t * S] && (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(L.ptr<double>(t), 12)))
             CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
+        for (int s = 0; s < S; s++)
+            found += flags[t * S + s];
+    }
     if (valid.needed())
         ok.copyTo(valid);
-    int found = 0;
-    for (size_t i = 0; i < ok.total(); i++)
-        found += ok.data[i];
     return found;
 }
 

@@ -36,9 +36,6 @@ Mat batchQuadsOf(InputArray a, const char* func, const char* what);
 //! 4096, in one call otherwise (the split of the batch API; results do not depend on it).
 void forEachBatchRange(int n, const std::function<void(int, int)>& run);
 
-//! Whether every value of a CV_64F matrix is finite.
-bool allFiniteValues(const Mat& m);
-
 }}}  // namespace cv::poly4::detail
 
 #endif

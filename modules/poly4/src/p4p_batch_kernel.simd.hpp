@@ -414,17 +414,24 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
             if (skipLater)
                 id[m] = vset(m);
         }
-        for (int w = 8, level = 0; w >= 1; w /= 2, level++)
+        // (unrolled, so that the tree stays in registers)
+#pragma GCC unroll 4
+        for (int level = 0; level < 4; level++)
+        {
+            const int w = 8 >> level;
+#pragma GCC unroll 8
             for (int m = 0; m < w; m++)
             {
                 const LaneMask better = lanes_lt(c[2 * m + 1], c[2 * m]);
                 c[m] = v_select(better, c[2 * m + 1], c[2 * m]);
                 if (skipLater)
                     id[m] = v_select(better, id[2 * m + 1], id[2 * m]);
+#pragma GCC unroll 4
                 for (int i = 0; i < level; i++)
                     zs[i][m] = v_select(better, zs[i][2 * m + 1], zs[i][2 * m]);
                 zs[level][m] = v_select(better, zr[level][1], zr[level][0]);
             }
+        }
         const V best = c[0];
         PolishItem& item = block.items[s];
         for (int i = 0; i < 4; i++)
@@ -437,6 +444,139 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
         item.active = v_and(item.ok, lanes_gt(item.cost, zero));  // a zero cost is polished already
     }
+}
+
+// Rows of 12 numbers in memory (AoS: a tuple's 4 points, or its 4 camera points) against 12
+// vectors, one number of every lane's row each (SoA): transposes in registers, which cost less than
+// 24 gathers on the way in and than interleaves plus a copy per lane on the way out.
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+// out[j] lane i = in[i] lane j: pairs, then 128-bit lanes, then 256-bit lanes (24 shuffles)
+inline void transpose8x8(const __m512d in[8], __m512d out[8])
+{
+    __m512d t[8], u[8];
+    for (int r = 0; r < 8; r += 2)
+    {
+        t[r] = _mm512_unpacklo_pd(in[r], in[r + 1]);      // a0 b0 a2 b2 a4 b4 a6 b6
+        t[r + 1] = _mm512_unpackhi_pd(in[r], in[r + 1]);  // a1 b1 a3 b3 a5 b5 a7 b7
+    }
+    for (int h = 0; h < 8; h += 4)
+        for (int o = 0; o < 2; o++)
+        {
+            u[h + o] = _mm512_shuffle_f64x2(t[h + o], t[h + 2 + o], 0x88);      // numbers o, o+4 of 4 rows
+            u[h + 2 + o] = _mm512_shuffle_f64x2(t[h + o], t[h + 2 + o], 0xDD);  // numbers o+2, o+6
+        }
+    for (int c = 0; c < 4; c++)
+    {
+        const int number = (c & 1) + 2 * (c >> 1);  // u[c] holds numbers `number` and `number + 4`
+        out[number] = _mm512_shuffle_f64x2(u[c], u[c + 4], 0x88);
+        out[number + 4] = _mm512_shuffle_f64x2(u[c], u[c + 4], 0xDD);
+    }
+}
+#endif
+
+// kLanes rows (row l at src + 12 l) into out[k] = number k of every row
+inline void loadRows(const double* src, V out[12])
+{
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+    __m512d a[8], t[8];
+    for (int r = 0; r < 8; r++)
+        a[r] = _mm512_loadu_pd(src + 12 * r);
+    transpose8x8(a, t);
+    for (int k = 0; k < 8; k++)
+        out[k] = V(t[k]);
+    // numbers 8-11: rows r and r+4 side by side, then a 4x4 transpose in each half
+    __m512d w[4], x[4];
+    for (int r = 0; r < 4; r++)
+        w[r] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(src + 12 * r + 8)),
+                                  _mm256_loadu_pd(src + 12 * (r + 4) + 8), 1);
+    x[0] = _mm512_unpacklo_pd(w[0], w[1]);  // rows 0 1 (4 5): numbers 8, 10
+    x[1] = _mm512_unpackhi_pd(w[0], w[1]);  // numbers 9, 11
+    x[2] = _mm512_unpacklo_pd(w[2], w[3]);
+    x[3] = _mm512_unpackhi_pd(w[2], w[3]);
+    const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    out[8] = V(_mm512_permutex2var_pd(x[0], lo, x[2]));
+    out[10] = V(_mm512_permutex2var_pd(x[0], hi, x[2]));
+    out[9] = V(_mm512_permutex2var_pd(x[1], lo, x[3]));
+    out[11] = V(_mm512_permutex2var_pd(x[1], hi, x[3]));
+#elif CV_SIMD_WIDTH == 32 && CV_AVX2
+    // three 4x4 transposes: rows 0 and 2 (1 and 3) side by side by 128-bit loads, then pairs
+    for (int b = 0; b < 12; b += 4)
+        for (int o = 0; o < 4; o += 2)
+        {
+            const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(src + b + o)),
+                                                      _mm_loadu_pd(src + 24 + b + o), 1);
+            const __m256d odd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(src + 12 + b + o)),
+                                                     _mm_loadu_pd(src + 36 + b + o), 1);
+            out[b + o] = V(_mm256_unpacklo_pd(even, odd));
+            out[b + o + 1] = V(_mm256_unpackhi_pd(even, odd));
+        }
+#elif CV_SIMD_WIDTH == 16 && CV_SSE2
+    for (int k = 0; k < 12; k += 2)
+    {
+        const __m128d a = _mm_loadu_pd(src + k), b = _mm_loadu_pd(src + 12 + k);
+        out[k] = V(_mm_unpacklo_pd(a, b));
+        out[k + 1] = V(_mm_unpackhi_pd(a, b));
+    }
+#else
+    alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
+    for (int l = 0; l < CV_SIMD_WIDTH / 4; l++)
+        rowOffsets[l] = 12 * (l < kLanes ? l : 0);
+    const v_int32 rows = vx_load(rowOffsets);
+    for (int k = 0; k < 12; k++)
+        out[k] = v_lut(src + k, rows);
+#endif
+}
+
+// in[k] = number k of every lane's row into kLanes rows (row l at dst + stride l)
+inline void storeRows(const V in[12], double* dst, int stride)
+{
+#if CV_SIMD_WIDTH == 64 && CV_AVX_512F
+    __m512d a[8], t[8];
+    for (int k = 0; k < 8; k++)
+        a[k] = in[k].val;
+    transpose8x8(a, t);
+    for (int r = 0; r < 8; r++)
+        _mm512_storeu_pd(dst + stride * r, t[r]);
+    // numbers 8-11: pairs, then the four numbers of rows r and r+2 (r+4, r+6) side by side
+    const __m512d y0 = _mm512_unpacklo_pd(in[8].val, in[9].val), y1 = _mm512_unpackhi_pd(in[8].val, in[9].val);
+    const __m512d y2 = _mm512_unpacklo_pd(in[10].val, in[11].val), y3 = _mm512_unpackhi_pd(in[10].val, in[11].val);
+    const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), hi = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+    const __m512d z[4] = {_mm512_permutex2var_pd(y0, lo, y2),   // rows 0, 2
+                          _mm512_permutex2var_pd(y1, lo, y3),   // rows 1, 3
+                          _mm512_permutex2var_pd(y0, hi, y2),   // rows 4, 6
+                          _mm512_permutex2var_pd(y1, hi, y3)};  // rows 5, 7
+    for (int q = 0; q < 4; q++)
+    {
+        const int r = (q & 1) + 4 * (q >> 1);
+        _mm256_storeu_pd(dst + stride * r + 8, _mm512_castpd512_pd256(z[q]));
+        _mm256_storeu_pd(dst + stride * (r + 2) + 8, _mm512_extractf64x4_pd(z[q], 1));
+    }
+#elif CV_SIMD_WIDTH == 32 && CV_AVX2
+    // three 4x4 transposes: pairs, then the halves of rows 0 and 2 (1 and 3) stored apart
+    for (int b = 0; b < 12; b += 4)
+        for (int o = 0; o < 4; o += 2)
+        {
+            const __m256d even = _mm256_unpacklo_pd(in[b + o].val, in[b + o + 1].val);  // rows 0 | 2
+            const __m256d odd = _mm256_unpackhi_pd(in[b + o].val, in[b + o + 1].val);   // rows 1 | 3
+            _mm_storeu_pd(dst + b + o, _mm256_castpd256_pd128(even));
+            _mm_storeu_pd(dst + 2 * stride + b + o, _mm256_extractf128_pd(even, 1));
+            _mm_storeu_pd(dst + stride + b + o, _mm256_castpd256_pd128(odd));
+            _mm_storeu_pd(dst + 3 * stride + b + o, _mm256_extractf128_pd(odd, 1));
+        }
+#elif CV_SIMD_WIDTH == 16 && CV_SSE2
+    for (int k = 0; k < 12; k += 2)
+    {
+        _mm_storeu_pd(dst + k, _mm_unpacklo_pd(in[k].val, in[k + 1].val));
+        _mm_storeu_pd(dst + stride + k, _mm_unpackhi_pd(in[k].val, in[k + 1].val));
+    }
+#else
+    alignas(64) double lanes[12][kLanes];
+    for (int k = 0; k < 12; k++)
+        v_store(lanes[k], in[k]);
+    for (int l = 0; l < kLanes; l++)
+        for (int k = 0; k < 12; k++)
+            dst[stride * l + k] = lanes[k][l];
+#endif
 }
 
 // The polished solutions of a block, written as the output rows of its first `lanes` tuples (row
@@ -464,20 +604,32 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
         for (int i = 0; i < 4; i++)
             for (int k = 0; k < 3; k++)
                 coordinates[3 * i + k] = v_select(ok, v_mul(block.L[i][k], lambda[i]), zero);
-        alignas(64) double pieces[3][4 * kLanes], residual[kLanes], valid[kLanes];
-        for (int p = 0; p < 3; p++)
-            v_store_interleave(pieces[p], coordinates[4 * p], coordinates[4 * p + 1], coordinates[4 * p + 2],
-                               coordinates[4 * p + 3]);
-        v_store(residual, v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf));
+        const V residual = v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf);
+        const int row0 = begin * solutions + s;
+        if (lanes == kLanes)
+        {
+            storeRows(coordinates, args.cameraPoints + 12 * row0, 12 * solutions);
+            if (solutions == 1)
+                v_store(args.residuals + row0, residual);
+        }
+        else
+        {
+            alignas(64) double rows[kLanes * 12];
+            storeRows(coordinates, rows, 12);
+            for (int l = 0; l < lanes; l++)
+                std::memcpy(args.cameraPoints + 12 * (row0 + l * solutions), rows + 12 * l, 12 * sizeof(double));
+        }
+        if (lanes < kLanes || solutions > 1)
+        {
+            alignas(64) double r[kLanes];
+            v_store(r, residual);
+            for (int l = 0; l < lanes; l++)
+                args.residuals[row0 + l * solutions] = r[l];
+        }
+        alignas(64) double valid[kLanes];
         v_store(valid, v_select(ok, vset(1.0), zero));
         for (int l = 0; l < lanes; l++)
-        {
-            const int row = (begin + l) * solutions + s;
-            for (int p = 0; p < 3; p++)
-                std::memcpy(args.cameraPoints + 12 * row + 4 * p, pieces[p] + 4 * l, 4 * sizeof(double));
-            args.residuals[row] = residual[l];
-            args.valid[row] = valid[l] != 0 ? 1 : 0;
-        }
+            args.valid[row0 + l * solutions] = valid[l] != 0 ? 1 : 0;
     }
 }
 
@@ -496,37 +648,31 @@ void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
 {
     const int S = args.solutions;
-    alignas(64) double in[24][kLanes];
-    // structure of arrays: a full block gathers coordinate k of its kLanes tuples (stride 12) straight
-    // into registers, a short tail goes through `in` and repeats its last tuple in the unused lanes
-    alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
-    for (int l = 0; l < CV_SIMD_WIDTH / 4; l++)
-        rowOffsets[l] = 12 * (l < kLanes ? l : 0);
-    const v_int32 rows = vx_load(rowOffsets);
+    // structure of arrays: a full block is transposed from the rows in place, a short tail from a
+    // copy that repeats its last tuple in the unused lanes
     auto load = [&](int start, V P[4][3], V L[4][3]) {
         const int lanes = std::min(args.count - start, kLanes);
-        if (lanes == kLanes)
+        const double* objects = args.objectQuads + 12 * start;
+        const double* rays = args.rayQuads + 12 * start;
+        alignas(64) double tail[2][12 * kLanes];
+        if (lanes < kLanes)
         {
-            for (int k = 0; k < 12; k++)
+            for (int l = 0; l < kLanes; l++)
             {
-                P[k / 3][k % 3] = v_lut(args.objectQuads + 12 * start + k, rows);
-                L[k / 3][k % 3] = v_lut(args.rayQuads + 12 * start + k, rows);
+                const int t = l < lanes ? l : lanes - 1;
+                std::memcpy(tail[0] + 12 * l, objects + 12 * t, 12 * sizeof(double));
+                std::memcpy(tail[1] + 12 * l, rays + 12 * t, 12 * sizeof(double));
             }
-            return;
+            objects = tail[0];
+            rays = tail[1];
         }
-        for (int l = 0; l < kLanes; l++)
-        {
-            const int t = start + (l < lanes ? l : lanes - 1);
-            for (int k = 0; k < 12; k++)
-            {
-                in[k][l] = args.objectQuads[12 * t + k];
-                in[12 + k][l] = args.rayQuads[12 * t + k];
-            }
-        }
+        V p[12], l[12];
+        loadRows(objects, p);
+        loadRows(rays, l);
         for (int k = 0; k < 12; k++)
         {
-            P[k / 3][k % 3] = vx_load(in[k]);
-            L[k / 3][k % 3] = vx_load(in[12 + k]);
+            P[k / 3][k % 3] = p[k];
+            L[k / 3][k % 3] = l[k];
         }
     };
     // two blocks at a time, so that the polish steps of both (and of their several solutions)
@@ -546,9 +692,7 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
         }
         polishBlocks(blocks, count, S, args.polishIterations);
         for (int q = 0; q < count; q++)
-        {
             finishBlock(blocks[q], S, args, begin[q], lanes[q]);
-        }
     }
 }
 
