@@ -248,12 +248,16 @@ inline void solveSymmetric4(const V N[4][4], const V g[4], V u[4], V& inv, LaneM
     u[3] = v_mul(T, detM);
 }
 
-// One solution of a block under the polish: depths, residuals of (4), their cost, and the lanes still
-// polishing.
+// One solution of a block under the polish: its depths and their cost, the lanes still polishing, and
+// the point the next step starts from (the last step's candidate, with its residuals of (4)). In an
+// active lane that point is the accepted one; a lane whose candidate was rejected is inactive from
+// then on, so what its later steps compute is never taken. Starting from the candidate instead of
+// the selection keeps the cost comparison and the selects out of the chain from step to step.
 struct PolishItem
 {
     const LaneInvariants* inv;
-    V z[4], r[6], cost;
+    V z[4], cost;
+    V zc[4], rc[6];
     LaneMask active;
     LaneMask ok;  // lanes where the solution exists (kept by the polish)
 };
@@ -261,11 +265,11 @@ struct PolishItem
 // One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
 // tiny (depths.cpp). Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from
 // them directly.
-void polishStep(PolishItem& item, bool last)
+void polishStep(PolishItem& item)
 {
     const LaneInvariants& v = *item.inv;
-    V* z = item.z;
-    V* r = item.r;
+    const V* z = item.zc;
+    const V* r = item.rc;
     V& cost = item.cost;
     LaneMask& active = item.active;
     const V zero = vx_setzero_f64();
@@ -313,10 +317,12 @@ void polishStep(PolishItem& item, bool last)
     const LaneMask tiny = v_and(lanes_le(v_mul(sq(h), u2), v_mul(vset(1e-12), z2)), lanes_lt(newCost, vset(HUGE_VAL)));
     const LaneMask accept = v_and(v_and(active, spd), v_or(lanes_lt(newCost, cost), tiny));
     for (int m = 0; m < 4; m++)
-        z[m] = v_select(accept, znew[m], z[m]);
-    if (!last)  // the residuals only feed the next step
-        for (int e = 0; e < 6; e++)
-            r[e] = v_select(accept, rnew[e], r[e]);
+    {
+        item.z[m] = v_select(accept, znew[m], item.z[m]);
+        item.zc[m] = znew[m];
+    }
+    for (int e = 0; e < 6; e++)
+        item.rc[e] = rnew[e];
     cost = v_select(accept, newCost, cost);
     active = v_and(accept, lanes_gt(cost, zero));
 }
@@ -435,13 +441,13 @@ void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCos
         const V best = c[0];
         PolishItem& item = block.items[s];
         for (int i = 0; i < 4; i++)
-            item.z[i] = zs[i][0];
+            item.z[i] = item.zc[i] = zs[i][0];
         if (skipLater)
             for (int m = 0; m < 16; m++)
                 cost[m] = v_select(lanes_eq(id[0], vset(m)), inf, cost[m]);
         item.inv = &v;
         item.ok = v_and(v.ok, lanes_lt(best, inf));
-        item.cost = equations4(v, item.z, item.r);  // the table's cost, in the polish's own arithmetic
+        item.cost = equations4(v, item.z, item.rc);  // the table's cost, in the polish's own arithmetic
         item.active = v_and(item.ok, lanes_gt(item.cost, zero));  // a zero cost is polished already
     }
 }
@@ -640,7 +646,7 @@ void polishBlocks(Block* blocks, int count, int solutions, int iterations)
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
             for (int q = 0; q < count; q++)
-                polishStep(blocks[q].items[s], it + 1 == iterations);
+                polishStep(blocks[q].items[s]);
 }
 
 }  // namespace
