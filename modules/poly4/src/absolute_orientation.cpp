@@ -25,6 +25,15 @@ double det3(double a, double b, double c, double d, double e, double f, double g
     return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
+// the determinant of a 4x4 matrix by complementary 2x2 minors of its first two and last two rows
+double det4(const double N[4][4])
+{
+    auto m2 = [&](int r0, int r1, int c0, int c1) { return N[r0][c0] * N[r1][c1] - N[r0][c1] * N[r1][c0]; };
+    return (m2(0, 1, 0, 1) * m2(2, 3, 2, 3) - m2(0, 1, 0, 2) * m2(2, 3, 1, 3)) +
+           (m2(0, 1, 0, 3) * m2(2, 3, 1, 2) + m2(0, 1, 1, 2) * m2(2, 3, 0, 3)) +
+           (m2(0, 1, 2, 3) * m2(2, 3, 0, 1) - m2(0, 1, 1, 3) * m2(2, 3, 0, 2));
+}
+
 // the minor of the symmetric 4x4 A without row i and column j (the other indices from a table: the
 // index loops cost more than the determinant)
 inline double minor3(const double A[4][4], int i, int j)
@@ -92,24 +101,23 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
     if (!(G > 0) || !std::isfinite(G))
         return false;
     // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (N is traceless)
-    double c2 = 0;
-    for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++)
-            c2 += S[a][b] * S[a][b];
-    c2 *= -2;
+    const double c2 = -2 * ((Sxx * Sxx + Sxy * Sxy + Sxz * Sxz) + (Syx * Syx + Syy * Syy + Syz * Syz) +
+                            (Szx * Szx + Szy * Szy + Szz * Szz));
     const double c1 = -8 * det3(Sxx, Sxy, Sxz, Syx, Syy, Syz, Szx, Szy, Szz);
-    const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
-    const double c0 = Ne.determinant();
+    const double c0 = det4(N);
     double l = 0.5 * G;
     for (int it = 0; it < 50; it++)
     {
         const double l2 = l * l;
-        const double f = (l2 + c2) * l2 + c1 * l + c0, df = 4 * l2 * l + 2 * c2 * l + c1;
+        const double f = (l2 + c2) * l2 + c1 * l + c0, df = 4 * l2 * l + 2 * c2 * l + c1, ddf = 12 * l2 + 2 * c2;
         if (!(df != 0))
             break;
         const double step = f / df;
         l -= step;
-        if (std::abs(step) <= 1e-14 * std::abs(l))
+        // converged, or converging so that the next step would be tiny: Newton's next error is
+        // (f'' / 2 f') times this one squared (one iteration fewer than waiting for the tiny step)
+        const double tiny = 1e-14 * std::abs(l);
+        if (std::abs(step) <= tiny || std::abs(ddf / (2 * df)) * step * step <= tiny)
             break;
     }
     double A[4][4], q[4];
@@ -120,11 +128,13 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
     bool ok = std::isfinite(l) && nullVector(A, q);
     if (ok)
     {
-        const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        ok = qn > 1e-6 * G * G * G;  // |adj| is the product of the three other eigenvalue gaps, each up to G
+        // |adj| is the product of the three other eigenvalue gaps, each up to G: |q| > 1e-6 G^3
+        const double q2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]), G3 = G * G * G;
+        ok = q2 > 1e-12 * G3 * G3;
     }
     if (!ok)
     {
+        const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Ne);
         if (eig.info() != Eigen::Success)
             return false;

@@ -102,11 +102,16 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], LaneMask& solved)
         const V l2 = v_mul(l, l);
         const V f = v_add(v_mul(v_add(l2, c2), l2), v_fma(c1, l, c0));
         const V df = v_add(v_mul(vset(4.0), v_mul(l2, l)), v_fma(v_mul(vset(2.0), c2), l, c1));
+        const V ddf = v_fma(vset(12.0), l2, v_mul(vset(2.0), c2));
         active = v_and(active, lanes_ne(df, zero));
-        const V step = v_div(f, v_select(active, df, vset(1.0)));
+        const V inv = v_div(vset(1.0), v_select(active, df, vset(1.0)));
+        const V step = v_mul(f, inv);
         const V next = v_sub(l, step);
         l = v_select(active, next, l);
-        active = v_and(active, lanes_gt(v_abs(step), v_mul(vset(1e-14), v_abs(next))));
+        // converged, or the next step (f'' / 2 f' times this one squared) would be tiny (absolute_orientation.cpp)
+        const V tiny = v_mul(vset(1e-14), v_abs(next));
+        const V predicted = v_mul(v_abs(v_mul(v_mul(vset(0.5), ddf), inv)), v_mul(step, step));
+        active = v_and(active, v_and(lanes_gt(v_abs(step), tiny), lanes_gt(predicted, tiny)));
     }
     V A[4][4];
     for (int a = 0; a < 4; a++)
@@ -140,7 +145,7 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], LaneMask& solved)
     // (four coincident points, up to rounding, admit any rotation: left to the caller's check)
     const LaneMask spread = v_and(lanes_gt(Gp, v_mul(vset(1e-24), sizeP)), lanes_gt(Gx, v_mul(vset(1e-24), sizeX)));
     solved = v_and(v_and(spread, lanes_lt(G, inf)), v_and(lanes_gt(bestAbs, zero), lanes_lt(bestAbs, inf)));
-    solved = v_and(solved, v_and(lanes_lt(v_abs(l), inf), lanes_gt(v_sqrt(q2), v_mul(vset(1e-6), G3))));
+    solved = v_and(solved, v_and(lanes_lt(v_abs(l), inf), lanes_gt(q2, v_mul(vset(1e-12), v_mul(G3, G3)))));
     const V s = v_div(vset(1.0), q2);
     const V &w = q[0], &x = q[1], &y = q[2], &z = q[3];
     const V two = vset(2.0);
@@ -168,54 +173,48 @@ void hornLanes(const V P[4][3], const V X[4][3], V out[12], LaneMask& solved)
 
 void POLY4_HORN_KERNEL_NAME(const HornBatchKernelArgs& args)
 {
-    alignas(64) double in[24][kLanes];
-    alignas(64) double out[12][kLanes], ok[kLanes];
-    alignas(64) int rowOffsets[CV_SIMD_WIDTH / 4];  // v_lut reads the first kLanes
-    for (int l = 0; l < CV_SIMD_WIDTH / 4; l++)
-        rowOffsets[l] = 12 * (l < kLanes ? l : 0);
-    const v_int32 rows = vx_load(rowOffsets);
     for (int start = 0; start < args.count; start += kLanes)
     {
         const int lanes = std::min(args.count - start, kLanes);
         V P[4][3], X[4][3], pose[12];
         LaneMask solved;
-        if (lanes == kLanes && args.solutions == 1)  // one object 4-tuple per row: gathers at a stride of 12
-            for (int k = 0; k < 12; k++)
-            {
-                P[k / 3][k % 3] = v_lut(args.objectQuads + 12 * start + k, rows);
-                X[k / 3][k % 3] = v_lut(args.cameraPoints + 12 * start + k, rows);
-            }
+        V p[12], x[12];
+        if (lanes == kLanes && args.solutions == 1)  // one object 4-tuple per row: transposed in place
+        {
+            loadRows(args.objectQuads + 12 * start, p);
+            loadRows(args.cameraPoints + 12 * start, x);
+        }
         else
         {
-            // a short tail repeats its last pair in the unused lanes
+            // the rows' object 4-tuples beside their camera points; a short tail repeats its last pair
+            alignas(64) double rows[2][12 * kLanes];
             for (int l = 0; l < kLanes; l++)
             {
                 const int row = start + (l < lanes ? l : lanes - 1);
-                const double* Pr = args.objectQuads + 12 * (row / args.solutions);
-                const double* Xr = args.cameraPoints + 12 * row;
-                for (int k = 0; k < 12; k++)
-                {
-                    in[k][l] = Pr[k];
-                    in[12 + k][l] = Xr[k];
-                }
+                std::memcpy(rows[0] + 12 * l, args.objectQuads + 12 * (row / args.solutions), 12 * sizeof(double));
+                std::memcpy(rows[1] + 12 * l, args.cameraPoints + 12 * row, 12 * sizeof(double));
             }
-            for (int k = 0; k < 12; k++)
-            {
-                P[k / 3][k % 3] = vx_load(in[k]);
-                X[k / 3][k % 3] = vx_load(in[12 + k]);
-            }
+            loadRows(rows[0], p);
+            loadRows(rows[1], x);
+        }
+        for (int k = 0; k < 12; k++)
+        {
+            P[k / 3][k % 3] = p[k];
+            X[k / 3][k % 3] = x[k];
         }
         hornLanes(P, X, pose, solved);
-        for (int k = 0; k < 12; k++)
-            v_store(out[k], pose[k]);
+        if (lanes == kLanes)
+            storeRows(pose, args.poses + 12 * start, 12);
+        else
+        {
+            alignas(64) double rows[12 * kLanes];
+            storeRows(pose, rows, 12);
+            std::memcpy(args.poses + 12 * start, rows, 12 * lanes * sizeof(double));
+        }
+        alignas(64) double ok[kLanes];
         v_store(ok, v_select(solved, vset(1.0), vx_setzero_f64()));
         for (int l = 0; l < lanes; l++)
-        {
-            const int row = start + l;
-            for (int k = 0; k < 12; k++)
-                args.poses[12 * row + k] = out[k][l];
-            args.solved[row] = ok[l] != 0 ? 1 : 0;
-        }
+            args.solved[start + l] = ok[l] != 0 ? 1 : 0;
     }
 }
 
