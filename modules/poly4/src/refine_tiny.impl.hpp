@@ -13,6 +13,62 @@
 #include "refine.hpp"
 
 #include <ceres/jet.h>
+
+// TinySolver's normal equations for 4 points, J^T J and J^T r of its 8 x 6 column-major Jacobian
+// (and any A^T B, A^T b of those shapes), in the AVX2 unit. Eigen makes each entry a dot product of
+// two columns with its own horizontal sum: ~10 instructions an entry, 7% of a 4-point refinement.
+// Here the column products are summed four at a time. (Eigen's products of these types, specialized
+// in this unit only: its Eigen is renamed, see refine_tiny_avx2.cpp.)
+#if defined(__AVX2__) && defined(__FMA__)
+namespace Eigen { namespace internal {
+
+//! out[i] = column i of a . (b0, b1) for six 8-row columns of a (column-major), b the 8-vector in halves
+inline void columnDots6(const double* a, __m256d b0, __m256d b1, double out[8])
+{
+    __m256d p[8];
+    for (int i = 0; i < 6; i++)
+        p[i] = _mm256_fmadd_pd(_mm256_loadu_pd(a + 8 * i), b0, _mm256_mul_pd(_mm256_loadu_pd(a + 8 * i + 4), b1));
+    p[6] = p[7] = _mm256_setzero_pd();
+    for (int g = 0; g < 8; g += 4)  // four horizontal sums at once
+    {
+        const __m256d h01 = _mm256_hadd_pd(p[g], p[g + 1]), h23 = _mm256_hadd_pd(p[g + 2], p[g + 3]);
+        _mm256_storeu_pd(out + g, _mm256_add_pd(_mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31)));
+    }
+}
+
+template <>
+struct generic_product_impl<Transpose<Matrix<double, 8, 6>>, Matrix<double, 8, 6>, DenseShape, DenseShape, GemmProduct>
+{
+    template <typename Dst>
+    static void evalTo(Dst& dst, const Transpose<Matrix<double, 8, 6>>& lhs, const Matrix<double, 8, 6>& rhs)
+    {
+        const double* a = lhs.nestedExpression().data();
+        for (int j = 0; j < 6; j++)
+        {
+            double column[8];
+            columnDots6(a, _mm256_loadu_pd(rhs.data() + 8 * j), _mm256_loadu_pd(rhs.data() + 8 * j + 4), column);
+            for (int i = 0; i < 6; i++)
+                dst(i, j) = column[i];
+        }
+    }
+};
+
+template <>
+struct generic_product_impl<Transpose<Matrix<double, 8, 6>>, Matrix<double, 8, 1>, DenseShape, DenseShape, CoeffBasedProductMode>
+{
+    template <typename Dst>
+    static void evalTo(Dst& dst, const Transpose<Matrix<double, 8, 6>>& lhs, const Matrix<double, 8, 1>& rhs)
+    {
+        double out[8];
+        columnDots6(lhs.nestedExpression().data(), _mm256_loadu_pd(rhs.data()), _mm256_loadu_pd(rhs.data() + 4), out);
+        for (int i = 0; i < 6; i++)
+            dst(i) = out[i];
+    }
+};
+
+}}  // namespace Eigen::internal
+#endif
+
 // GCC 12 cannot see that TinySolver::Update sets cost_ whenever the functor succeeds (ours always
 // does) and warns inside tiny_solver.h
 #pragma GCC diagnostic push
