@@ -23,7 +23,8 @@ std::string describe(const Mat& m)
 // N x 1 (D channels), of CV_32F or CV_64F. (getMat, checkVector and the Mat header's reference count
 // were a tenth of a 4-point call.) False for anything else, empty arrays included: the general path
 // reads those, or names what is wrong with them.
-bool viewNumbers(InputArray arr, int D, const void*& data, int& n, int& depth)
+template <int D>
+bool viewNumbers(InputArray arr, const void*& data, int& n, int& depth)
 {
     const int flags = arr.getFlags();
     const int kind = flags & _InputArray::KIND_MASK;
@@ -34,9 +35,10 @@ bool viewNumbers(InputArray arr, int D, const void*& data, int& n, int& depth)
             return false;
         // (how OpenCV itself reads a vector of any element type: as bytes)
         const std::vector<uchar>& v = *static_cast<const std::vector<uchar>*>(arr.getObj());
-        n = static_cast<int>(v.size() / CV_ELEM_SIZE(type));
-        data = v.data();
         depth = CV_MAT_DEPTH(type);
+        // (divisions by constants: a division by the run-time element size was a tenth of this function)
+        n = static_cast<int>(depth == CV_64F ? v.size() / (8 * D) : v.size() / (4 * D));
+        data = v.data();
         return n > 0;
     }
     if (kind == _InputArray::MAT)
@@ -136,7 +138,7 @@ void readPoints(const char* func, const char* name, InputArray arr, std::pmr::ve
     {
         const void* data;
         int count, depth;
-        if (viewNumbers(arr, D, data, count, depth))
+        if (viewNumbers<D>(arr, data, count, depth))
         {
             out.resize(count);
             copyNumbers(data, depth, count * D, out[0].val);
@@ -225,15 +227,18 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
 
 bool allFinite(const double* values, size_t count)
 {
-    const uint64 exponent = 0x7ff0000000000000ULL;
+    // NaN and Inf have every exponent bit set: adding the exponent's lowest bit to the exponent field
+    // carries into bit 63 only for them. An OR of sums, which the compiler vectorizes (a compare per
+    // value did not).
+    const uint64 exponent = 0x7ff0000000000000ULL, carry = 0x0010000000000000ULL;
     uint64 bad = 0;
     for (size_t i = 0; i < count; i++)
     {
         uint64 bits;
         std::memcpy(&bits, values + i, sizeof(bits));
-        bad |= static_cast<uint64>((bits & exponent) == exponent);
+        bad |= (bits & exponent) + carry;
     }
-    return bad == 0;
+    return (bad >> 63) == 0;
 }
 
 void readPose(const char* func, InputArray rvec, InputArray tvec, double params[6])
