@@ -2,6 +2,7 @@
 #include "camera_model.hpp"
 
 #include <ceres/jet.h>
+#include <cstring>
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -12,13 +13,18 @@ void CameraModel::set(const Matx33d& K, const Vec<double, 14>& dist)
     fy = K(1, 1);
     cx = K(0, 2);
     cy = K(1, 2);
-    bool any = false;
+    // a coefficient is non-zero when a bit other than its sign is set (an OR the compiler vectorizes,
+    // where a compare and branch per coefficient showed in a 4-point call's profile)
+    const uint64 magnitude = ~(1ULL << 63);
+    uint64 nonZero = 0;
     for (int i = 0; i < 14; i++)
     {
         k[i] = dist.val[i];
-        any = any || k[i] != 0;
+        uint64 bits;
+        std::memcpy(&bits, &k[i], sizeof(bits));
+        nonZero |= bits & magnitude;
     }
-    distorted = any;
+    distorted = nonZero != 0;
     tilted = k[12] != 0 || k[13] != 0;
     if (!tilted)
         tilt = Matx33d::eye();

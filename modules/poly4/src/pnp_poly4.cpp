@@ -212,7 +212,7 @@ public:
         {
             const int row = order_[begin];
             PoseCandidate c;
-            if (absoluteOrientationHorn(reinterpret_cast<const Vec3d*>(&objectQuads[12 * (row / S_)]),
+            if (absoluteOrientationHorn(reinterpret_cast<const Vec3d*>(&objectQuads[12 * tupleOf(row)]),
                                         reinterpret_cast<const Vec3d*>(&X[12 * row]), 4, c.R, c.t))
                 out.push_back(c);
             return out;
@@ -224,7 +224,7 @@ public:
         for (int r = 0; r < m; r++)
         {
             const int row = order_[begin + r];
-            std::copy(objectQuads + 12 * (row / S_), objectQuads + 12 * (row / S_ + 1), Pm + 12 * r);
+            std::copy(objectQuads + 12 * tupleOf(row), objectQuads + 12 * (tupleOf(row) + 1), Pm + 12 * r);
             std::copy(X + 12 * row, X + 12 * (row + 1), Xm + 12 * r);
         }
         HornBatchKernelArgs args;
@@ -247,6 +247,9 @@ public:
     }
 
 private:
+    //! the tuple of a depth solution's row (no division in stage 1, one solution a tuple)
+    int tupleOf(int row) const { return S_ == 1 ? row : row / S_; }
+
     int S_, tuples_;
     // object quads, rays, camera points, residuals in one buffer, on the stack up to the 4-point case
     // with 8 solutions per tuple: a 4-point call allocates almost nothing (allocations were a tenth
