@@ -29,6 +29,13 @@ const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
 // 4-point problem) are polished and their best seeds refined.
 // Seeds close to a minimum already found are skipped. Measured in the closing notes of issue 3.
 const int kFirstPassSolutions = 1;
+// Gauss-Newton steps of the depth polish: the batch core's default, and one fewer for the stage-1
+// seeds of non-planar objects, which the refinement then moves anyway: against 4 steps the
+// non-planar rows of poly4_accuracy_table are unchanged but for the 2 px tail (p90 1.57 -> 1.56,
+// p99 3.50 -> 3.46 px), and a 4-point call is 30 ns shorter. Planar objects keep 4: with 3, the far
+// tag's rows moved by up to 0.9% (0.5 px: rotation median 0.947 -> 0.955 deg).
+const int kPolish = 4;
+const int kFirstPassPolishNonPlanar = 3;
 const int kFirstPassPoses4 = 1;
 const int kFirstPassPoses = 8;
 const int kSecondPassSolutions = 8;
@@ -141,7 +148,7 @@ struct PoseCandidate
 class SeedBatch
 {
 public:
-    SeedBatch(const Vec3d* P, const Scratch<Vec2d>& xy, const Scratch<Vec4i>& subsets, int S,
+    SeedBatch(const Vec3d* P, const Scratch<Vec2d>& xy, const Scratch<Vec4i>& subsets, int S, int polish,
               std::pmr::memory_resource* arena)
         : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_), order_(arena)
     {
@@ -174,7 +181,7 @@ public:
         args.rayQuads = rayQuads;
         args.count = tuples_;
         args.solutions = S;
-        args.polishIterations = 4;
+        args.polishIterations = polish;
         args.minCosine = 1e-3;
         args.cameraPoints = X;
         args.residuals = residuals;
@@ -479,7 +486,8 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         const int all = INT_MAX;
         const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-        const SeedBatch first(P.data(), xy, subsets, kFirstPassSolutions, &arena);
+        const SeedBatch first(P.data(), xy, subsets, kFirstPassSolutions, shape.planar ? kPolish : kFirstPassPolishNonPlanar,
+                              &arena);
         Scratch<Scored> candidates(&arena);
         candidates.reserve(first.size());
         scoreSeeds(first, 0, firstPoses, candidates);
@@ -495,7 +503,7 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         }
         if (retry && !(bestSigma() <= kDeepRetrySigma))
         {
-            const SeedBatch second(P.data(), xy, subsets, kSecondPassSolutions, &arena);
+            const SeedBatch second(P.data(), xy, subsets, kSecondPassSolutions, kPolish, &arena);
             candidates.clear();
             scoreSeeds(second, 0, maxSolutions > 1 ? all : kSecondPassPoses, candidates);
             refineBest(candidates, std::max(kRefinedCandidates, wanted));
