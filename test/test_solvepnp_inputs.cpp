@@ -98,6 +98,25 @@ TEST(Poly4_SolvePnP, output_conventions)
     EXPECT_EQ(tA.size(), tP.size());
 }
 
+// rvec is the rotation vector of cv::Rodrigues at every angle: small ones, both sides of 148 degrees
+// (where the conversion switches from the skew part to the quaternion route), and near 180 degrees
+TEST(Poly4_SolvePnP, rotation_vector_at_every_angle)
+{
+    const std::vector<Point3d> obj = {{-0.5, -0.4, 0.1}, {0.6, -0.3, -0.2}, {0.1, 0.7, 0.3}, {-0.2, 0.1, -0.6}};
+    const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    const Vec3d axis = Vec3d(0.3, -0.8, 0.5) * (1 / norm(Vec3d(0.3, -0.8, 0.5)));
+    for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.58, 2.5867, 2.5869, 2.6, 3.0, CV_PI - 1e-4})
+    {
+        const Vec3d rTrue = axis * angle, tTrue(0.1, -0.2, 6);
+        std::vector<Point2d> img;
+        projectPoints(obj, rTrue, tTrue, K, noArray(), img);
+        Vec3d r, t;
+        ASSERT_TRUE(poly4::solvePnP(obj, img, K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4)) << angle;
+        EXPECT_LT(norm(r - rTrue), 1e-9) << "angle " << angle << ": " << r;
+        EXPECT_LT(norm(t - tTrue), 1e-9) << "angle " << angle;
+    }
+}
+
 // The outputs are written directly (not through Mat::convertTo): every preallocated kind ends up
 // with the shape and depth cv::solvePnP gives it, and with the pose
 TEST(Poly4_SolvePnP, preallocated_outputs_as_cv_solvePnP)
