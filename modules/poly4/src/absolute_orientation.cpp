@@ -117,7 +117,7 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
         // converged, or converging so that the next step would be tiny: Newton's next error is
         // (f'' / 2 f') times this one squared (one iteration fewer than waiting for the tiny step)
         const double tiny = 1e-14 * std::abs(l);
-        if (std::abs(step) <= tiny || std::abs(ddf / (2 * df)) * step * step <= tiny)
+        if (std::abs(step) <= tiny || std::abs(ddf) * step * step <= 2 * std::abs(df) * tiny)
             break;
     }
     double A[4][4], q[4];
