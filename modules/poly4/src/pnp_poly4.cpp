@@ -29,13 +29,14 @@ const int kSeedSubsets = 8;           // 4-subsets tried when n > 4
 // 4-point problem) are polished and their best seeds refined.
 // Seeds close to a minimum already found are skipped. Measured in the closing notes of issue 3.
 const int kFirstPassSolutions = 1;
-// Gauss-Newton steps of the depth polish: the batch core's default, and one fewer for the stage-1
-// seeds of non-planar objects, which the refinement then moves anyway: against 4 steps the
-// non-planar rows of poly4_accuracy_table are unchanged but for the 2 px tail (p90 1.57 -> 1.56,
-// p99 3.50 -> 3.46 px), and a 4-point call is 30 ns shorter. Planar objects keep 4: with 3, the far
-// tag's rows moved by up to 0.9% (0.5 px: rotation median 0.947 -> 0.955 deg).
+// Gauss-Newton steps of the depth polish: the batch core's default, and two for the stage-1 seeds of
+// 4 non-planar points, which the refinement then moves anyway. Against 4 steps, every non-planar row
+// of poly4_accuracy_table keeps its accuracy figures but the 2 px tail, which improves (rms p90
+// 1.57 -> 1.56, p99 3.50 -> 3.46 px; 3 steps give the same table), and the call is 60 ns shorter.
+// Planar objects keep 4 (with 3, the far tag's rows moved by up to 0.9%: 0.5 px rotation median
+// 0.947 -> 0.955 deg), and so do more points (their 32 seed tuples are not in that table).
 const int kPolish = 4;
-const int kFirstPassPolishNonPlanar = 3;
+const int kFirstPassPolish4NonPlanar = 2;
 const int kFirstPassPoses4 = 1;
 const int kFirstPassPoses = 8;
 const int kSecondPassSolutions = 8;
@@ -486,8 +487,8 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         const int wanted = maxSolutions > 1 ? std::max(kRefinedCandidates, maxSolutions + 1) : 1;
         const int all = INT_MAX;
         const int firstPoses = maxSolutions > 1 || (shape.planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-        const SeedBatch first(P.data(), xy, subsets, kFirstPassSolutions, shape.planar ? kPolish : kFirstPassPolishNonPlanar,
-                              &arena);
+        const int firstPolish = n == 4 && !shape.planar ? kFirstPassPolish4NonPlanar : kPolish;
+        const SeedBatch first(P.data(), xy, subsets, kFirstPassSolutions, firstPolish, &arena);
         Scratch<Scored> candidates(&arena);
         candidates.reserve(first.size());
         scoreSeeds(first, 0, firstPoses, candidates);
