@@ -613,11 +613,7 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
         const V residual = v_select(ok, v_sqrt(v_mul(item.cost, vset(1.0 / 6))), inf);
         const int row0 = begin * solutions + s;
         if (lanes == kLanes)
-        {
             storeRows(coordinates, args.cameraPoints + 12 * row0, 12 * solutions);
-            if (solutions == 1)
-                v_store(args.residuals + row0, residual);
-        }
         else
         {
             alignas(64) double rows[kLanes * 12];
@@ -625,7 +621,9 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
             for (int l = 0; l < lanes; l++)
                 std::memcpy(args.cameraPoints + 12 * (row0 + l * solutions), rows + 12 * l, 12 * sizeof(double));
         }
-        if (lanes < kLanes || solutions > 1)
+        if (lanes == kLanes && solutions == 1)  // the residuals of consecutive rows
+            v_store(args.residuals + row0, residual);
+        else
         {
             alignas(64) double r[kLanes];
             v_store(r, residual);
