@@ -1,4 +1,4 @@
-# A unit compiled for one instruction set (p4p_batch_<isa>.cpp, refine_tiny_avx2.cpp) must not define
+# A unit compiled for one instruction set (batch/kernels_<isa>.cpp, refine/refine_tiny_avx2.cpp) must not define
 # a weak symbol that another unit may define too: the linker keeps one copy of such an inline
 # function for the whole library, and an AVX-512 copy kept for the baseline's callers would fault on
 # an older CPU. Every weak or unique symbol of these units must name its unit's own namespace.

@@ -12,8 +12,8 @@ struct Example38
 TEST(Poly4_Example38, invariants)
 {
     Example38 ex;
-    poly4::P4PInvariants inv;
-    ASSERT_TRUE(poly4::computeP4PInvariants(ex.P, ex.L, inv));
+    poly4::lehavi_osserman::Invariants inv;
+    ASSERT_TRUE(poly4::lehavi_osserman::computeInvariants(ex.P, ex.L, inv));
     const double s = inv.scale2;  // a, c are divided by the mean squared distance
     EXPECT_NEAR(s, (1 + 2 + 1 + 9 + 10 + 11) / 6.0, 1e-15);
     const double a[3] = {1, 2, 1}, c[3] = {9, 10, 11};
@@ -31,10 +31,10 @@ TEST(Poly4_Example38, invariants)
 TEST(Poly4_Example38, quadrics_vanish_at_the_true_depths)
 {
     Example38 ex;
-    poly4::P4PInvariants inv;
-    ASSERT_TRUE(poly4::computeP4PInvariants(ex.P, ex.L, inv));
+    poly4::lehavi_osserman::Invariants inv;
+    ASSERT_TRUE(poly4::lehavi_osserman::computeInvariants(ex.P, ex.L, inv));
     double X[4][3];
-    poly4::computeP4PQuadrics(inv, X);
+    poly4::lehavi_osserman::computeQuadrics(inv, X);
     // depths 1, 5/3, 4/3, 3 in the paper's units; ours are in units of sqrt(scale2)
     const double z2[4] = {1, 25.0 / 9, 16.0 / 9, 9};
     for (int i = 0; i < 4; i++)
@@ -51,18 +51,18 @@ TEST(Poly4_Example38, quadrics_vanish_at_the_true_depths)
 TEST(Poly4_Example38, depths_are_exact)
 {
     Example38 ex;
-    poly4::P4PInvariants inv;
-    ASSERT_TRUE(poly4::computeP4PInvariants(ex.P, ex.L, inv));
+    poly4::lehavi_osserman::Invariants inv;
+    ASSERT_TRUE(poly4::lehavi_osserman::computeInvariants(ex.P, ex.L, inv));
     double z[16][4], res[16];
     for (int polish : {0, 4})
     {
-        ASSERT_GE(poly4::solveP4PDepths(inv, z, res, 4, polish), 1);
+        ASSERT_GE(poly4::lehavi_osserman::solveDepths(inv, z, res, 4, polish), 1);
         const double scale = std::sqrt(inv.scale2);
         const double expected[4] = {1, 5.0 / 3, 4.0 / 3, 3};
         for (int i = 0; i < 4; i++)
             EXPECT_NEAR(z[0][i] * scale, expected[i], 1e-12) << "polish " << polish << ", z" << i;
         EXPECT_LT(res[0], polish ? 1e-14 : 1e-12);
-        EXPECT_LT(poly4::p4pResidual(inv, z[0]), polish ? 1e-14 : 1e-12);
+        EXPECT_LT(poly4::lehavi_osserman::equationResidual(inv, z[0]), polish ? 1e-14 : 1e-12);
     }
 }
 

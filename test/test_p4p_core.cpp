@@ -25,7 +25,7 @@ Tuple randomTuple(RNG& rng, bool planar)
 }
 
 // the true z_i: camera-frame point . unit L_3, in units of sqrt(scale2)
-void trueDepths(const Tuple& t, const poly4::P4PInvariants& inv, double z[4])
+void trueDepths(const Tuple& t, const poly4::lehavi_osserman::Invariants& inv, double z[4])
 {
     const Vec3d u3 = t.L[3] * (1.0 / norm(t.L[3]));
     for (int i = 0; i < 4; i++)
@@ -42,15 +42,15 @@ TEST_P(Poly4_P4PCore, perfect_data_gives_the_true_depths)
     for (int c = 0; c < 1000; c++)
     {
         const Tuple t = randomTuple(rng, planar);
-        poly4::P4PInvariants inv;
-        ASSERT_TRUE(poly4::computeP4PInvariants(t.P, t.L, inv));
+        poly4::lehavi_osserman::Invariants inv;
+        ASSERT_TRUE(poly4::lehavi_osserman::computeInvariants(t.P, t.L, inv));
         double zTrue[4];
         trueDepths(t, inv, zTrue);
-        EXPECT_LT(poly4::p4pResidual(inv, zTrue), 1e-12);
+        EXPECT_LT(poly4::lehavi_osserman::equationResidual(inv, zTrue), 1e-12);
         for (int polish : {0, 4})
         {
             double z[16][4], res[16];
-            const int count = poly4::solveP4PDepths(inv, z, res, 16, polish);
+            const int count = poly4::lehavi_osserman::solveDepths(inv, z, res, 16, polish);
             ASSERT_GE(count, 1);
             double best = DBL_MAX;  // the true depths are among the combinations
             for (int s = 0; s < count; s++)
@@ -89,11 +89,11 @@ TEST(Poly4_P4PCore, residual_separates_a_wrong_match)
                 t.L[0] = t.L[0] + Vec3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
             for (Vec3d& l : t.L)
                 l = Vec3d(l[0] / l[2] + rng.gaussian(noisePx / f), l[1] / l[2] + rng.gaussian(noisePx / f), 1);
-            poly4::P4PInvariants inv;
-            if (!poly4::computeP4PInvariants(t.P, t.L, inv))
+            poly4::lehavi_osserman::Invariants inv;
+            if (!poly4::lehavi_osserman::computeInvariants(t.P, t.L, inv))
                 continue;
             double z[16][4], res[16];
-            if (poly4::solveP4PDepths(inv, z, res, 4, 4) < 1)
+            if (poly4::lehavi_osserman::solveDepths(inv, z, res, 4, 4) < 1)
                 continue;
             (wrong ? bad : good).push_back(res[0]);
         }
@@ -112,10 +112,10 @@ TEST(Poly4_P4PCore, ray_orthogonal_to_the_axis_is_refused)
 {
     Vec3d P[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Vec3d L[4] = {{1, 0, 0}, {0, 1, 1}, {0, 0, 1}, {0, 0, 1}};  // L_0 . L_3 = 0
-    poly4::P4PInvariants inv;
-    EXPECT_FALSE(poly4::computeP4PInvariants(P, L, inv));
+    poly4::lehavi_osserman::Invariants inv;
+    EXPECT_FALSE(poly4::lehavi_osserman::computeInvariants(P, L, inv));
     L[0] = Vec3d(0, 0, 0);
-    EXPECT_FALSE(poly4::computeP4PInvariants(P, L, inv));
+    EXPECT_FALSE(poly4::lehavi_osserman::computeInvariants(P, L, inv));
 }
 
 }}  // namespace opencv_test

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generate modules/poly4/src/quadric_coeffs.generated.hpp from Appendix A of Lehavi & Osserman.
+"""Generate modules/poly4/src/solvers/lehavi_osserman/quadric_coeffs.generated.hpp from Appendix A of Lehavi & Osserman.
 
 Development-time tool (needs sympy: `python3 -m pip install sympy`); the build uses the committed output.
 
@@ -33,7 +33,7 @@ import sympy as sp
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 APPENDIX = os.path.join(HERE, "lehavi_osserman_appendix_a.txt")
-OUTPUT = os.path.join(ROOT, "modules", "poly4", "src", "quadric_coeffs.generated.hpp")
+OUTPUT = os.path.join(ROOT, "modules", "poly4", "src", "solvers", "lehavi_osserman", "quadric_coeffs.generated.hpp")
 
 NAMES = [f"{l}{i}" for l in "abcd" for i in range(3)]
 SYMS = {n: sp.Symbol(n) for n in NAMES}

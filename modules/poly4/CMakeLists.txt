@@ -1,44 +1,53 @@
 # The poly4 module: the library target opencv_poly4 (kept self-contained so that it can later be
-# built as an OPENCV_EXTRA_MODULES_PATH module).
+# built as an OPENCV_EXTRA_MODULES_PATH module). src/ is laid out in the order the data flows:
+# api -> estimator -> solvers / batch -> geometry -> refine (see doc/design.md).
 set(POLY4_SOURCES
-  src/invariants.cpp
-  src/quadrics.cpp
-  src/depths.cpp
-  src/p4p_batch.cpp
-  src/horn_batch.cpp
-  src/absolute_orientation.cpp
-  src/camera_model.cpp
-  src/refine_ceres.cpp
-  src/refine_tiny.cpp
-  src/input_checks.cpp
-  src/object_shape.cpp
-  src/pnp_poly4.cpp
-  src/solvepnp.cpp
+  src/api/solvepnp.cpp
+  src/api/output_arrays.cpp
+  src/api/input_checks.cpp
+  src/api/batch_api.cpp
+  src/estimator/seed_subsets.cpp
+  src/estimator/seed_batch.cpp
+  src/estimator/pnp_estimator.cpp
+  src/estimator/minima.cpp
+  src/estimator/seed_search.cpp
+  src/solvers/lehavi_osserman/invariants.cpp
+  src/solvers/lehavi_osserman/quadrics.cpp
+  src/solvers/lehavi_osserman/depths.cpp
+  src/batch/dispatch.cpp
+  src/batch/kernels_scalar.cpp
+  src/geometry/camera_model.cpp
+  src/geometry/object_shape.cpp
+  src/geometry/absolute_orientation.cpp
+  src/refine/refine_ceres.cpp
+  src/refine/refine_tiny.cpp
 )
-# The batch kernels once per instruction set (p4p_batch_kernel.simd.hpp, horn_batch_kernel.simd.hpp),
-# chosen at run time.
+# The kernels once per instruction set (batch/kernels_<isa>.cpp include batch/*.simd.hpp;
+# refine/refine_tiny_avx2.cpp the TinySolver refinement), registered in batch/dispatch.cpp's table.
 set(POLY4_SIMD_DEFINITIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp src/p4p_batch_avx2.cpp src/p4p_batch_avx512.cpp
-       src/p4p_batch_avx512_256.cpp src/refine_tiny_avx2.cpp)
-  # GCC: scheduling before register allocation, aware of register pressure, and no auto-vectorization of
-  # the kernels' scalar loops (tails, output rows). Batch core, ns per tuple: AVX-512 68.2 -> 66.2,
-  # AVX2 112.6 -> 109.0, SSE2 208.5 -> 201.8. At -O2 (RelWithDebInfo, distribution flags) the kernels
-  # are 1.5x slower than at -O3, so they get -O3 in every configuration but Debug.
+  list(APPEND POLY4_SOURCES src/batch/kernels_simd128.cpp src/batch/kernels_avx2.cpp src/batch/kernels_avx512.cpp
+       src/batch/kernels_avx512_256.cpp src/refine/refine_tiny_avx2.cpp)
+  # The kernels get -O3 in every configuration but Debug (distribution flags are often -O2), and with
+  # GCC register-pressure-aware scheduling and no auto-vectorization of their scalar tail loops
+  # (doc/benchmarks.md has what each of these is worth).
   set(POLY4_KERNEL_TUNING ";$<$<NOT:$<CONFIG:Debug>>:-O3>")
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     string(APPEND POLY4_KERNEL_TUNING ";-fschedule-insns;-fsched-pressure;-fno-tree-vectorize")
   endif()
-  set_source_files_properties(src/p4p_batch_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2${POLY4_KERNEL_TUNING}")
-  set_source_files_properties(src/p4p_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-Wno-maybe-uninitialized${POLY4_KERNEL_TUNING}")  # GCC 12 false alarm inside avx2intrin.h (gathers)
-  set_source_files_properties(src/refine_tiny_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(src/p4p_batch_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized${POLY4_KERNEL_TUNING}")  # GCC 12 false alarm inside avx512fintrin.h
-  set_source_files_properties(src/p4p_batch_avx512_256.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-Wno-maybe-uninitialized${POLY4_KERNEL_TUNING}")
+  set(POLY4_AVX512_FLAGS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma")
+  set(POLY4_NO_FALSE_ALARM "-Wno-maybe-uninitialized")  # GCC 12 warns inside its own avx2intrin.h / avx512fintrin.h
+  set_source_files_properties(src/batch/kernels_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2${POLY4_KERNEL_TUNING}")
+  set_source_files_properties(src/batch/kernels_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;${POLY4_NO_FALSE_ALARM}${POLY4_KERNEL_TUNING}")
+  set_source_files_properties(src/batch/kernels_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "${POLY4_AVX512_FLAGS};${POLY4_NO_FALSE_ALARM}${POLY4_KERNEL_TUNING}")
+  set_source_files_properties(src/batch/kernels_avx512_256.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;${POLY4_AVX512_FLAGS};${POLY4_NO_FALSE_ALARM}${POLY4_KERNEL_TUNING}")
+  set_source_files_properties(src/refine/refine_tiny_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128 POLY4_HAVE_AVX2 POLY4_HAVE_AVX512)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  list(APPEND POLY4_SOURCES src/p4p_batch_simd128.cpp)
+  list(APPEND POLY4_SOURCES src/batch/kernels_simd128.cpp)
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128)
 endif()
 # compiled once, linked into the shared library and (statically) into the Python extension

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/calib3d.hpp>
 
-#include "opencv2/poly4/p4p.hpp"
+#include "opencv2/poly4/lehavi_osserman.hpp"
 #include "opencv2/poly4/batch.hpp"
 
 /**

@@ -13,7 +13,7 @@ namespace cv { namespace poly4 {
 enum P4PBatchPath
 {
     P4P_BATCH_AUTO = 0,     //!< the widest path the CPU supports (the default); up to 4 tuples take a 4-lane path (P4P_BATCH_AVX512_256, else AVX2), whose block costs less than an 8-lane AVX-512 one
-    P4P_BATCH_SCALAR = 1,   //!< the scalar reference: computeP4PInvariants + solveP4PDepths per tuple
+    P4P_BATCH_SCALAR = 1,   //!< the scalar reference: lehavi_osserman::computeInvariants + solveDepths per tuple
     P4P_BATCH_SIMD128 = 2,  //!< 2 lanes: SSE2..SSE4.2 (x86-64), NEON (AArch64)
     P4P_BATCH_AVX2 = 3,     //!< 4 lanes: AVX2 + FMA
     P4P_BATCH_AVX512 = 4,   //!< 8 lanes: AVX-512 F/CD/BW/DQ/VL (Skylake-X and later)
@@ -31,7 +31,7 @@ L_3, pass the four cyclic rotations of a tuple as four tuples.
 normalized image points (x, y, 1)). Same N as objectQuads.
 @param cameraPoints output N x 12S CV_64F: for solution s of tuple t, the camera-frame points
 X_0..X_3 in columns 12s..12s+11 (zero where the solution is invalid). Units of the object points.
-@param residuals output N x S CV_64F: the residual of equations (4) (p4pResidual, dimensionless) of
+@param residuals output N x S CV_64F: the residual of equations (4) (lehavi_osserman::equationResidual, dimensionless) of
 each solution, +inf where invalid; the solutions of a tuple are sorted by it, best first.
 @param valid optional output N x S CV_8U: 1 where the solution exists with all points in front of
 the camera; 0 for degenerate invariants (a ray within acos(minCosine) of orthogonal to L_3, a zero

@@ -1,0 +1,25 @@
+// Internal: OpenCV's output conventions of the solvePnP family (CV_64F unless the caller fixed the
+// type or preallocated a float output; 3x1 vectors; one vector per solution for solvePnPGeneric).
+#ifndef OPENCV_POLY4_API_OUTPUT_ARRAYS_HPP
+#define OPENCV_POLY4_API_OUTPUT_ARRAYS_HPP
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace cv { namespace poly4 { namespace detail {
+
+//! cv::solvePnPGeneric's convention for rvecs / tvecs: CV_64F unless the caller fixed the type; a
+//! fixed-type vector<Vec3f/Vec3d> gets elements written in place.
+void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values);
+
+//! cv::solvePnPGeneric's reprojectionError: one RMS value per solution, CV_32FC1 or CV_64FC1.
+void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDepth);
+
+//! cv::solvePnP's convention for rvec / tvec: the depth of a preallocated output kept, CV_64F
+//! otherwise, a 3x1 vector.
+void writeVector3(OutputArray dst, const double v[3]);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

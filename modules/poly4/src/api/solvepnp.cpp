@@ -1,0 +1,105 @@
+// The public solvePnP family: flag dispatch to SOLVEPNP_POLY4 or to OpenCV, input reading, outputs.
+#include "precomp.hpp"
+#include "api/input_checks.hpp"
+#include "api/output_arrays.hpp"
+#include "estimator/seed_search.hpp"
+#include "refine/refine.hpp"
+
+namespace cv { namespace poly4 {
+
+namespace {
+
+const int kMaxGenericSolutions = 4;
+
+// (the points of a small problem and the solutions on a stack arena of the caller's, past it on the heap)
+const size_t kCallArenaBytes = 4096;
+
+detail::Poly4Solutions runPoly4(const char* func, InputArray objectPoints, InputArray imagePoints,
+                                InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
+                                InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena)
+{
+    detail::PnPInput input(arena);
+    detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
+    double guess[6];
+    if (useExtrinsicGuess)
+        detail::readPose(func, rvec, tvec, guess);
+    return detail::solvePoly4(input, maxSolutions, useExtrinsicGuess ? guess : nullptr, arena);
+}
+
+}  // namespace
+
+bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+              OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, int flags)
+{
+    if (flags != SOLVEPNP_POLY4)
+        return cv::solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, flags);
+    alignas(64) unsigned char arenaBytes[kCallArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    const detail::Poly4Solutions solutions = runPoly4(
+        "poly4::solvePnP", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena);
+    if (solutions.empty())
+        return false;
+    detail::writeVector3(rvec, solutions[0].params);
+    detail::writeVector3(tvec, solutions[0].params + 3);
+    return true;
+}
+
+int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                    OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs, bool useExtrinsicGuess, int flags,
+                    InputArray rvec, InputArray tvec, OutputArray reprojectionError)
+{
+    if (flags != SOLVEPNP_POLY4)
+        return cv::solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs, useExtrinsicGuess,
+                                   static_cast<SolvePnPMethod>(flags), rvec, tvec, reprojectionError);
+    alignas(64) unsigned char arenaBytes[kCallArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    const detail::Poly4Solutions solutions =
+        runPoly4("poly4::solvePnPGeneric", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
+                 tvec, kMaxGenericSolutions, &arena);
+    std::vector<Vec3d> r, t;
+    std::vector<double> rms;
+    for (const detail::Poly4Solution& s : solutions)
+    {
+        r.push_back(Vec3d(s.params[0], s.params[1], s.params[2]));
+        t.push_back(Vec3d(s.params[3], s.params[4], s.params[5]));
+        rms.push_back(s.rms);
+    }
+    detail::writeVectors(rvecs, r);
+    detail::writeVectors(tvecs, t);
+    if (reprojectionError.needed())
+        detail::writeErrors(reprojectionError, rms,
+                    std::max(imagePoints.depth(), objectPoints.depth()) == CV_64F ? CV_64F : CV_32F);
+    return static_cast<int>(solutions.size());
+}
+
+void solvePnPRefineCeres(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                         InputOutputArray rvec, InputOutputArray tvec, TermCriteria criteria, int loss, double lossScale)
+{
+    const char* func = "poly4::solvePnPRefineCeres";
+    detail::PnPInput input;
+    detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 3, input);
+    double params[6];
+    detail::readPose(func, rvec, tvec, params);
+    if (loss != REFINE_LOSS_TRIVIAL && loss != REFINE_LOSS_HUBER && loss != REFINE_LOSS_CAUCHY)
+        CV_Error_(Error::StsBadArg, ("%s: loss must be REFINE_LOSS_TRIVIAL, REFINE_LOSS_HUBER or REFINE_LOSS_CAUCHY (got %d)",
+                                     func, loss));
+    if (loss != REFINE_LOSS_TRIVIAL && !(lossScale > 0 && std::isfinite(lossScale)))
+        CV_Error_(Error::StsOutOfRange, ("%s: lossScale must be a positive number of pixels (got %g)", func, lossScale));
+    if (!criteria.isValid())
+        CV_Error(Error::StsBadArg, std::string(func) + ": criteria needs COUNT with maxCount > 0 or EPS with epsilon > 0");
+    detail::RefineSettings settings;
+    settings.maxIterations = (criteria.type & TermCriteria::COUNT) ? criteria.maxCount : 100;
+    settings.parameterTolerance = (criteria.type & TermCriteria::EPS) ? criteria.epsilon : 0.0;
+    settings.loss = loss;
+    settings.lossScale = lossScale;
+    detail::CameraModel cam;
+    cam.set(input.cameraMatrix, input.distCoeffs);
+    const int n = static_cast<int>(input.objectPoints.size());
+    detail::refinePose(input.objectPoints.data(), input.imagePoints.data(), n, cam, params, settings);
+    // in place, in the caller's layout and depth (as cv::solvePnPRefineLM)
+    Mat r = rvec.getMat(), t = tvec.getMat();
+    Mat(3, 1, CV_64F, params).reshape(1, r.rows).convertTo(r, r.depth());
+    Mat(3, 1, CV_64F, params + 3).reshape(1, t.rows).convertTo(t, t.depth());
+}
+
+}}  // namespace cv::poly4

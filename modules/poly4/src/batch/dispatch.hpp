@@ -1,0 +1,49 @@
+// Internal: the one table of instruction-set builds. Every kernel that is compiled once per
+// instruction set (the P4P batch kernel, the Horn batch kernel, the TinySolver refinement) has a
+// column here; the path chosen at run time (P4P_BATCH_AUTO, setP4PBatchPath, POLY4_BATCH_PATH) is a
+// row. A new kernel adds a column, a new instruction set adds a row.
+#ifndef OPENCV_POLY4_BATCH_DISPATCH_HPP
+#define OPENCV_POLY4_BATCH_DISPATCH_HPP
+
+#include <opencv2/core.hpp>
+
+#include "batch/horn_kernel.hpp"
+#include "batch/p4p_kernel.hpp"
+#include "refine/refine.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+typedef void (*P4PBatchKernel)(const P4PBatchKernelArgs&);
+typedef void (*HornBatchKernel)(const HornBatchKernelArgs&);
+typedef int (*RefineTinyKernel)(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
+                                const RefineSettings& s, double* squaredError, bool* stopped);
+
+//! One row of the table: the builds of every kernel for one path (a P4PBatchPath).
+struct InstructionSetKernels
+{
+    int path;                 //!< the P4PBatchPath of this row
+    P4PBatchKernel p4p;       //!< the Lehavi-Osserman batch kernel
+    HornBatchKernel horn;     //!< Horn's batch kernel; null: every row goes to the scalar Horn
+    RefineTinyKernel refine;  //!< the TinySolver refinement (its AVX2 + FMA build on the AVX2 and AVX-512 rows)
+};
+
+//! The row of the path a batch of `count` rows runs on now (AUTO resolved; see P4P_BATCH_AUTO).
+const InstructionSetKernels& kernelsFor(int count);
+
+//! Runs the P4P kernel of the current path on one contiguous range, then sorts the solutions of each
+//! tuple best first. Single-threaded; the caller splits large batches.
+void runP4PBatch(const P4PBatchKernelArgs& args);
+
+//! Horn's poses of a range on the current path; rows the kernel leaves unsolved go to the scalar
+//! absoluteOrientationHorn (a row it cannot solve either, or whose object or camera points coincide,
+//! gets zeros and solved = 0). Single-threaded.
+void runHornBatch(const HornBatchKernelArgs& args);
+
+//! The scalar reference kernels (the P4P_BATCH_SCALAR row; the scalar Horn also takes the rows a
+//! vector kernel leaves unsolved).
+void p4pBatchKernelScalar(const P4PBatchKernelArgs& args);
+void hornBatchScalarRow(const HornBatchKernelArgs& args, int row);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

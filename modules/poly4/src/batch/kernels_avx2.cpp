@@ -1,0 +1,12 @@
+// The batch P4P and Horn kernels for AVX2 + FMA; CMake gives this file the matching compiler flags.
+#define POLY4_SIMD_NAMESPACE hal_poly4_avx2
+#include "batch/simd/intrin_isa.hpp"
+
+#if CV_AVX2 && CV_FMA3
+#define POLY4_KERNEL_NAME p4pBatchKernelAvx2
+#include "batch/p4p_kernel.simd.hpp"
+#define POLY4_HORN_KERNEL_NAME hornBatchKernelAvx2
+#include "batch/horn_kernel.simd.hpp"
+#else
+#error "p4p_batch_avx2.cpp needs its instruction set: check the flags CMake gives it"
+#endif

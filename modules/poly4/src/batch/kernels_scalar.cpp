@@ -1,0 +1,83 @@
+// The scalar reference kernels of the batch core (the P4P_BATCH_SCALAR row of the dispatch table):
+// the Lehavi-Osserman formula tuple by tuple through the public building blocks, and Horn's
+// absolute orientation row by row (also the fallback for rows a vector kernel leaves unsolved).
+#include "precomp.hpp"
+#include "batch/dispatch.hpp"
+#include "geometry/absolute_orientation.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+void p4pBatchKernelScalar(const P4PBatchKernelArgs& a)
+{
+    for (int t = 0; t < a.count; t++)
+    {
+        Vec3d P[4], L[4], u[4];
+        for (int i = 0; i < 4; i++)
+        {
+            P[i] = Vec3d(a.objectQuads + 12 * t + 3 * i);
+            L[i] = Vec3d(a.rayQuads + 12 * t + 3 * i);
+        }
+        double z[16][4], res[16];
+        int count = 0;
+        lehavi_osserman::Invariants inv;
+        if (lehavi_osserman::computeInvariants(P, L, inv, a.minCosine))
+            count = lehavi_osserman::solveDepths(inv, z, res, a.solutions, a.polishIterations);
+        for (int i = 0; i < 4; i++)
+            u[i] = L[i] * (1.0 / norm(L[i]));
+        for (int s = 0; s < a.solutions; s++)
+        {
+            const int row = t * a.solutions + s;
+            double* X = a.cameraPoints + 12 * row;
+            bool ok = s < count && z[s][3] > 0;
+            for (int i = 0; i < 3 && ok; i++)
+                ok = z[s][i] / inv.cosines[i] > 0;
+            const double scale = ok ? std::sqrt(inv.scale2) : 0.0;
+            for (int i = 0; i < 4; i++)
+            {
+                const double along = !ok ? 0.0 : (i < 3 ? z[s][i] / inv.cosines[i] : z[s][3]);
+                for (int k = 0; k < 3; k++)
+                    X[3 * i + k] = ok ? u[i][k] * (along * scale) : 0.0;
+            }
+            a.residuals[row] = ok ? res[s] : HUGE_VAL;
+            a.valid[row] = ok ? 1 : 0;
+        }
+    }
+}
+
+namespace {
+
+// whether the four points of a row (12 doubles) all coincide, up to rounding: then no rotation fits
+bool coincident(const double* q)
+{
+    double c[3] = {0, 0, 0}, size = 0, spread = 0;
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++)
+        {
+            c[k] += 0.25 * q[3 * i + k];
+            size += q[3 * i + k] * q[3 * i + k];
+        }
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++)
+            spread += (q[3 * i + k] - c[k]) * (q[3 * i + k] - c[k]);
+    return !(spread > 1e-24 * size);
+}
+
+}  // namespace
+
+void hornBatchScalarRow(const HornBatchKernelArgs& a, int row)
+{
+    const double* Pr = a.objectQuads + 12 * (row / a.solutions);
+    const double* Xr = a.cameraPoints + 12 * row;
+    Matx33d R;
+    Vec3d t;
+    double* pose = a.poses + 12 * row;
+    const bool ok = !coincident(Pr) && !coincident(Xr) &&
+                    absoluteOrientationHorn(reinterpret_cast<const Vec3d*>(Pr), reinterpret_cast<const Vec3d*>(Xr), 4, R, t);
+    for (int k = 0; k < 9; k++)
+        pose[k] = ok ? R.val[k] : 0.0;
+    for (int k = 0; k < 3; k++)
+        pose[9 + k] = ok ? t[k] : 0.0;
+    a.solved[row] = ok ? 1 : 0;
+}
+
+}}}  // namespace cv::poly4::detail

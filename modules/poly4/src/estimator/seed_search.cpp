@@ -1,0 +1,295 @@
+// The staged seed search of SOLVEPNP_POLY4 (no outliers), so that easy cases stop early:
+//  - stage 1: the best root combination per 4-tuple and choice of L_3; only the depth solutions of
+//    least residual of (4) become poses (one of the four choices of L_3 for 4 points, kFirstPassPoses
+//    of the 32 for more, all of them for planar objects of more than 4 points and for
+//    solvePnPGeneric), and the best of those by reprojection error is refined;
+//  - stage 2, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
+//    degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined;
+//  - stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
+//    4-point problem) are polished and their best seeds refined.
+// Stages 2 and 3 run for n <= kRetryMaxPoints. Seeds close to a minimum already found are skipped.
+// For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
+#include "precomp.hpp"
+
+#include <climits>
+
+#include "estimator/seed_search.hpp"
+#include "estimator/seed_subsets.hpp"
+#include "geometry/rotation.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+const int kFirstPassSolutions = 1;
+// Gauss-Newton steps of the depth polish: 4 in general, 2 for the stage-1 seeds of 4 non-planar
+// points, which the refinement moves anyway (doc/benchmarks.md: the same accuracy, a shorter call)
+const int kPolish = 4;
+const int kFirstPassPolish4NonPlanar = 2;
+const int kFirstPassPoses4 = 1;
+const int kFirstPassPoses = 8;
+const int kSecondPassSolutions = kStackSolutions;
+const int kSecondPassPoses = kStackPoses;  // of the 8 x 4 x (subsets) depth solutions of stage 3
+const double kRetrySigma = 1.0;
+const double kDeepRetrySigma = 2.0;
+const int kRetryMaxPoints = 6;   // stages 2 and 3 run for at most this many points
+const int kRankingPoints = 64;   // seeds are ranked on at most this many of the points
+// A planar image whose homography puts a point behind the camera (by more than kStraddleDepth of the
+// deepest point's depth) is refused, from kStraddleMinPoints points on: with 4 or 5 points the
+// homography of a nearly collinear set swings with the noise.
+const double kStraddleDepth = 1e-2;
+const int kStraddleMinPoints = 6;
+const int kRefinedCandidates = 4;  // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
+const size_t kArenaBytes = 6144;
+
+RefineSettings searchRefineSettings()
+{
+    RefineSettings refine;
+    refine.maxIterations = 30;
+    refine.parameterTolerance = 1e-10;
+    // a step that lowers the squared error by less than 1e-6 of its value before the step ends the
+    // run: such a step moved the reprojections by about 1e-3 of the RMS error
+    refine.relativeCostTolerance = 1e-6;
+    return refine;
+}
+
+class SeedSearch
+{
+public:
+    SeedSearch(const PnPEstimator& problem, int maxSolutions, Poly4Solutions& solutions,
+               std::pmr::memory_resource* arena)
+        : problem_(problem), maxSolutions_(maxSolutions), solutions_(solutions), arena_(arena), started_(arena),
+          refine_(searchRefineSettings())
+    {
+        started_.reserve(2 * kRefinedCandidates + 1);
+    }
+
+    void fromGuess(const double guess[6]);
+    //! the three stages on the 4-subsets
+    void staged(const Scratch<Vec4i>& subsets);
+
+private:
+    void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr);
+    void refineBest(Scratch<ScoredPose>& candidates, int toRefine);
+    void refineMirrors(size_t firstNew);
+    bool seen(const ScoredPose& c) const;
+    //! the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
+    double bestSigma() const;
+
+    const PnPEstimator& problem_;
+    const int maxSolutions_;
+    Poly4Solutions& solutions_;
+    std::pmr::memory_resource* arena_;
+    Scratch<ScoredPose> started_;  // seeds refined so far
+    const RefineSettings refine_;
+};
+
+// refine a start on the pixel reprojection error with the full camera model; keep distinct minima
+// (`refinedError`: R, t are refined already, with this final squared error)
+void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError)
+{
+    const int n = problem_.size();
+    const Vec3d* P = problem_.objectPoints();
+    Poly4Solution sol;
+    sol.R = R;
+    sol.t = t;
+    double err = std::numeric_limits<double>::quiet_NaN();
+    if (refinedError)
+        err = *refinedError;
+    else
+        problem_.refine(sol.R, sol.t, refine_, &err);  // (its own final cost: one evaluation fewer)
+    bool inFront = true;
+    if (std::isfinite(err))
+        for (int i = 0; i < n && inFront; i++)
+            inFront = sol.R(2, 0) * P[i][0] + sol.R(2, 1) * P[i][1] + sol.R(2, 2) * P[i][2] + sol.t[2] > 0;
+    else
+        err = problem_.squaredError(sol.R, sol.t, &inFront);
+    sol.rms = std::sqrt(err / (2 * n));
+    if (!inFront || !std::isfinite(sol.rms))
+        return;
+    for (Poly4Solution& s : solutions_)
+        if (samePose(s.R, s.t, sol.R, sol.t, problem_.objectScale()))
+        {
+            if (sol.rms < s.rms)
+                s = sol;
+            return;
+        }
+    solutions_.push_back(sol);
+}
+
+// a seed close to one refined before, or to a minimum found, leads to that minimum again
+bool SeedSearch::seen(const ScoredPose& c) const
+{
+    bool close = false;
+    for (const ScoredPose& s : started_)
+        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), kSeedTolerance);
+    for (const Poly4Solution& s : solutions_)
+        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), kSeedTolerance);
+    return close;
+}
+
+// refine the best distinct candidates not refined yet, then (planar) the mirror of every new minimum
+void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine)
+{
+    std::sort(candidates.begin(), candidates.end(), [](const ScoredPose& a, const ScoredPose& b) { return a.cost < b.cost; });
+    int refined = 0;
+    const size_t before = solutions_.size();
+    for (const ScoredPose& c : candidates)
+    {
+        if (refined >= toRefine)
+            break;
+        if (seen(c))
+            continue;
+        started_.push_back(c);
+        refined++;
+        refineAndKeep(c.R, c.t);
+    }
+    // many points pin a planar pose down too (the two-fold ambiguity is a few-point, weak-perspective
+    // effect): beyond kRetryMaxPoints only solvePnPGeneric, which reports both minima, tries mirrors
+    const bool mirror = problem_.size() <= kRetryMaxPoints || maxSolutions_ > 1;
+    if (problem_.shape().planar && mirror)
+        refineMirrors(before);
+}
+
+// Each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity.
+// Often there is no second minimum and the mirror heads for a minimum already found: its refinement
+// stops as soon as it is within kSeedTolerance of one at a higher cost (LM only descends, so from a
+// higher cost it cannot reach a new minimum there), and it is dropped.
+void SeedSearch::refineMirrors(size_t firstNew)
+{
+    const struct
+    {
+        const Poly4Solutions& minima;
+        double scale;
+        int points;
+    } known{solutions_, problem_.objectScale(), problem_.size()};  // (one reference: no heap in std::function)
+    RefineSettings mirrorRefine = refine_;
+    mirrorRefine.stopAt = [&known](const Matx33d& R, const Vec3d& t, double squaredError) {
+        for (const Poly4Solution& k : known.minima)
+            if (squaredError > k.rms * k.rms * (2 * known.points) && samePose(k.R, k.t, R, t, known.scale, kSeedTolerance))
+                return true;
+        return false;
+    };
+    const ObjectShape& shape = problem_.shape();
+    const Scratch<Poly4Solution> found(solutions_.begin() + firstNew, solutions_.end(), arena_);
+    for (const Poly4Solution& s : found)
+    {
+        Matx33d R2;
+        Vec3d t2;
+        flippedPlanarPose(s.R, s.t, shape.centre, shape.normal, R2, t2);
+        double err;
+        bool reachedKnown = false;
+        problem_.refine(R2, t2, mirrorRefine, &err, &reachedKnown);
+        if (!reachedKnown && std::isfinite(err))  // (a failed refinement found no minimum)
+            refineAndKeep(R2, t2, &err);
+    }
+}
+
+double SeedSearch::bestSigma() const
+{
+    double best = HUGE_VAL;
+    for (const Poly4Solution& s : solutions_)
+        best = std::min(best, s.rms);
+    const int n = problem_.size();
+    return best * std::sqrt(2.0 * n / (2.0 * n - 6));
+}
+
+void SeedSearch::fromGuess(const double guess[6])
+{
+    Scratch<ScoredPose> candidates(1, arena_);
+    candidates[0].R = rotationOf(guess);
+    candidates[0].t = Vec3d(guess[3], guess[4], guess[5]);
+    candidates[0].cost = 0;
+    refineBest(candidates, 1);
+}
+
+void SeedSearch::staged(const Scratch<Vec4i>& subsets)
+{
+    const int n = problem_.size();
+    const bool planar = problem_.shape().planar;
+    // solvePnPGeneric wants several minima: no early stop there
+    const int wanted = maxSolutions_ > 1 ? std::max(kRefinedCandidates, maxSolutions_ + 1) : 1;
+    const int all = INT_MAX;
+    const int firstPoses = maxSolutions_ > 1 || (planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
+    const int firstPolish = n == 4 && !planar ? kFirstPassPolish4NonPlanar : kPolish;
+    const SeedBatch first = problem_.generate(subsets, kFirstPassSolutions, firstPolish);
+    Scratch<ScoredPose> candidates(arena_);
+    candidates.reserve(first.size());
+    problem_.scoreSeeds(first, 0, firstPoses, kRankingPoints, candidates);
+    refineBest(candidates, wanted);
+    // more points pin the pose down: the retries are for the few-point ambiguities
+    const bool retry = n <= kRetryMaxPoints;
+    if (retry && !(bestSigma() <= kRetrySigma) && wanted < kRefinedCandidates)
+    {
+        problem_.scoreSeeds(first, firstPoses, all, kRankingPoints, candidates);  // the rest of stage 1's
+        refineBest(candidates, kRefinedCandidates - wanted);
+    }
+    if (retry && !(bestSigma() <= kDeepRetrySigma))
+    {
+        const SeedBatch second = problem_.generate(subsets, kSecondPassSolutions, kPolish);
+        candidates.clear();
+        problem_.scoreSeeds(second, 0, maxSolutions_ > 1 ? all : kSecondPassPoses, kRankingPoints, candidates);
+        refineBest(candidates, std::max(kRefinedCandidates, wanted));
+    }
+}
+
+// the seed subsets of the reliable points (indices into all points), without coincident points
+// beyond the 4-point case; false when a planar image needs points behind the camera
+bool searchSubsets(const PnPEstimator& problem, std::pmr::memory_resource* arena, Scratch<Vec4i>& subsets)
+{
+    const Vec3d* P = problem.objectPoints();
+    const Scratch<int>& reliable = problem.reliable();
+    const int nr = static_cast<int>(reliable.size());
+    if (problem.shape().planar && nr >= kStraddleMinPoints &&
+        straddlesCameraPlane(P, problem.rays().data(), reliable.data(), nr, problem.shape(), kStraddleDepth))
+        return false;
+    Scratch<Vec3d> Pr(nr, arena);
+    for (int k = 0; k < nr; k++)
+        Pr[k] = P[reliable[k]];
+    Scratch<Vec4i> seeds(arena);
+    seedSubsets(Pr.data(), nr, seeds);
+    subsets.reserve(seeds.size());
+    for (Vec4i s : seeds)
+    {
+        for (int k = 0; k < 4; k++)
+            s[k] = reliable[s[k]];
+        const Vec3d Ps[4] = {P[s[0]], P[s[1]], P[s[2]], P[s[3]]};
+        if (problem.size() == 4 || !hasCoincidentPoints(Ps))
+            subsets.push_back(s);
+    }
+    return true;
+}
+
+}  // namespace
+
+Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* guess, std::pmr::memory_resource* memory)
+{
+    alignas(64) unsigned char arenaBytes[kArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    Poly4Solutions solutions(memory);
+    solutions.reserve(2 * kRefinedCandidates + 2);
+    PnPEstimator problem(in, &arena);
+    if (problem.degenerate())
+        return solutions;
+    SeedSearch search(problem, maxSolutions, solutions, &arena);
+    if (guess)
+        search.fromGuess(guess);
+    else
+    {
+        problem.computeRays();
+        Scratch<Vec4i> subsets(&arena);
+        if (!searchSubsets(problem, &arena, subsets))
+            return solutions;  // some points are behind the camera: no valid pose
+        search.staged(subsets);
+    }
+    std::sort(solutions.begin(), solutions.end(),
+              [](const Poly4Solution& a, const Poly4Solution& b) { return a.rms < b.rms; });
+    if (maxSolutions > 1)
+        mergeFlatValleys(problem, solutions, &arena);
+    keepPlausible(solutions, maxSolutions, problem.camera());
+    for (Poly4Solution& s : solutions)
+        toParams(s.R, s.t, s.params);
+    return solutions;
+}
+
+}}}  // namespace cv::poly4::detail

@@ -1,0 +1,20 @@
+// Internal: SOLVEPNP_POLY4 on n >= 4 correspondences without outliers (solvePnP, solvePnPGeneric):
+// the staged seed search over the estimator, then the minima to report.
+#ifndef OPENCV_POLY4_ESTIMATOR_SEED_SEARCH_HPP
+#define OPENCV_POLY4_ESTIMATOR_SEED_SEARCH_HPP
+
+#include "api/input_checks.hpp"
+#include "estimator/minima.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+/** Solves the checked input. Returns up to maxSolutions distinct solutions, best first (see the
+solvePnPGeneric documentation for which are kept), or none for degenerate data. With `guess`
+(rvec, tvec) the pose is refined from the guess instead of solved. The solutions draw from `memory`
+(a caller's stack arena spares a call its one heap allocation). */
+Poly4Solutions solvePoly4(const PnPInput& input, int maxSolutions, const double* guess,
+                          std::pmr::memory_resource* memory);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

@@ -1,0 +1,150 @@
+// Horn (1987): the rotation is the unit quaternion of the largest eigenvalue of a symmetric 4x4
+// matrix N built from the cross-covariance of the centred point sets. The eigenvalue comes from
+// Newton's method on the characteristic polynomial of N, started above the largest root (the
+// "quaternion characteristic polynomial" route of Theobald 2005), the eigenvector from the
+// adjugate of N - lambda I; Eigen's iterative solver is the fallback when that is ill-conditioned.
+#include "precomp.hpp"
+#include "geometry/absolute_orientation.hpp"
+
+#include <Eigen/Eigenvalues>
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+void quaternionToRotation(double w, double x, double y, double z, Matx33d& R)
+{
+    const double s = 1.0 / (w * w + x * x + y * y + z * z);
+    R = Matx33d(w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+                2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+                2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z) * s;
+}
+
+double det3(double a, double b, double c, double d, double e, double f, double g, double h, double i)
+{
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+// the determinant of a 4x4 matrix by complementary 2x2 minors of its first two and last two rows
+double det4(const double N[4][4])
+{
+    auto m2 = [&](int r0, int r1, int c0, int c1) { return N[r0][c0] * N[r1][c1] - N[r0][c1] * N[r1][c0]; };
+    return (m2(0, 1, 0, 1) * m2(2, 3, 2, 3) - m2(0, 1, 0, 2) * m2(2, 3, 1, 3)) +
+           (m2(0, 1, 0, 3) * m2(2, 3, 1, 2) + m2(0, 1, 1, 2) * m2(2, 3, 0, 3)) +
+           (m2(0, 1, 2, 3) * m2(2, 3, 0, 1) - m2(0, 1, 1, 3) * m2(2, 3, 0, 2));
+}
+
+// the minor of the symmetric 4x4 A without row i and column j (the other indices from a table: the
+// index loops cost more than the determinant)
+inline double minor3(const double A[4][4], int i, int j)
+{
+    static const int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+    const int* r = kOthers[i];
+    const int* c = kOthers[j];
+    return det3(A[r[0]][c[0]], A[r[0]][c[1]], A[r[0]][c[2]], A[r[1]][c[0]], A[r[1]][c[1]], A[r[1]][c[2]],
+                A[r[2]][c[0]], A[r[2]][c[1]], A[r[2]][c[2]]);
+}
+
+// The null vector of the singular symmetric 4x4 A: a column of its adjugate. For rank 3,
+// adj(A) = c q q^T, so the column with the largest diagonal cofactor c q_j^2 is the largest column:
+// 4 diagonal minors pick it, 3 more complete it (7 3x3 determinants instead of 16).
+bool nullVector(const double A[4][4], double q[4])
+{
+    int best = 0;
+    double diag = 0;
+    for (int j = 0; j < 4; j++)
+    {
+        const double d = std::abs(minor3(A, j, j));
+        if (d > diag)
+        {
+            diag = d;
+            best = j;
+        }
+    }
+    if (!(diag > 0) || !std::isfinite(diag))
+        return false;
+    for (int r = 0; r < 4; r++)
+        q[r] = r == best ? minor3(A, best, best) : (((r + best) % 2) ? -1.0 : 1.0) * minor3(A, best, r);
+    return true;
+}
+
+}  // namespace
+
+bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, Vec3d& t)
+{
+    if (n < 3)
+        return false;
+    Vec3d pc, xc;
+    for (int i = 0; i < n; i++)
+    {
+        pc += P[i];
+        xc += X[i];
+    }
+    pc *= 1.0 / n;
+    xc *= 1.0 / n;
+    double S[3][3] = {};  // S[a][b] = sum (P - pc)_a (X - xc)_b
+    double G = 0;         // sum of both squared spreads: 2 lambda_max <= G
+    for (int i = 0; i < n; i++)
+    {
+        const Vec3d p = P[i] - pc, x = X[i] - xc;
+        G += p.dot(p) + x.dot(x);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                S[a][b] += p[a] * x[b];
+    }
+    const double Sxx = S[0][0], Sxy = S[0][1], Sxz = S[0][2], Syx = S[1][0], Syy = S[1][1], Syz = S[1][2],
+                 Szx = S[2][0], Szy = S[2][1], Szz = S[2][2];
+    const double N[4][4] = {{Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx},
+                            {Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz},
+                            {Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy},
+                            {Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz}};
+    if (!(G > 0) || !std::isfinite(G))
+        return false;
+    // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (N is traceless)
+    const double c2 = -2 * ((Sxx * Sxx + Sxy * Sxy + Sxz * Sxz) + (Syx * Syx + Syy * Syy + Syz * Syz) +
+                            (Szx * Szx + Szy * Szy + Szz * Szz));
+    const double c1 = -8 * det3(Sxx, Sxy, Sxz, Syx, Syy, Syz, Szx, Szy, Szz);
+    const double c0 = det4(N);
+    double l = 0.5 * G;
+    for (int it = 0; it < 50; it++)
+    {
+        const double l2 = l * l;
+        const double f = (l2 + c2) * l2 + c1 * l + c0, df = 4 * l2 * l + 2 * c2 * l + c1, ddf = 12 * l2 + 2 * c2;
+        if (!(df != 0))
+            break;
+        const double step = f / df;
+        l -= step;
+        // converged, or converging so that the next step would be tiny: Newton's next error is
+        // (f'' / 2 f') times this one squared (one iteration fewer than waiting for the tiny step)
+        const double tiny = 1e-14 * std::abs(l);
+        if (std::abs(step) <= tiny || std::abs(ddf) * step * step <= 2 * std::abs(df) * tiny)
+            break;
+    }
+    double A[4][4], q[4];
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++)
+            A[a][b] = N[a][b] - (a == b ? l : 0.0);
+    // the adjugate is reliable when lambda_max is well separated; its column norm tells
+    bool ok = std::isfinite(l) && nullVector(A, q);
+    if (ok)
+    {
+        // |adj| is the product of the three other eigenvalue gaps, each up to G: |q| > 1e-6 G^3
+        const double q2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]), G3 = G * G * G;
+        ok = q2 > 1e-12 * G3 * G3;
+    }
+    if (!ok)
+    {
+        const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Ne);
+        if (eig.info() != Eigen::Success)
+            return false;
+        const Eigen::Vector4d e = eig.eigenvectors().col(3);  // eigenvalues ascending: the largest is last
+        for (int k = 0; k < 4; k++)
+            q[k] = e[k];
+    }
+    quaternionToRotation(q[0], q[1], q[2], q[3], R);
+    t = xc - R * pc;
+    return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
+}
+
+}}}  // namespace cv::poly4::detail

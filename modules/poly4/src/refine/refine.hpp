@@ -1,0 +1,45 @@
+// Levenberg-Marquardt refinement of a pose on the pixel reprojection error, in Ceres.
+#ifndef OPENCV_POLY4_REFINE_HPP
+#define OPENCV_POLY4_REFINE_HPP
+
+#include <functional>
+
+#include "geometry/camera_model.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+struct RefineSettings
+{
+    int maxIterations = 20;
+    double parameterTolerance = 1e-10;  //!< stop when |step| <= tol * (|params| + tol)
+    //! also stop when a step changes the squared error by less than this fraction of its value before
+    //! the step (ceres::Solver::Options::function_tolerance's meaning; 0: off)
+    double relativeCostTolerance = 0;
+    int loss = 0;                       //!< a cv::poly4::RefineLoss
+    double lossScale = 1.0;             //!< pixels
+    //! if set (trivial loss only): the refinement stops as soon as it is at a pose (R, t), of this sum
+    //! of squared pixel errors, for which this returns true; checked at the start and at every trial
+    //! point that lowers the error (a start heading for a minimum found before stops on the way there)
+    std::function<bool(const Matx33d& R, const Vec3d& t, double squaredError)> stopAt;
+};
+
+/** Refines params = (rvec, tvec) in place. A trivial loss runs ceres::TinySolver (dense LM for small
+problems, no allocation per iteration beyond its buffers); a Huber or Cauchy loss runs ceres::Solve
+with that LossFunction on each point's 2-vector residual. Returns the number of iterations. */
+int refinePose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+               double params[6], const RefineSettings& settings);
+
+//! refinePose with the trivial loss on a pose given as R, t (no angle-axis round trip on the way in);
+//! `squaredError`, if given, gets the sum of squared pixel errors at the refined pose (the solver's own
+//! final cost; NaN when the refinement failed and R, t are unchanged); `stopped`, if given, tells
+//! whether settings.stopAt ended the run.
+int refinePoseRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera, Matx33d& R,
+                 Vec3d& t, const RefineSettings& settings, double* squaredError = nullptr, bool* stopped = nullptr);
+
+//! Sum of squared pixel reprojection errors of R, t; `inFront` tells whether every point has camera depth > 0.
+double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+                                  const Matx33d& R, const Vec3d& t, bool* inFront = nullptr);
+
+}}}  // namespace cv::poly4::detail
+
+#endif

@@ -1,0 +1,116 @@
+// Pose refinement with Ceres: the robust loss through ceres::Solve, the trivial loss through
+// ceres::TinySolver (refine_tiny.impl.hpp) on the instruction set of the dispatch table's row.
+#include "precomp.hpp"
+#include "refine/refine.hpp"
+#include "batch/dispatch.hpp"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+template <typename T>
+void pointResidual(const CameraModel& cam, const Vec3d& P, const Vec2d& p, const T* params, T* r)
+{
+    const T Pw[3] = {T(P[0]), T(P[1]), T(P[2])};
+    T X[3], uv[2];
+    ceres::AngleAxisRotatePoint(params, Pw, X);
+    X[0] += params[3];
+    X[1] += params[4];
+    X[2] += params[5];
+    projectCameraPoint(cam, X, uv);
+    r[0] = uv[0] - p[0];
+    r[1] = uv[1] - p[1];
+}
+
+// One point, for ceres::Problem with a robust loss.
+struct PointResidual
+{
+    Vec3d P;
+    Vec2d p;
+    const CameraModel* cam;
+    template <typename T>
+    bool operator()(const T* params, T* residuals) const
+    {
+        pointResidual(*cam, P, p, params, residuals);
+        return true;
+    }
+};
+
+int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
+                 const RefineSettings& s)
+{
+    double x[6];
+    std::copy(params, params + 6, x);
+    ceres::Problem problem;
+    for (int i = 0; i < n; i++)
+    {
+        ceres::LossFunction* loss = nullptr;
+        if (s.loss == REFINE_LOSS_HUBER)
+            loss = new ceres::HuberLoss(s.lossScale);
+        else if (s.loss == REFINE_LOSS_CAUCHY)
+            loss = new ceres::CauchyLoss(s.lossScale);
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidual, 2, 6>(new PointResidual{P[i], p[i], &cam}),
+                                 loss, x);
+    }
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = s.maxIterations;
+    options.parameter_tolerance = s.parameterTolerance;
+    options.function_tolerance = 1e-16;
+    options.gradient_tolerance = 1e-16;
+    options.num_threads = 1;
+    options.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    if (std::all_of(x, x + 6, [](double v) { return std::isfinite(v); }))
+        std::copy(x, x + 6, params);
+    return static_cast<int>(summary.iterations.size());
+}
+
+}  // namespace
+
+int refinePoseRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
+                 const RefineSettings& s, double* squaredError, bool* stopped)
+{
+    // the build of the current instruction-set row (the refinement's count does not change the row)
+    return kernelsFor(1).refine(P, p, n, cam, R, t, s, squaredError, stopped);
+}
+
+int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
+               const RefineSettings& s)
+{
+    if (s.loss != REFINE_LOSS_TRIVIAL)
+        return refineRobust(P, p, n, cam, params, s);
+    Matx33d R;
+    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
+    Vec3d t(params[3], params[4], params[5]);
+    const int iterations = refinePoseRt(P, p, n, cam, R, t, s);
+    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(static_cast<const double*>(R.val)), params);
+    for (int k = 0; k < 3; k++)
+        params[3 + k] = t[k];
+    return iterations;
+}
+
+double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, const Matx33d& R,
+                                  const Vec3d& t, bool* inFront)
+{
+    double sum = 0;
+    bool front = true;
+    for (int i = 0; i < n; i++)
+    {
+        const Vec3d X = R * P[i] + t;
+        front = front && X[2] > 0;
+        double uv[2];
+        projectCameraPoint(cam, X.val, uv);
+        const double dx = uv[0] - p[i][0], dy = uv[1] - p[i][1];
+        sum += dx * dx + dy * dy;
+    }
+    if (inFront)
+        *inFront = front;
+    return sum;
+}
+
+}}}  // namespace cv::poly4::detail

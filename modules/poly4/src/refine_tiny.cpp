@@ -1,5 +1,0 @@
-// The TinySolver refinement for the baseline instruction set.
-#define POLY4_SIMD_NAMESPACE hal_poly4_refine_baseline
-#include "simd/intrin_isa.hpp"
-#define POLY4_REFINE_TINY_NAME refineTinyBaseline
-#include "refine_tiny.impl.hpp"
