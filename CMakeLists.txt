@@ -20,14 +20,14 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2 REQUIRED)
 
+if(POLY4_BUILD_TESTS)
+  enable_testing()  # before every add_subdirectory that adds tests (python/ does)
+endif()
+
 add_subdirectory(modules/poly4)
 
 if(POLY4_BUILD_SAMPLES)
   add_subdirectory(samples)
-endif()
-
-if(POLY4_BUILD_TESTS)
-  enable_testing()
 endif()
 
 if(POLY4_BUILD_PYTHON)
@@ -39,8 +39,8 @@ if(POLY4_BUILD_PERF)
 endif()
 
 if(POLY4_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
+  add_subdirectory(benchmarks)
 endif()
 
 # find_package(opencv_poly4) for installed trees

@@ -81,7 +81,7 @@ const int registeredTag = [] {
 
 // The mean per call over kCases random problems at a given pixel noise, cycled through: the one
 // problem above shows the fast path, these show what the staged search costs on average (POLY4
-// retries where the refined pose leaves more error than the noise level allows; see pnp_poly4.cpp)
+// retries where the refined pose leaves more error than the noise level allows; see estimator/seed_search.cpp)
 constexpr int kCases = 64;
 
 void PointsNum_Algo_solvePnP_cases(benchmark::State& state, Method m, int n, bool planar, double noise)

@@ -25,10 +25,6 @@ foreach(path scalar simd128 avx2 avx512 avx512_256)
   set_tests_properties(batch_path_env_${path} PROPERTIES ENVIRONMENT "POLY4_BATCH_PATH=${path}")
 endforeach()
 
-# prints the side-by-side table of issue 2 (method x noise x median / p90 / p99)
-add_executable(poly4_accuracy_table accuracy_table.cpp noise_study.cpp)
-target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
-
 # cmake --install into a temporary prefix, then build and run a find_package(opencv_poly4) app against it
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer

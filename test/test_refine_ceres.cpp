@@ -88,7 +88,7 @@ TEST(Poly4_RefineCeres, robust_losses_resist_outliers)
 
 namespace opencv_test { namespace {
 
-// Each thread keeps its refinement buffers between calls (refine_ceres.cpp): a call's result must not
+// Each thread keeps its refinement buffers between calls (refine/refine_tiny.impl.hpp): a call's result must not
 // depend on the sizes solved before it on the same thread, nor on other threads solving at once
 TEST(Poly4_RefineCeres, results_do_not_depend_on_earlier_calls_or_other_threads)
 {

@@ -11,26 +11,15 @@ import numpy as np
 
 from . import _poly4
 
-__all__ = [
-    "SOLVEPNP_POLY4", "REFINE_LOSS_TRIVIAL", "REFINE_LOSS_HUBER", "REFINE_LOSS_CAUCHY",
-    "P4P_BATCH_AUTO", "P4P_BATCH_SCALAR", "P4P_BATCH_SIMD128", "P4P_BATCH_AVX2", "P4P_BATCH_AVX512",
-    "P4P_BATCH_AVX512_256",
+# the constants are declared once, in the extension (kConstants in python/src/poly4_module.cpp)
+globals().update(_poly4.CONSTANTS)
+
+__all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "patch_cv2", "unpatch_cv2",
 ]
-
-SOLVEPNP_POLY4 = _poly4.SOLVEPNP_POLY4
-REFINE_LOSS_TRIVIAL = _poly4.REFINE_LOSS_TRIVIAL
-REFINE_LOSS_HUBER = _poly4.REFINE_LOSS_HUBER
-REFINE_LOSS_CAUCHY = _poly4.REFINE_LOSS_CAUCHY
-P4P_BATCH_AUTO = _poly4.P4P_BATCH_AUTO
-P4P_BATCH_SCALAR = _poly4.P4P_BATCH_SCALAR
-P4P_BATCH_SIMD128 = _poly4.P4P_BATCH_SIMD128
-P4P_BATCH_AVX2 = _poly4.P4P_BATCH_AVX2
-P4P_BATCH_AVX512 = _poly4.P4P_BATCH_AVX512
-P4P_BATCH_AVX512_256 = _poly4.P4P_BATCH_AVX512_256
 
 setP4PBatchPath = _poly4.setP4PBatchPath
 getP4PBatchPath = _poly4.getP4PBatchPath

@@ -61,7 +61,7 @@ int depthOf(const py::dtype& dt)
 
 // A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
 // the contiguous array the header points into. (Handles are py::object, not py::array: a default
-// py::array is a new empty numpy array, which cost 0.25 us per argument.)
+// py::array is a new empty numpy array, a cost per argument.)
 cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::object& keep)
 {
     if (obj.is_none())
@@ -163,13 +163,41 @@ auto withoutGil(F f) -> decltype(f())
     return f();
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_poly4, m)
+// Every constant of the package, declared once: the extension exports them as attributes and as
+// the dict CONSTANTS, from which poly4/__init__.py takes its names and __all__ (and the test of the
+// stubs checks poly4/__init__.pyi against it).
+const struct
 {
-    m.doc() = "C++ core of the poly4 package (use the poly4 package, not this module)";
+    const char* name;
+    int value;
+} kConstants[] = {
+    {"SOLVEPNP_POLY4", cv::poly4::SOLVEPNP_POLY4},
+    {"REFINE_LOSS_TRIVIAL", cv::poly4::REFINE_LOSS_TRIVIAL},
+    {"REFINE_LOSS_HUBER", cv::poly4::REFINE_LOSS_HUBER},
+    {"REFINE_LOSS_CAUCHY", cv::poly4::REFINE_LOSS_CAUCHY},
+    {"P4P_BATCH_AUTO", cv::poly4::P4P_BATCH_AUTO},
+    {"P4P_BATCH_SCALAR", cv::poly4::P4P_BATCH_SCALAR},
+    {"P4P_BATCH_SIMD128", cv::poly4::P4P_BATCH_SIMD128},
+    {"P4P_BATCH_AVX2", cv::poly4::P4P_BATCH_AVX2},
+    {"P4P_BATCH_AVX512", cv::poly4::P4P_BATCH_AVX512},
+    {"P4P_BATCH_AVX512_256", cv::poly4::P4P_BATCH_AVX512_256},
+};
+
+void registerConstants(py::module_& m)
+{
+    py::dict constants;
+    for (const auto& c : kConstants)
+    {
+        m.attr(c.name) = c.value;
+        constants[c.name] = c.value;
+    }
+    m.attr("CONSTANTS") = constants;
+}
+
+// cv::Exception -> cv2.error, with the C++ message, as cv2 reports its own errors
+void registerErrors()
+{
     cv2Error() = py::module_::import("cv2").attr("error");
-    // cv::Exception -> cv2.error, with the C++ message, as cv2 reports its own errors
     py::register_exception_translator([](std::exception_ptr p) {
         try
         {
@@ -181,18 +209,11 @@ PYBIND11_MODULE(_poly4, m)
             raiseCv2Error(e.code, e.err, e.func, e.file, e.line, e.what());
         }
     });
+}
 
-    m.attr("SOLVEPNP_POLY4") = static_cast<int>(cv::poly4::SOLVEPNP_POLY4);
-    m.attr("REFINE_LOSS_TRIVIAL") = static_cast<int>(cv::poly4::REFINE_LOSS_TRIVIAL);
-    m.attr("REFINE_LOSS_HUBER") = static_cast<int>(cv::poly4::REFINE_LOSS_HUBER);
-    m.attr("REFINE_LOSS_CAUCHY") = static_cast<int>(cv::poly4::REFINE_LOSS_CAUCHY);
-    m.attr("P4P_BATCH_AUTO") = static_cast<int>(cv::poly4::P4P_BATCH_AUTO);
-    m.attr("P4P_BATCH_SCALAR") = static_cast<int>(cv::poly4::P4P_BATCH_SCALAR);
-    m.attr("P4P_BATCH_SIMD128") = static_cast<int>(cv::poly4::P4P_BATCH_SIMD128);
-    m.attr("P4P_BATCH_AVX2") = static_cast<int>(cv::poly4::P4P_BATCH_AVX2);
-    m.attr("P4P_BATCH_AVX512") = static_cast<int>(cv::poly4::P4P_BATCH_AVX512);
-    m.attr("P4P_BATCH_AVX512_256") = static_cast<int>(cv::poly4::P4P_BATCH_AVX512_256);
-
+// solvePnP and solvePnPGeneric with SOLVEPNP_POLY4 (poly4/__init__.py routes the other flags to cv2)
+void registerPnP(py::module_& m)
+{
     m.def(
         "solvePnP",
         [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
@@ -235,7 +256,10 @@ PYBIND11_MODULE(_poly4, m)
         },
         py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
         py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
+}
 
+void registerRefine(py::module_& m)
+{
     m.def(
         "solvePnPRefineCeres",
         [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, int type, int maxCount,
@@ -249,7 +273,11 @@ PYBIND11_MODULE(_poly4, m)
             });
             return py::make_tuple(matToArray(rv), matToArray(tv));
         });
+}
 
+// the batch core: solveP4PBatch, p4pBatchPoses, and the choice of instruction-set path
+void registerBatch(py::module_& m)
+{
     m.def(
         "solveP4PBatch",
         [](py::handle o, py::handle l, int solutions, int polish, double minCosine) {
@@ -298,7 +326,16 @@ PYBIND11_MODULE(_poly4, m)
         return py::make_tuple(count, matToArray(T), valid);
     });
 
-    // for python/benchmarks: the same C++ call repeated in C++, so that the binding's own cost shows
+    m.def("setP4PBatchPath", &cv::poly4::setP4PBatchPath);
+    m.def("getP4PBatchPath", &cv::poly4::getP4PBatchPath, py::arg("batchSize") = INT_MAX);
+    m.def("getRequestedP4PBatchPath", &cv::poly4::getRequestedP4PBatchPath);
+    m.def("isP4PBatchPathSupported", &cv::poly4::isP4PBatchPathSupported);
+    m.def("p4pBatchPathName", [](int p) { return std::string(cv::poly4::p4pBatchPathName(p)); });
+}
+
+// for python/benchmarks: the same C++ call repeated in C++, so that the binding's own cost shows
+void registerBenchmarkHooks(py::module_& m)
+{
     m.def(
         "_cppSolvePnPSeconds",
         [](py::handle o, py::handle i, py::handle k, py::handle d, int flags, int repeats) {
@@ -309,10 +346,17 @@ PYBIND11_MODULE(_poly4, m)
                 cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, rv, tv, false, flags);
             return static_cast<double>(cv::getTickCount() - start) / cv::getTickFrequency() / repeats;
         });
+}
 
-    m.def("setP4PBatchPath", &cv::poly4::setP4PBatchPath);
-    m.def("getP4PBatchPath", &cv::poly4::getP4PBatchPath, py::arg("batchSize") = INT_MAX);
-    m.def("getRequestedP4PBatchPath", &cv::poly4::getRequestedP4PBatchPath);
-    m.def("isP4PBatchPathSupported", &cv::poly4::isP4PBatchPathSupported);
-    m.def("p4pBatchPathName", [](int p) { return std::string(cv::poly4::p4pBatchPathName(p)); });
+}  // namespace
+
+PYBIND11_MODULE(_poly4, m)
+{
+    m.doc() = "C++ core of the poly4 package (use the poly4 package, not this module)";
+    registerErrors();
+    registerConstants(m);
+    registerPnP(m);
+    registerRefine(m);
+    registerBatch(m);
+    registerBenchmarkHooks(m);
 }

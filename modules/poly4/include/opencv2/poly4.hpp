@@ -8,11 +8,11 @@
 #include "opencv2/poly4/batch.hpp"
 
 /**
-@defgroup poly4 Polynomial perspective-4-point pose (SOLVEPNP_POLY4)
+@defgroup poly4 Polynomial pose solvers (SOLVEPNP_POLY4)
 
-The perspective-4-point solver of D. Lehavi and B. Osserman, "A polynomial formula for the perspective
-four points problem" (2025), behind the calling conventions of cv::solvePnP, cv::solvePnPGeneric and a
-Ceres Levenberg-Marquardt refinement.
+The perspective-4-point solver of D. Lehavi and B. Osserman @cite LehaviOsserman2025 behind the
+calling conventions of cv::solvePnP and cv::solvePnPGeneric, with a Ceres Levenberg-Marquardt
+refinement. Absolute orientation is Horn's @cite Horn1987. The references are in doc/poly4.bib.
 
 How a pose is computed for SOLVEPNP_POLY4:
  1. image points are undistorted to normalized rays (by Newton's method on OpenCV's distortion model;
@@ -27,8 +27,9 @@ How a pose is computed for SOLVEPNP_POLY4:
  4. the candidate poses are ranked by reprojection error and the best is refined by Levenberg-Marquardt
     (ceres::TinySolver, analytic Jacobian) on the pixel reprojection error with the full distortion
     model; for a planar object each refined pose also seeds its mirror image (the two-fold ambiguity);
- 5. while the best refined pose is off by more than 0.5 px (and n <= 6), the next seeds are refined,
-    then the best 8 root combinations of every tuple are tried: the local minima of few-point problems.
+ 5. for n <= 6, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
+    degrees of freedom left) is above 1 px, the other seeds are refined; above 2 px, the best 8 root
+    combinations of every tuple are tried: the local minima of few-point problems.
 With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
 step 4, ranked on up to 64 of the points and refined on all of them.
 

@@ -20,8 +20,8 @@ std::string describe(const Mat& m)
 
 // The numbers of the commonest layouts, read through the InputArray's object itself: a vector of
 // points (vector<Point3d>, vector<Point2f> ...) or a continuous 2-D Mat of N x D (1 channel) or 1 x N /
-// N x 1 (D channels), of CV_32F or CV_64F. (getMat, checkVector and the Mat header's reference count
-// were a tenth of a 4-point call.) False for anything else, empty arrays included: the general path
+// N x 1 (D channels), of CV_32F or CV_64F, without getMat, checkVector or a Mat header (whose
+// reference count is a cost a small call notices). False for anything else, empty arrays included: the general path
 // reads those, or names what is wrong with them.
 template <int D>
 bool viewNumbers(InputArray arr, const void*& data, int& n, int& depth)
@@ -36,7 +36,7 @@ bool viewNumbers(InputArray arr, const void*& data, int& n, int& depth)
         // (how OpenCV itself reads a vector of any element type: as bytes)
         const std::vector<uchar>& v = *static_cast<const std::vector<uchar>*>(arr.getObj());
         depth = CV_MAT_DEPTH(type);
-        // (divisions by constants: a division by the run-time element size was a tenth of this function)
+        // (divisions by constants, not by the run-time element size: an integer division is slow)
         n = static_cast<int>(depth == CV_64F ? v.size() / (8 * D) : v.size() / (4 * D));
         data = v.data();
         return n > 0;

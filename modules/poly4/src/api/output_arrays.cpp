@@ -61,8 +61,8 @@ static void store3(Mat& m, int depth, const double v[3])
 }
 
 // cv::solvePnP's output convention: the depth of a preallocated output kept, CV_64F otherwise, a 3x1
-// vector (Mat::convertTo's semantics, written directly for the two floating-point depths: the
-// convertTo pair cost a tenth of a 4-point call)
+// vector (Mat::convertTo's semantics, written directly for the two floating-point depths, which
+// spares a small call two conversions)
 void writeVector3(OutputArray dst, const double v[3])
 {
     // a plain Mat (the usual output), written through its own header: no Mat made and released

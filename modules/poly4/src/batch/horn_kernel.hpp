@@ -1,6 +1,6 @@
 // Internal: Horn's absolute orientation for many 4-point pairs, one kernel per instruction set.
 //
-// Kept free of OpenCV headers on purpose, like p4p_batch_kernel.hpp (the per-instruction-set
+// Kept free of OpenCV headers on purpose, like batch/p4p_kernel.hpp (the per-instruction-set
 // translation units include it).
 #ifndef OPENCV_POLY4_HORN_BATCH_KERNEL_HPP
 #define OPENCV_POLY4_HORN_BATCH_KERNEL_HPP

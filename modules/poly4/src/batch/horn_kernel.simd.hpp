@@ -1,9 +1,9 @@
-// Horn's absolute orientation for 4-point pairs, lane-wise: the steps of absolute_orientation.cpp
+// Horn's absolute orientation for 4-point pairs, lane-wise: the steps of geometry/absolute_orientation.cpp
 // (the largest eigenvalue of N by Newton's method on its characteristic polynomial, the quaternion
 // from a column of the adjugate of N - lambda I), with masks where the scalar code branches. A lane
 // whose adjugate is ill-conditioned (the scalar code's Eigen fallback) is reported, not solved.
-// Included by p4p_batch_<isa>.cpp after p4p_batch_kernel.simd.hpp, whose lane helpers it uses; that
-// file defines POLY4_HORN_KERNEL_NAME. See horn_batch_kernel.hpp for the interface.
+// Included by batch/kernels_<isa>.cpp after batch/p4p_kernel.simd.hpp, whose lane helpers it uses; that
+// file defines POLY4_HORN_KERNEL_NAME. See batch/horn_kernel.hpp for the interface.
 #include "batch/horn_kernel.hpp"
 #include "batch/simd/lane_mask.hpp"
 

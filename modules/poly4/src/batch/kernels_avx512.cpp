@@ -8,5 +8,5 @@
 #define POLY4_HORN_KERNEL_NAME hornBatchKernelAvx512
 #include "batch/horn_kernel.simd.hpp"
 #else
-#error "p4p_batch_avx512.cpp needs its instruction set: check the flags CMake gives it"
+#error "kernels_avx512.cpp needs its instruction set: check the flags CMake gives it"
 #endif

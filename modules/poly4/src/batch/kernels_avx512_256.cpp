@@ -1,7 +1,7 @@
 // The batch P4P and Horn kernels at 4 lanes on an AVX-512 CPU: universal intrinsics at 256 bits (as the
 // AVX2 unit), compiled with AVX-512 F/CD/BW/DQ/VL, so that the compiler has 32 vector registers instead
 // of 16 (the AVX2 kernel spills) and the reciprocal takes the 14-bit estimate. AUTO's choice for up to
-// 4 tuples, solvePnP's case, on such a CPU: one 4-lane block 423 -> 377 ns. CMake gives this file the flags.
+// 4 tuples, solvePnP's case, on such a CPU (doc/benchmarks.md). CMake gives this file the flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_avx512_256
 #define POLY4_SIMD_256  // (intrin_isa.hpp: 256-bit universal intrinsics despite the AVX-512 flags)
 #include "batch/simd/intrin_isa.hpp"
@@ -12,5 +12,5 @@
 #define POLY4_HORN_KERNEL_NAME hornBatchKernelAvx512x256
 #include "batch/horn_kernel.simd.hpp"
 #else
-#error "p4p_batch_avx512_256.cpp needs its instruction set: check the flags CMake gives it"
+#error "kernels_avx512_256.cpp needs its instruction set: check the flags CMake gives it"
 #endif

@@ -8,5 +8,5 @@
 #define POLY4_HORN_KERNEL_NAME hornBatchKernelSimd128
 #include "batch/horn_kernel.simd.hpp"
 #else
-#error "p4p_batch_simd128.cpp needs its instruction set: check the flags CMake gives it"
+#error "kernels_simd128.cpp needs its instruction set: check the flags CMake gives it"
 #endif

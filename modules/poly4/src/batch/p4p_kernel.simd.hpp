@@ -1,8 +1,8 @@
 // The batch P4P kernel, written once in universal intrinsics (double precision, one 4-tuple per
-// lane, structure of arrays) and compiled once per instruction set by p4p_batch_<isa>.cpp, which
-// define POLY4_SIMD_NAMESPACE and POLY4_KERNEL_NAME and include simd/intrin_isa.hpp first.
+// lane, structure of arrays) and compiled once per instruction set by batch/kernels_<isa>.cpp, which
+// define POLY4_SIMD_NAMESPACE and POLY4_KERNEL_NAME and include batch/simd/intrin_isa.hpp first.
 // Every per-lane decision (root choice among the 16 combinations, polish steps, validity) is a
-// mask and v_select: no branch depends on a lane. See p4p_batch_kernel.hpp for what it computes.
+// mask and v_select: no branch depends on a lane. See batch/p4p_kernel.hpp for what it computes.
 #include "batch/p4p_kernel.hpp"
 #include "solvers/lehavi_osserman/scalar_ops.hpp"
 #include "batch/simd/lane_mask.hpp"
@@ -63,8 +63,7 @@ constexpr int kBlocksInFlight = 2;
 
 inline V vset(double v) { return vx_setall_f64(v); }
 // 1 / x. AVX-512: the 14-bit estimate and two Newton steps (within 2 ulp, so the paths still agree to
-// 1e-12). A 512-bit division blocks the divider for 16 cycles; the kernel's thirteen per block were
-// 2.6 ns of its 61.6 per tuple. 0 and infinity give NaN instead of infinity and 0: every such lane is
+// 1e-12). A 512-bit division blocks the divider for 16 cycles, and the kernel has thirteen per block. 0 and infinity give NaN instead of infinity and 0: every such lane is
 // already one the kernel drops (a zero length, scale or pivot), or one whose NaN root v_max turns into
 // 0 as it turns an infinite root into infinity. (AVX2 has no double-precision estimate; AVX-512VL has
 // it at 256 bits.)

@@ -14,8 +14,7 @@ ObjectShape objectShape(const Vec3d* P, int n)
     for (int i = 0; i < n; i++)
         shape.centre += P[i];
     shape.centre *= 1.0 / n;
-    // the scatter matrix in six independent sums (a 3x3 Eigen accumulation was one long dependency
-    // chain: 15 ns a point)
+    // the scatter matrix in six independent sums (a 3x3 accumulation would be one long dependency chain)
     double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
     for (int i = 0; i < n; i++)
     {
@@ -42,8 +41,7 @@ ObjectShape objectShape(const Vec3d* P, int n)
     // polynomial is concave and increasing on [0, w0] (w0 <= tr / 3), so the steps approach w0 from
     // below and never pass it; for a planar set w0 is far below w1, which makes the first step nearly
     // exact (a nearly collinear one takes a few more). Then w1, w2 from the quadratic left, the normal as
-    // the null vector of S - w0 I. (Eigen's closed form goes through acos and cos: 100 ns of a 2 us
-    // planar 4-point call.)
+    // the null vector of S - w0 I. (Eigen's closed form goes through acos and cos, which cost more.)
     double w0 = 0;
     for (int it = 0; it < 20 && m2 > 0; it++)
     {
@@ -228,7 +226,7 @@ void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCent
     Matx33d Q = Matx33d::eye();
     if (cs > -1 + 1e-12)
     {
-        // [a]_x^2 = a a^T - |a|^2 I, written out (the Matx products were 3% of a tag call)
+        // [a]_x^2 = a a^T - |a|^2 I, written out (cheaper than the Matx products)
         const double k = 1 / (1 + cs), a2 = a.dot(a);
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)

@@ -16,9 +16,9 @@ inline Matx33d rotationOf(const double rvec[3])
 }
 
 //! the rotation vector of R: from its skew part v = 2 sin(theta) axis and its trace 1 + 2 cos(theta)
-//! while theta is below 148 degrees (cos theta > -0.85; no quaternion on the way: a 4-point call 6 ns
-//! shorter), through Ceres' quaternion route beyond, where the skew part vanishes; the two agree to
-//! 2e-15 over 2M rotations
+//! while theta is below 148 degrees (cos theta > -0.85; no quaternion on the way), through Ceres'
+//! quaternion route beyond, where the skew part vanishes and loses precision; the two agree to
+//! rounding (a test covers every angle, both sides of the switch)
 inline void rotationVectorOf(const Matx33d& R, double rvec[3])
 {
     const double v[3] = {R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)};

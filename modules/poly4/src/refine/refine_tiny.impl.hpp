@@ -1,12 +1,12 @@
 // ceres::TinySolver on the pose, the refinement of SOLVEPNP_POLY4: included by refine_tiny.cpp
 // (baseline instruction set) and refine_tiny_avx2.cpp (AVX2 + FMA, chosen at run time), which define
-// POLY4_REFINE_TINY_NAME, the entry point's name, and include simd/intrin_isa.hpp first (the
+// POLY4_REFINE_TINY_NAME, the entry point's name, and include batch/simd/intrin_isa.hpp first (the
 // functor's per-point loop runs in universal intrinsics for an undistorted camera).
 //
 // Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this
 // threshold. TinySolver's J^T J of the 2n x 6 Jacobian is 36 dot products of contiguous columns,
-// which the coefficient-based product vectorizes without packing: several times faster for 4 points,
-// and at n = 1000 solvePnP took 177 us through GEMM against 148 us. So: never GEMM here. Only the
+// which the coefficient-based product vectorizes without packing, faster at every n measured
+// (doc/benchmarks.md). So: never GEMM here. Only the
 // two units including this file instantiate TinySolver's products.
 #define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 1000000000
 #include "precomp.hpp"
@@ -16,7 +16,7 @@
 
 // TinySolver's normal equations for 4 points, J^T J and J^T r of its 8 x 6 column-major Jacobian
 // (and any A^T B, A^T b of those shapes), in the AVX2 unit. Eigen makes each entry a dot product of
-// two columns with its own horizontal sum: ~10 instructions an entry, 7% of a 4-point refinement.
+// two columns with its own horizontal sum (about ten instructions an entry).
 // Here the column products are summed four at a time. (Eigen's products of these types, specialized
 // in this unit only: its Eigen is renamed, see refine_tiny_avx2.cpp.)
 #if defined(__AVX2__) && defined(__FMA__)
@@ -142,8 +142,7 @@ int projectPointLanes(const Vec3d* P, const Vec2d* p, int n, const double R[3][3
 
 // All points in one functor with an analytic Jacobian, for ceres::TinySolver. The parameters are
 // x = (w, t) with R = cay(w) R0 about the starting rotation R0, cay the Cayley map of the rotation
-// vector's rational form (no trigonometry: the exponential map's sincos per evaluation was 4% of a
-// 4-point call), so the rotation Jacobian is -[R P]_x J(w) with J the Cayley map's left Jacobian;
+// vector's rational form (no trigonometry: the exponential map needs a sincos per evaluation), so the rotation Jacobian is -[R P]_x J(w) with J the Cayley map's left Jacobian;
 // the distortion's 2x2 Jacobian comes from a Jet<double, 2> pass through the same camera model the
 // residual uses.
 template <int NR>
@@ -236,7 +235,7 @@ private:
         const bool distorted = cam->distorted;
         int first = 0;
 #if CV_SIMD && CV_SIMD_64F
-        // (4 points too: once the LDL^T solve was unrolled, the lanes made a 4-point tag call 2.67 -> 2.54 us)
+        // (4 points too: the lanes pay off from one block of points on)
         if (!distorted)
         {
             const double tv[3] = {t0, t1, t2};
@@ -313,9 +312,9 @@ public:
 // TinySolver's linear solver for its damped 6x6 normal equations N = [A B; B^T C] (A the rotation
 // block, C the translation block), which are symmetric positive definite: block elimination with the
 // Schur complement S = C - B^T A^-1 B, each 3x3 inverse by its adjugate. Its two divisions are a short
-// chain where the six pivots of an LDL^T were a long one (pivot, division, next column); a 4-point
-// solvePnP makes two to five solves, and the tag call went 2.21 -> 2.10 us (2.02 -> 1.99 with the late
-// scaling below). A matrix that is not positive definite (a non-positive leading minor of A or of S)
+// chain where the six pivots of an LDL^T are a long one (pivot, division, next column), and a 4-point
+// solvePnP makes two to five solves; the inverses are scaled late, so that the products after each
+// adjugate do not wait for its division. A matrix that is not positive definite (a non-positive leading minor of A or of S)
 // gives a NaN step, which TinySolver rejects, raising the damping. (Eigen's LDLT with pivoting, and LLT,
 // cost more again.)
 class NormalEquationsSchur

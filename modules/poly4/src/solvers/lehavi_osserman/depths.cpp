@@ -7,7 +7,7 @@ namespace cv { namespace poly4 { namespace lehavi_osserman {
 
 namespace {
 
-const double kTinyStep = 1e-6;  // relative step (2-norms) always taken by the polish (p4p_batch_kernel.simd.hpp too)
+const double kTinyStep = 1e-6;  // relative step (2-norms) always taken by the polish (batch/p4p_kernel.simd.hpp too)
 
 // Both roots of X2 x^2 + X1 x + X0 in the cancellation-free form; a negative discriminant (noise)
 // is clamped to a double root, a vanishing leading coefficient gives the linear root twice.
@@ -56,7 +56,7 @@ void polishDepths(const Invariants& inv, double z[4], int iterations)
                 JtJ(a, b) = JtJ(b, a) = s;
             }
         }
-        // a little damping, relative to each diagonal entry (p4p_batch_kernel.simd.hpp too): near-singular
+        // a little damping, relative to each diagonal entry (batch/p4p_kernel.simd.hpp too): near-singular
         // J^T J stay positive definite, and both solvers take the step
         for (int a = 0; a < 4; a++)
             JtJ(a, a) *= 1 + 1e-12;

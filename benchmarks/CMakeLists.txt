@@ -1,0 +1,6 @@
+# Programs that print studies rather than test anything. poly4_accuracy_table prints POLY4 beside
+# OpenCV's solvers on the same noisy cases (method x noise x median / p90 / p99), on the noise study
+# that test/test_noise_comparison.cpp asserts on.
+add_executable(poly4_accuracy_table accuracy_table.cpp ${PROJECT_SOURCE_DIR}/test/noise_study.cpp)
+target_include_directories(poly4_accuracy_table PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
