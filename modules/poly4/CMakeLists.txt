@@ -5,12 +5,15 @@ set(POLY4_SOURCES
   src/api/solvepnp.cpp
   src/api/output_arrays.cpp
   src/api/input_checks.cpp
+  src/api/solvepnp_ransac.cpp
   src/api/batch_api.cpp
   src/estimator/seed_subsets.cpp
   src/estimator/seed_batch.cpp
   src/estimator/pnp_estimator.cpp
   src/estimator/minima.cpp
   src/estimator/seed_search.cpp
+  src/estimator/seed_families.cpp
+  src/estimator/ransac.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp

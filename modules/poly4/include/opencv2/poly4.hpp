@@ -94,6 +94,74 @@ CV_EXPORTS_W int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints
                                  InputArray rvec = noArray(), InputArray tvec = noArray(),
                                  OutputArray reprojectionError = noArray());
 
+/** @brief The parameters of the SOLVEPNP_POLY4 RANSAC (solvePnPRansac with RansacParams). The defaults
+work without tuning; threshold, confidence and maxIterations mean what they mean for cv::solvePnPRansac.
+
+The sampling follows §4 of Lehavi-Osserman: each hypothesis comes from a *family* of seeds, a random
+triple of correspondences with `seedsPerFamily` random fourth ones, all solved at once by the batch
+core. A seed whose residual of equations (4) exceeds seedRejection * (threshold / f) * (depth / size)
+is dropped before any pose is computed (f the mean focal length in pixels, depth the seed's mean camera
+distance, size the RMS distance between its object points: the residual is dimensionless and scales
+with the angular error times depth over size). Surviving seeds of a family whose depths of the shared
+triple agree within unitingTolerance * (threshold / f) * (depth / size) (relative) are united: one
+pose by Horn from all their points. A family whose seeds do not unite still gives the pose of its best
+seed. */
+struct CV_EXPORTS_W_SIMPLE RansacParams
+{
+    CV_WRAP RansacParams() {}
+    CV_PROP_RW double threshold = 8.0;          //!< inlier threshold, pixels (reprojection error)
+    CV_PROP_RW double confidence = 0.99;        //!< in (0, 1): adaptive termination
+    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seed families)
+    CV_PROP_RW int randomSeed = 0x506f6c34;     //!< the result is a function of the input and this seed
+    CV_PROP_RW int seedsPerFamily = 4;          //!< fourth correspondences per random triple (1..16)
+    CV_PROP_RW double seedRejection = 3.0;      //!< see above; <= 0: no rejection by the residual of (4)
+    CV_PROP_RW double unitingTolerance = 3.0;   //!< see above; <= 0: no uniting (each seed its own pose)
+    CV_PROP_RW bool localOptimization = true;   //!< refine each new best hypothesis on its inliers (LO-RANSAC)
+    CV_PROP_RW int finalLoss = 0;               //!< a RefineLoss for the final refinement on the inliers
+    CV_PROP_RW double finalLossScale = 1.0;     //!< its scale, pixels (Huber, Cauchy)
+};
+
+//! What one SOLVEPNP_POLY4 RANSAC call did (solvePnPRansac with RansacParams).
+struct CV_EXPORTS_W_SIMPLE RansacStats
+{
+    CV_WRAP RansacStats() {}
+    CV_PROP_RW int iterations = 0;     //!< hypotheses (seed families) drawn
+    CV_PROP_RW int seedsDrawn = 0;     //!< 4-point seeds solved by the batch core
+    CV_PROP_RW int seedsRejected = 0;  //!< dropped by the residual of (4) (or invalid) before any pose
+    CV_PROP_RW int seedsUnited = 0;    //!< seeds that joined another seed of their family
+    CV_PROP_RW int poses = 0;          //!< poses computed by Horn
+    CV_PROP_RW int posesScored = 0;    //!< poses scored over every point (the others stopped early)
+    CV_PROP_RW int inliers = 0;        //!< inliers of the returned pose
+};
+
+/** @brief Finds an object pose from 3D-2D correspondences with outliers; a drop-in for cv::solvePnPRansac.
+
+The same arguments, defaults and outputs as cv::solvePnPRansac: inliers gets the indices of the points
+whose reprojection error at the returned pose is below reprojectionError, as an Nx1 CV_32S array.
+With flags = SOLVEPNP_POLY4 the POLY4 RANSAC runs (RansacParams with the threshold, confidence and
+iterationsCount given here, which is an upper bound on the hypotheses: adaptive termination stops
+earlier); any other flag calls cv::solvePnPRansac unchanged. With useExtrinsicGuess the given pose is
+scored as the first hypothesis. Returns false (outputs untouched) when no hypothesis has 4 inliers or
+more. Bad input raises cv::Exception: the solvePnP checks, iterationsCount <= 0, reprojectionError
+<= 0 or NaN, confidence outside (0, 1), an inliers output that cannot hold CV_32S.
+*/
+CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                 InputArray distCoeffs, OutputArray rvec, OutputArray tvec,
+                                 bool useExtrinsicGuess = false, int iterationsCount = 100,
+                                 float reprojectionError = 8.0, double confidence = 0.99,
+                                 OutputArray inliers = noArray(), int flags = cv::SOLVEPNP_ITERATIVE);
+
+//! cv::solvePnPRansac's USAC overload, forwarded to OpenCV unchanged (USAC_DEFAULT, USAC_MAGSAC, ...).
+CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputOutputArray cameraMatrix,
+                                 InputArray distCoeffs, OutputArray rvec, OutputArray tvec, OutputArray inliers,
+                                 const UsacParams& params = UsacParams());
+
+/** @brief The SOLVEPNP_POLY4 RANSAC with all of its parameters, and (optionally) what it did.
+Deterministic for a given params.randomSeed; safe to call from several threads at once. */
+CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                 InputArray distCoeffs, OutputArray rvec, OutputArray tvec, OutputArray inliers,
+                                 const RansacParams& params, CV_OUT RansacStats* stats = nullptr);
+
 /** @brief Levenberg-Marquardt refinement of a pose in Ceres, on the pixel reprojection error with
 OpenCV's distortion model; the counterpart of cv::solvePnPRefineLM.
 

@@ -84,41 +84,58 @@ void PnPEstimator::scoreSeeds(const SeedBatch& batch, int begin, int end, int ra
     }
 }
 
-double PnPEstimator::msacCost(const Matx33d& R, const Vec3d& t, double threshold2, double bound, const int* indices,
-                              int count) const
+double PnPEstimator::msacCost(const Matx33d& R, const Vec3d& t, double threshold2, const int* order, double bound,
+                              int* inliers) const
 {
-    if (count < 0)
-        count = n_;
     double cost = 0;
-    for (int k = 0; k < count; k++)
+    int below = 0, checkpoint = 16;
+    const double perPoint = bound / n_, spread = 1.5 * threshold2;  // 3 standard deviations of threshold2 / 2
+    for (int k = 0; k < n_; k++)
     {
-        const int i = indices ? indices[k] : k;
+        const int i = order[k];
         const Vec3d X = R * P_[i] + t;
         double e2 = threshold2;
         if (X[2] > 0)
         {
             const double iz = 1.0 / X[2];
             const double dx = cam_.fx * (X[0] * iz - xy_[i][0]), dy = cam_.fy * (X[1] * iz - xy_[i][1]);
-            e2 = std::min(dx * dx + dy * dy, threshold2);
+            const double d2 = dx * dx + dy * dy;
+            below += d2 < threshold2 ? 1 : 0;
+            e2 = d2 < threshold2 ? d2 : threshold2;  // (NaN: threshold2)
         }
         cost += e2;
-        if (cost > bound)
-            return cost;
+        if (k + 1 == checkpoint)
+        {
+            if (cost > perPoint * checkpoint + spread * std::sqrt(static_cast<double>(checkpoint)))
+                return HUGE_VAL;
+            checkpoint *= 2;
+        }
     }
+    if (inliers)
+        *inliers = below;
     return cost;
 }
 
-void PnPEstimator::inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out) const
+void PnPEstimator::inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out,
+                           std::vector<double>* errors) const
 {
     out.clear();
+    if (errors)
+        errors->clear();
     for (int i = 0; i < n_; i++)
     {
         const Vec3d X = R * P_[i] + t;
         if (!(X[2] > 0))
             continue;
-        const double dx = cam_.fx * (X[0] / X[2] - xy_[i][0]), dy = cam_.fy * (X[1] / X[2] - xy_[i][1]);
-        if (dx * dx + dy * dy < threshold2)
+        double uv[2];
+        projectCameraPoint(cam_, X.val, uv);
+        const double dx = uv[0] - p_[i][0], dy = uv[1] - p_[i][1], e2 = dx * dx + dy * dy;
+        if (e2 < threshold2)
+        {
             out.push_back(i);
+            if (errors)
+                errors->push_back(std::sqrt(e2));
+        }
     }
 }
 

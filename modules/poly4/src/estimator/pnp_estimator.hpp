@@ -56,15 +56,18 @@ public:
     void scoreSeeds(const SeedBatch& batch, int begin, int end, int rankingPoints, Scratch<ScoredPose>& out) const;
 
     /** score, for RANSAC: the truncated (MSAC) cost sum_i min(e_i^2, threshold2) of the squared
-    undistorted-pixel errors over the points `indices` (all when null), stopping as soon as it
-    exceeds `bound` (the result is then > bound, not the full sum). A point behind the camera costs
-    threshold2. */
-    double msacCost(const Matx33d& R, const Vec3d& t, double threshold2, double bound, const int* indices = nullptr,
-                    int count = -1) const;
+    undistorted-pixel errors over the n points in the order `order`, or +inf as soon as a prefix of k
+    points (k = 16, 32, 64, ...) costs more than k / n of `bound` plus three standard deviations of a
+    sum of k per-point costs (at most threshold2 / 2 each): a hypothesis that cannot beat the bound
+    stops after a few points. A point behind the camera costs threshold2. `inliers` (if given) gets
+    the number of points below the threshold when the sum is complete. */
+    double msacCost(const Matx33d& R, const Vec3d& t, double threshold2, const int* order, double bound,
+                    int* inliers = nullptr) const;
 
-    //! The indices of the points whose squared undistorted-pixel error is below threshold2 and that
-    //! are in front of the camera.
-    void inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out) const;
+    //! The indices of the points in front of the camera whose squared reprojection error (pixels, the
+    //! full camera model, as cv::solvePnPRansac measures it) is below threshold2, and those errors.
+    void inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out,
+                 std::vector<double>* errors = nullptr) const;
 
     //! score over every point with the full camera model (distorted pixels); see reprojectionSquaredError
     double squaredError(const Matx33d& R, const Vec3d& t, bool* inFront = nullptr) const;

@@ -1,0 +1,104 @@
+// solvePnPRansac: the flag dispatch (SOLVEPNP_POLY4 here, every other flag and the USAC overload to
+// OpenCV), the checks of the RANSAC parameters, and cv::solvePnPRansac's output conventions.
+#include "precomp.hpp"
+#include "api/input_checks.hpp"
+#include "api/output_arrays.hpp"
+#include "estimator/ransac.hpp"
+#include "geometry/rotation.hpp"
+
+namespace cv { namespace poly4 {
+
+namespace {
+
+const char* const kFunc = "poly4::solvePnPRansac";
+
+void checkParams(const RansacParams& p)
+{
+    if (!(p.threshold > 0) || !std::isfinite(p.threshold))
+        CV_Error_(Error::StsOutOfRange, ("%s: reprojectionError (threshold) must be a positive number of pixels (got %g)",
+                                         kFunc, p.threshold));
+    if (!(p.confidence > 0 && p.confidence < 1))
+        CV_Error_(Error::StsOutOfRange, ("%s: confidence must be in (0, 1) (got %g)", kFunc, p.confidence));
+    if (p.maxIterations <= 0)
+        CV_Error_(Error::StsOutOfRange, ("%s: iterationsCount (maxIterations) must be positive (got %d)", kFunc,
+                                         p.maxIterations));
+    if (p.seedsPerFamily < 1 || p.seedsPerFamily > 16)
+        CV_Error_(Error::StsOutOfRange, ("%s: seedsPerFamily must be in 1..16 (got %d)", kFunc, p.seedsPerFamily));
+    if (std::isnan(p.seedRejection) || std::isnan(p.unitingTolerance))
+        CV_Error_(Error::StsOutOfRange, ("%s: seedRejection and unitingTolerance must be numbers (<= 0: off)", kFunc));
+    if (p.finalLoss != REFINE_LOSS_TRIVIAL && p.finalLoss != REFINE_LOSS_HUBER && p.finalLoss != REFINE_LOSS_CAUCHY)
+        CV_Error_(Error::StsBadArg, ("%s: finalLoss must be a RefineLoss (got %d)", kFunc, p.finalLoss));
+    if (p.finalLoss != REFINE_LOSS_TRIVIAL && !(p.finalLossScale > 0 && std::isfinite(p.finalLossScale)))
+        CV_Error_(Error::StsOutOfRange, ("%s: finalLossScale must be a positive number of pixels (got %g)", kFunc,
+                                         p.finalLossScale));
+}
+
+void checkInliersOutput(OutputArray inliers)
+{
+    if (inliers.needed() && inliers.fixedType() && inliers.type() != CV_32SC1)
+        CV_Error_(Error::StsUnsupportedFormat, ("%s: inliers must be able to hold CV_32SC1 indices (its fixed type is %s)",
+                                                kFunc, typeToString(inliers.type()).c_str()));
+}
+
+bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+               OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, OutputArray inliers,
+               const RansacParams& params, RansacStats* stats)
+{
+    checkParams(params);
+    checkInliersOutput(inliers);
+    detail::PnPInput input;
+    detail::readPnPInput(kFunc, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
+    double guess[6];
+    if (useExtrinsicGuess)
+        detail::readPose(kFunc, rvec, tvec, guess);
+    detail::RansacOutcome outcome;
+    detail::ransacPoly4(input, params, useExtrinsicGuess ? guess : nullptr, outcome);
+    if (stats)
+        *stats = outcome.stats;
+    if (!outcome.found)
+    {
+        if (inliers.needed())
+            inliers.release();
+        return false;
+    }
+    double pose[6];
+    detail::toParams(outcome.R, outcome.t, pose);
+    detail::writeVector3(rvec, pose);
+    detail::writeVector3(tvec, pose + 3);
+    if (inliers.needed())
+        Mat(outcome.inliers, false).copyTo(inliers);
+    return true;
+}
+
+}  // namespace
+
+bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                    OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, int iterationsCount,
+                    float reprojectionError, double confidence, OutputArray inliers, int flags)
+{
+    if (flags != SOLVEPNP_POLY4)
+        return cv::solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess,
+                                  iterationsCount, reprojectionError, confidence, inliers, flags);
+    RansacParams params;
+    params.threshold = reprojectionError;
+    params.confidence = confidence;
+    params.maxIterations = iterationsCount;
+    return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, inliers,
+                     params, nullptr);
+}
+
+bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputOutputArray cameraMatrix,
+                    InputArray distCoeffs, OutputArray rvec, OutputArray tvec, OutputArray inliers,
+                    const UsacParams& params)
+{
+    return cv::solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, inliers, params);
+}
+
+bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                    OutputArray rvec, OutputArray tvec, OutputArray inliers, const RansacParams& params,
+                    RansacStats* stats)
+{
+    return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, false, inliers, params, stats);
+}
+
+}}  // namespace cv::poly4

@@ -1,0 +1,255 @@
+// The RANSAC loop: families of seeds are drawn in batches (one batch-core call each), their
+// hypotheses scored by the truncated (MSAC) cost with early bail-out in a fixed random order of the
+// points; each new best is refined on its inliers (LO-RANSAC); the number of families still needed
+// follows the best inlier ratio. The final pose is refined on the inliers, then the inliers are
+// taken again at that pose.
+#include "precomp.hpp"
+#include "estimator/ransac.hpp"
+#include "estimator/seed_families.hpp"
+#include "estimator/seed_search.hpp"
+#include "geometry/rotation.hpp"
+
+#include <climits>
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+const int kFamiliesPerBatch = 16;   // families solved per batch-core call
+const int kLocalSteps = 3;          // refine-and-rescore rounds of the local optimisation
+const int kFinalRounds = 2;         // refine, take the inliers again, ...
+const int kMinInliers = 4;
+// the final refinement leaves out inliers far beyond the noise level that the inliers' median error
+// implies (2D Gaussian noise: the median error is 1.1774 sigma): kNoiseCap sigmas at most
+const double kNoiseCap = 3.5;
+const double kRayleighMedian = 1.1774;
+
+struct Best
+{
+    Matx33d R;
+    Vec3d t;
+    double cost = HUGE_VAL;
+    int inliers = 0;
+};
+
+class RansacDriver
+{
+public:
+    RansacDriver(const PnPEstimator& problem, const RansacParams& params, RansacStats& stats)
+        : problem_(problem), params_(params), stats_(stats), thr2_(params.threshold * params.threshold),
+          rng_(static_cast<uint64>(static_cast<uint32_t>(params.randomSeed)) ^ 0x9E3779B97F4A7C15ULL)
+    {
+        order_.resize(problem.size());
+        for (int i = 0; i < problem.size(); i++)
+            order_[i] = i;
+        for (int i = problem.size() - 1; i > 0; i--)  // Fisher-Yates with the call's own generator
+            std::swap(order_[i], order_[rng_.uniform(0, i + 1)]);
+    }
+
+    void consider(const Matx33d& R, const Vec3d& t);
+    void sample(const std::vector<int>& pool);
+    bool finish(RansacOutcome& out);
+
+private:
+    //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
+    int familiesNeeded() const;
+    void localOptimize();
+    //! refine (R, t) on the points `used`, with the trivial loss or the final robust loss
+    void refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool finalLoss) const;
+
+    const PnPEstimator& problem_;
+    const RansacParams& params_;
+    RansacStats& stats_;
+    const double thr2_;
+    RNG rng_;
+    std::vector<int> order_;
+    Best best_;
+};
+
+void RansacDriver::consider(const Matx33d& R, const Vec3d& t)
+{
+    int inliers = 0;
+    const double cost = problem_.msacCost(R, t, thr2_, order_.data(), best_.cost, &inliers);
+    if (cost == HUGE_VAL)
+        return;
+    stats_.posesScored++;
+    if (!(cost < best_.cost))
+        return;
+    best_.R = R;
+    best_.t = t;
+    best_.cost = cost;
+    best_.inliers = inliers;
+    if (params_.localOptimization)
+        localOptimize();
+}
+
+int RansacDriver::familiesNeeded() const
+{
+    const double w = static_cast<double>(best_.inliers) / problem_.size();
+    const int K = std::max(1, std::min(params_.seedsPerFamily, problem_.size() - 3));
+    const double pFamily = w * w * w * (1 - std::pow(1 - w, K));  // a family holds an all-inlier seed
+    if (!(pFamily > 0))
+        return params_.maxIterations;
+    if (pFamily >= 1)
+        return 1;
+    const double needed = std::log(1 - params_.confidence) / std::log(1 - pFamily);
+    return needed >= params_.maxIterations ? params_.maxIterations : std::max(1, static_cast<int>(std::ceil(needed)));
+}
+
+void RansacDriver::sample(const std::vector<int>& pool)
+{
+    FamilySettings settings;
+    settings.seedsPerFamily = params_.seedsPerFamily;
+    settings.angularTolerance = params_.threshold / (0.5 * (problem_.camera().fx + problem_.camera().fy));
+    settings.rejection = params_.seedRejection;
+    settings.uniting = params_.unitingTolerance;
+    SeedFamilies families(problem_, pool, settings);
+    FamilyCounters counters;
+    std::vector<Hypothesis> hypotheses;
+    for (int drawn = 0; drawn < familiesNeeded();)
+    {
+        const int batch = std::min(kFamiliesPerBatch, familiesNeeded() - drawn);
+        hypotheses.clear();
+        families.generate(rng_, batch, hypotheses, counters);
+        drawn += batch;
+        stats_.iterations += batch;
+        for (const Hypothesis& h : hypotheses)
+            consider(h.R, h.t);
+    }
+    stats_.seedsDrawn += counters.seeds;
+    stats_.seedsRejected += counters.rejected;
+    stats_.seedsUnited += counters.united;
+    stats_.poses += counters.poses;
+}
+
+void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool finalLoss) const
+{
+    std::vector<Vec3d> P(used.size());
+    std::vector<Vec2d> p(used.size());
+    for (size_t k = 0; k < used.size(); k++)
+    {
+        P[k] = problem_.objectPoints()[used[k]];
+        p[k] = problem_.imagePoints()[used[k]];
+    }
+    RefineSettings s;
+    s.maxIterations = finalLoss ? 30 : 10;
+    s.parameterTolerance = 1e-10;
+    s.relativeCostTolerance = finalLoss ? 0 : 1e-6;
+    const int n = static_cast<int>(used.size());
+    if (finalLoss && params_.finalLoss != REFINE_LOSS_TRIVIAL)
+    {
+        s.loss = params_.finalLoss;
+        s.lossScale = params_.finalLossScale;
+        double x[6];
+        toParams(R, t, x);
+        refinePose(P.data(), p.data(), n, problem_.camera(), x, s);
+        R = rotationOf(x);
+        t = Vec3d(x[3], x[4], x[5]);
+        return;
+    }
+    refinePoseRt(P.data(), p.data(), n, problem_.camera(), R, t, s);
+}
+
+void RansacDriver::localOptimize()
+{
+    std::vector<int> used;
+    for (int step = 0; step < kLocalSteps; step++)
+    {
+        problem_.inliers(best_.R, best_.t, thr2_, used);
+        if (static_cast<int>(used.size()) < 6)
+            return;
+        Matx33d R = best_.R;
+        Vec3d t = best_.t;
+        refineOn(used, R, t, false);
+        int inliers = 0;
+        const double cost = problem_.msacCost(R, t, thr2_, order_.data(), HUGE_VAL, &inliers);
+        if (!(cost < best_.cost))
+            return;
+        best_.R = R;
+        best_.t = t;
+        best_.cost = cost;
+        best_.inliers = inliers;
+    }
+}
+
+bool RansacDriver::finish(RansacOutcome& out)
+{
+    if (best_.cost == HUGE_VAL)
+        return false;
+    Matx33d R = best_.R;
+    Vec3d t = best_.t;
+    std::vector<int> used;
+    std::vector<double> errors;
+    for (int round = 0; round < kFinalRounds; round++)
+    {
+        problem_.inliers(R, t, thr2_, used, &errors);
+        if (static_cast<int>(used.size()) < kMinInliers)
+            break;
+        // leave out the inliers far beyond the noise level the median error implies
+        std::vector<double> sorted = errors;
+        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+        const double cap = kNoiseCap * sorted[sorted.size() / 2] / kRayleighMedian;
+        std::vector<int> tight;
+        for (size_t k = 0; k < used.size(); k++)
+            if (errors[k] <= cap)
+                tight.push_back(used[k]);
+        Matx33d R2 = R;
+        Vec3d t2 = t;
+        refineOn(static_cast<int>(tight.size()) >= 6 ? tight : used, R2, t2, true);
+        if (!std::isfinite(t2[0] + t2[1] + t2[2]))
+            break;
+        R = R2;
+        t = t2;
+    }
+    problem_.inliers(R, t, thr2_, out.inliers);
+    if (static_cast<int>(out.inliers.size()) < kMinInliers)
+        return false;
+    out.R = R;
+    out.t = t;
+    return true;
+}
+
+// four points: the solutions of the seed search, the one with the most inliers
+bool fourPoints(const PnPInput& input, const PnPEstimator& problem, double thr2, RansacOutcome& out)
+{
+    const Poly4Solutions solutions = solvePoly4(input, 4, nullptr, std::pmr::get_default_resource());
+    std::vector<int> inliers;
+    for (const Poly4Solution& s : solutions)
+    {
+        problem.inliers(s.R, s.t, thr2, inliers);
+        if (inliers.size() > out.inliers.size())
+        {
+            out.R = s.R;
+            out.t = s.t;
+            out.inliers = inliers;
+        }
+    }
+    out.stats.poses = static_cast<int>(solutions.size());
+    return static_cast<int>(out.inliers.size()) == 4;
+}
+
+}  // namespace
+
+void ransacPoly4(const PnPInput& input, const RansacParams& params, const double* guess, RansacOutcome& out)
+{
+    PnPEstimator problem(input, std::pmr::get_default_resource());
+    out = RansacOutcome();
+    const double thr2 = params.threshold * params.threshold;
+    if (problem.size() == 4)
+    {
+        out.found = fourPoints(input, problem, thr2, out);
+        out.stats.inliers = static_cast<int>(out.inliers.size());
+        return;
+    }
+    problem.computeRays();
+    const std::vector<int> pool(problem.reliable().begin(), problem.reliable().end());
+    RansacDriver driver(problem, params, out.stats);
+    if (guess)
+        driver.consider(rotationOf(guess), Vec3d(guess[3], guess[4], guess[5]));
+    if (pool.size() >= 4)
+        driver.sample(pool);
+    out.found = driver.finish(out);
+    out.stats.inliers = out.found ? static_cast<int>(out.inliers.size()) : 0;
+}
+
+}}}  // namespace cv::poly4::detail

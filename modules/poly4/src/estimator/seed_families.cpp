@@ -1,0 +1,185 @@
+#include "precomp.hpp"
+#include "estimator/seed_families.hpp"
+#include "batch/dispatch.hpp"
+#include "geometry/absolute_orientation.hpp"
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+const int kPolish = 2;  // Gauss-Newton steps of a seed's depths: the pose is refined later anyway
+
+// the RMS distance between four object points (the unit the residual of (4) is relative to)
+double rmsDistance(const double* q)
+{
+    double sum = 0;
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++)
+        {
+            const double dx = q[3 * i] - q[3 * j], dy = q[3 * i + 1] - q[3 * j + 1], dz = q[3 * i + 2] - q[3 * j + 2];
+            sum += dx * dx + dy * dy + dz * dz;
+        }
+    return std::sqrt(sum / 6);
+}
+
+double meanDistance(const double* X)
+{
+    double sum = 0;
+    for (int i = 0; i < 4; i++)
+        sum += std::sqrt(X[3 * i] * X[3 * i] + X[3 * i + 1] * X[3 * i + 1] + X[3 * i + 2] * X[3 * i + 2]);
+    return sum / 4;
+}
+
+double length3(const double* x)
+{
+    return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+}
+
+}  // namespace
+
+SeedFamilies::SeedFamilies(const PnPEstimator& problem, const std::vector<int>& pool, const FamilySettings& settings)
+    : problem_(problem), pool_(pool), settings_(settings),
+      K_(std::max(1, std::min(settings.seedsPerFamily, static_cast<int>(pool.size()) - 3)))
+{
+}
+
+// a random triple and K_ distinct fourth correspondences, from the pool
+void SeedFamilies::drawFamily(RNG& rng, int family)
+{
+    const int m = static_cast<int>(pool_.size());
+    int* idx = &indices_[4 * K_ * family];
+    int chosen[3 + 16];
+    int count = 0;
+    while (count < 3 + K_)
+    {
+        const int c = rng.uniform(0, m);
+        bool fresh = true;
+        for (int k = 0; k < count; k++)
+            fresh = fresh && chosen[k] != c;
+        if (fresh)
+            chosen[count++] = c;
+    }
+    for (int s = 0; s < K_; s++)
+    {
+        for (int k = 0; k < 3; k++)
+            idx[4 * s + k] = pool_[chosen[k]];
+        idx[4 * s + 3] = pool_[chosen[3 + s]];
+    }
+}
+
+void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out, FamilyCounters& counters)
+{
+    const int seeds = families * K_;
+    indices_.resize(4 * seeds);
+    objectQuads_.resize(12 * seeds);
+    rayQuads_.resize(12 * seeds);
+    cameraPoints_.resize(12 * seeds);
+    residuals_.resize(seeds);
+    tolerance_.resize(seeds);
+    valid_.resize(seeds);
+    const Vec3d* P = problem_.objectPoints();
+    const Vec2d* xy = problem_.rays().data();
+    for (int f = 0; f < families; f++)
+        drawFamily(rng, f);
+    for (int s = 0; s < seeds; s++)
+        for (int i = 0; i < 4; i++)
+        {
+            const int j = indices_[4 * s + i];
+            for (int k = 0; k < 3; k++)
+                objectQuads_[12 * s + 3 * i + k] = P[j][k];
+            rayQuads_[12 * s + 3 * i] = xy[j][0];
+            rayQuads_[12 * s + 3 * i + 1] = xy[j][1];
+            rayQuads_[12 * s + 3 * i + 2] = 1.0;
+        }
+    P4PBatchKernelArgs args;
+    args.objectQuads = objectQuads_.data();
+    args.rayQuads = rayQuads_.data();
+    args.count = seeds;
+    args.solutions = 1;
+    args.polishIterations = kPolish;
+    args.minCosine = 1e-3;
+    args.cameraPoints = cameraPoints_.data();
+    args.residuals = residuals_.data();
+    args.valid = valid_.data();
+    runP4PBatch(args);
+    counters.seeds += seeds;
+    // the residual of (4) against what the threshold allows at this seed's depth over size
+    for (int s = 0; s < seeds; s++)
+    {
+        tolerance_[s] = settings_.angularTolerance * meanDistance(&cameraPoints_[12 * s]) / rmsDistance(&objectQuads_[12 * s]);
+        if (valid_[s] && settings_.rejection > 0 && !(residuals_[s] <= settings_.rejection * tolerance_[s]))
+            valid_[s] = 0;
+        counters.rejected += valid_[s] ? 0 : 1;
+    }
+    const size_t first = out.size();
+    std::vector<int> members;
+    for (int f = 0; f < families; f++)
+    {
+        // the seed that agrees with the most others of its family, and those others
+        int best = -1, bestCount = 0;
+        for (int a = f * K_; a < (f + 1) * K_; a++)
+        {
+            if (!valid_[a])
+                continue;
+            int count = 1;
+            for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
+                count += b != a && valid_[b] && agree(a, b) ? 1 : 0;
+            if (count > bestCount || (count == bestCount && residuals_[a] < residuals_[best]))
+            {
+                best = a;
+                bestCount = count;
+            }
+        }
+        if (best < 0)
+            continue;
+        members.assign(1, best);
+        for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
+            if (b != best && valid_[b] && agree(best, b))
+                members.push_back(b);
+        Hypothesis h;
+        if (unitedPose(members, h))
+        {
+            out.push_back(h);
+            counters.poses++;
+            counters.united += static_cast<int>(members.size()) - 1;
+        }
+    }
+    std::stable_sort(out.begin() + first, out.end(),
+                     [](const Hypothesis& a, const Hypothesis& b) { return a.support > b.support; });
+}
+
+bool SeedFamilies::agree(int a, int b) const
+{
+    const double tol = settings_.uniting * std::max(tolerance_[a], tolerance_[b]);
+    for (int i = 0; i < 3; i++)
+    {
+        const double da = length3(&cameraPoints_[12 * a + 3 * i]), db = length3(&cameraPoints_[12 * b + 3 * i]);
+        if (!(std::abs(da - db) <= tol * 0.5 * (da + db)))
+            return false;
+    }
+    return true;
+}
+
+// Horn from the union: the triple's camera points averaged over the members, each member's fourth
+bool SeedFamilies::unitedPose(const std::vector<int>& members, Hypothesis& h) const
+{
+    const int m = static_cast<int>(members.size());
+    Vec3d Pu[3 + 16], Xu[3 + 16];
+    for (int i = 0; i < 3; i++)
+    {
+        Pu[i] = Vec3d(&objectQuads_[12 * members[0] + 3 * i]);
+        Xu[i] = Vec3d(0, 0, 0);
+        for (int s : members)
+            Xu[i] += Vec3d(&cameraPoints_[12 * s + 3 * i]);
+        Xu[i] *= 1.0 / m;
+    }
+    for (int k = 0; k < m; k++)
+    {
+        Pu[3 + k] = Vec3d(&objectQuads_[12 * members[k] + 9]);
+        Xu[3 + k] = Vec3d(&cameraPoints_[12 * members[k] + 9]);
+    }
+    h.support = m;
+    return absoluteOrientationHorn(Pu, Xu, 3 + m, h.R, h.t);
+}
+
+}}}  // namespace cv::poly4::detail
