@@ -15,7 +15,8 @@ from . import _poly4
 globals().update(_poly4.CONSTANTS)
 
 __all__ = sorted(_poly4.CONSTANTS) + [
-    "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRefineCeres", "solveP4PBatch",
+    "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRansacStats", "RansacParams", "RansacStats",
+    "solvePnPRefineCeres", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "patch_cv2", "unpatch_cv2",
@@ -103,24 +104,69 @@ def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=N
                                   bool(useExtrinsicGuess))
 
 
+RansacParams = _poly4.RansacParams
+RansacStats = _poly4.RansacStats
+
+
+def _is_usac(args, kwargs):
+    return any(isinstance(a, cv2.UsacParams) for a in args) or isinstance(kwargs.get("params"), cv2.UsacParams)
+
+
+def _ransac_params(iterationsCount, reprojectionError, confidence):
+    p = RansacParams()
+    p.maxIterations = int(iterationsCount)
+    p.threshold = float(reprojectionError)
+    p.confidence = float(confidence)
+    return p
+
+
 def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tvec=None,
                    useExtrinsicGuess=False, iterationsCount=100, reprojectionError=8.0, confidence=0.99,
-                   inliers=None, flags=cv2.SOLVEPNP_ITERATIVE):
-    """solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec[, tvec[, useExtrinsicGuess[, iterationsCount[, reprojectionError[, confidence[, inliers[, flags]]]]]]]]) -> retval, rvec, tvec, inliers
-.   @brief cv2.solvePnPRansac; SOLVEPNP_POLY4 is not available here yet.
+                   inliers=None, flags=cv2.SOLVEPNP_ITERATIVE, params=None):
+    """solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec[, tvec[, useExtrinsicGuess[, iterationsCount[, reprojectionError[, confidence[, inliers[, flags[, params]]]]]]]]]) -> retval, rvec, tvec, inliers
+.   @brief Finds an object pose from 3D-2D correspondences with outliers; cv2.solvePnPRansac plus SOLVEPNP_POLY4.
 .
-.   The POLY4 RANSAC (seed rejection by the residual of equations (4) before any pose) is a later
-.   issue of this project: until it lands, flags=SOLVEPNP_POLY4 raises cv2.error. Any other flag
-.   calls cv2.solvePnPRansac.
+.   With flags=poly4.SOLVEPNP_POLY4 (or params=poly4.RansacParams()) the POLY4 RANSAC runs: seeds
+.   sharing a random triple are solved by the batch core, rejected by the residual of the paper's
+.   equations (4) before any pose, united when their depths agree, scored with a truncated error,
+.   refined on their inliers. iterationsCount bounds the hypotheses; adaptive termination stops
+.   earlier. With params=cv2.UsacParams() (or any other flag) cv2.solvePnPRansac runs unchanged.
+.
+.   @return retval; rvec, tvec (3, 1) float64; inliers (K, 1) int32 indices of the points whose
+.   reprojection error is below reprojectionError. (False, None, None, None) when nothing is found.
     """
-    if flags != SOLVEPNP_POLY4:
+    if isinstance(params, cv2.UsacParams):
+        return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, inliers,
+                                      params)
+    if isinstance(iterationsCount, cv2.UsacParams):  # cv2's overload, positionally: (..., inliers, params)
+        return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                      useExtrinsicGuess, iterationsCount)
+    if params is None and flags != SOLVEPNP_POLY4:
         return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                       useExtrinsicGuess, iterationsCount, reprojectionError, confidence,
                                       inliers, flags)
-    e = cv2.error("OpenCV(poly4) error: (-213:The function/feature is not implemented) poly4.solvePnPRansac: "
-                  "SOLVEPNP_POLY4 is not implemented for RANSAC yet; use another flag")
-    e.code = cv2.Error.StsNotImplemented
-    raise e
+    if params is None:
+        params = _ransac_params(iterationsCount, reprojectionError, confidence)
+    elif not isinstance(params, RansacParams):
+        raise _error("poly4.solvePnPRansac", "params must be a poly4.RansacParams or a cv2.UsacParams")
+    ok, r, t, idx, _ = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
+                                             bool(useExtrinsicGuess), params)
+    if not ok:
+        return False, None, None, None
+    func = "poly4.solvePnPRansac"
+    return True, _into(rvec, r, func, "rvec"), _into(tvec, t, func, "tvec"), idx
+
+
+def solvePnPRansacStats(objectPoints, imagePoints, cameraMatrix, distCoeffs, params=None):
+    """solvePnPRansacStats(objectPoints, imagePoints, cameraMatrix, distCoeffs[, params]) -> retval, rvec, tvec, inliers, stats
+.   @brief The POLY4 RANSAC with a poly4.RansacParams (defaults if None), and a poly4.RansacStats of
+.   what it did: iterations, seedsDrawn, seedsRejected, seedsUnited, poses, posesScored, inliers.
+    """
+    if params is None:
+        params = RansacParams()
+    ok, r, t, idx, stats = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, None, None,
+                                                 bool(params.useExtrinsicGuess), params)
+    return ok, r, t, idx, stats
 
 
 def solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
@@ -177,6 +223,8 @@ def _dispatching(name, ours):
     original = _CV2[name]
 
     def call(*args, **kwargs):
+        if name == "solvePnPRansac" and _is_usac(args, kwargs):  # cv2's USAC overload, positional too
+            return original(*args, **kwargs)
         return ours(*args, **kwargs)
 
     call.__name__ = original.__name__

@@ -1,5 +1,5 @@
 # Type stubs for poly4 (the signatures mirror cv2 4.x; see help(poly4.solvePnP)).
-from typing import Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -25,11 +25,38 @@ def solvePnPGeneric(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: M
                     useExtrinsicGuess: bool = ..., flags: int = ..., rvec: Optional[np.ndarray] = ...,
                     tvec: Optional[np.ndarray] = ..., reprojectionError: Optional[np.ndarray] = ...
                     ) -> Tuple[int, Tuple[np.ndarray, ...], Tuple[np.ndarray, ...], np.ndarray]: ...
+class RansacParams:
+    threshold: float
+    confidence: float
+    maxIterations: int
+    randomSeed: int
+    seedsPerFamily: int
+    seedRejection: float
+    unitingTolerance: float
+    localOptimization: bool
+    useExtrinsicGuess: bool
+    finalLoss: int
+    finalLossScale: float
+    def __init__(self) -> None: ...
+
+class RansacStats:
+    iterations: int
+    seedsDrawn: int
+    seedsRejected: int
+    seedsUnited: int
+    poses: int
+    posesScored: int
+    inliers: int
+
 def solvePnPRansac(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
                    rvec: Optional[np.ndarray] = ..., tvec: Optional[np.ndarray] = ..., useExtrinsicGuess: bool = ...,
                    iterationsCount: int = ..., reprojectionError: float = ..., confidence: float = ...,
-                   inliers: Optional[np.ndarray] = ..., flags: int = ...
-                   ) -> Tuple[bool, np.ndarray, np.ndarray, Optional[np.ndarray]]: ...
+                   inliers: Optional[np.ndarray] = ..., flags: int = ..., params: Any = ...
+                   ) -> Tuple[bool, Optional[np.ndarray], Optional[np.ndarray], Optional[np.ndarray]]: ...
+def solvePnPRansacStats(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike,
+                        distCoeffs: Optional[MatLike], params: Optional[RansacParams] = ...
+                        ) -> Tuple[bool, Optional[np.ndarray], Optional[np.ndarray], Optional[np.ndarray],
+                                   RansacStats]: ...
 def solvePnPRefineCeres(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike,
                         distCoeffs: Optional[MatLike], rvec: np.ndarray, tvec: np.ndarray,
                         criteria: Tuple[int, int, float] = ..., loss: int = ..., lossScale: float = ...

@@ -120,6 +120,7 @@ py::array matToArray(const cv::Mat& m)
         shape.push_back(c.channels());
     py::dtype dt = c.depth() == CV_64F ? py::dtype::of<double>()
                  : c.depth() == CV_32F ? py::dtype::of<float>()
+                 : c.depth() == CV_32S ? py::dtype::of<int32_t>()
                                        : py::dtype::of<uint8_t>();
     py::array out(dt, shape);
     std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
@@ -258,6 +259,55 @@ void registerPnP(py::module_& m)
         py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
 }
 
+// the POLY4 RANSAC: its parameter and statistics structs, and the call (cv2's flag and overload
+// routing is in poly4/__init__.py)
+void registerRansac(py::module_& m)
+{
+    using cv::poly4::RansacParams;
+    using cv::poly4::RansacStats;
+    py::class_<RansacParams>(m, "RansacParams", "Parameters of the SOLVEPNP_POLY4 RANSAC (see help(poly4.solvePnPRansac))")
+        .def(py::init<>())
+        .def_readwrite("threshold", &RansacParams::threshold)
+        .def_readwrite("confidence", &RansacParams::confidence)
+        .def_readwrite("maxIterations", &RansacParams::maxIterations)
+        .def_readwrite("randomSeed", &RansacParams::randomSeed)
+        .def_readwrite("seedsPerFamily", &RansacParams::seedsPerFamily)
+        .def_readwrite("seedRejection", &RansacParams::seedRejection)
+        .def_readwrite("unitingTolerance", &RansacParams::unitingTolerance)
+        .def_readwrite("localOptimization", &RansacParams::localOptimization)
+        .def_readwrite("useExtrinsicGuess", &RansacParams::useExtrinsicGuess)
+        .def_readwrite("finalLoss", &RansacParams::finalLoss)
+        .def_readwrite("finalLossScale", &RansacParams::finalLossScale);
+    py::class_<RansacStats>(m, "RansacStats", "What one SOLVEPNP_POLY4 RANSAC call did")
+        .def(py::init<>())
+        .def_readonly("iterations", &RansacStats::iterations)
+        .def_readonly("seedsDrawn", &RansacStats::seedsDrawn)
+        .def_readonly("seedsRejected", &RansacStats::seedsRejected)
+        .def_readonly("seedsUnited", &RansacStats::seedsUnited)
+        .def_readonly("poses", &RansacStats::poses)
+        .def_readonly("posesScored", &RansacStats::posesScored)
+        .def_readonly("inliers", &RansacStats::inliers);
+    m.def("solvePnPRansac", [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t,
+                               bool guess, const RansacParams& params) {
+        PnPArgs a("poly4.solvePnPRansac", o, i, k, d, r, t, guess);
+        cv::Mat rv, tv, inliers;
+        if (guess)
+        {
+            a.rvec.copyTo(rv);
+            a.tvec.copyTo(tv);
+        }
+        RansacStats stats;
+        RansacParams p = params;
+        p.useExtrinsicGuess = guess;
+        const bool ok = withoutGil(
+            [&] { return cv::poly4::solvePnPRansac(a.obj, a.img, a.K, a.dist, rv, tv, inliers, p, &stats); });
+        if (!ok)
+            return py::make_tuple(false, py::none(), py::none(), py::none(), stats);
+        return py::make_tuple(true, matToArray(rv.reshape(1, 3)), matToArray(tv.reshape(1, 3)),
+                              matToArray(inliers.reshape(1, inliers.rows)), stats);
+    });
+}
+
 void registerRefine(py::module_& m)
 {
     m.def(
@@ -356,6 +406,7 @@ PYBIND11_MODULE(_poly4, m)
     registerErrors();
     registerConstants(m);
     registerPnP(m);
+    registerRansac(m);
     registerRefine(m);
     registerBatch(m);
     registerBenchmarkHooks(m);

@@ -245,8 +245,10 @@ def test_patch_and_unpatch_cv2():
         assert n >= 1
         after = cv2.solvePnP(obj, img, K, None, flags=cv2.SOLVEPNP_AP3P)
         assert all(np.array_equal(x, y) for x, y in zip(before[1:], after[1:]))
-        with pytest.raises(cv2.error, match="not implemented for RANSAC"):
-            cv2.solvePnPRansac(obj, img, K, None, flags=cv2.SOLVEPNP_POLY4)
+        ok, r, t, inl = cv2.solvePnPRansac(obj, img, K, None, reprojectionError=1.0, flags=cv2.SOLVEPNP_POLY4)
+        assert ok and pose_error(r, t, rtrue, ttrue) < 1e-6 and inl.dtype == np.int32 and len(inl) == 4
+        usac = cv2.solvePnPRansac(obj, img, K, None, params=cv2.UsacParams())  # cv2's own overload
+        assert len(usac) == 5
     finally:
         poly4.unpatch_cv2()
     assert (cv2.solvePnP, cv2.solvePnPGeneric, cv2.solvePnPRansac) == originals

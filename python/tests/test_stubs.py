@@ -1,6 +1,7 @@
 """poly4/__init__.pyi is checked against the package: the constants are the extension's CONSTANTS
-(declared once, in python/src/poly4_module.cpp), and every public function has a stub with the same
-parameter names, in the same order, with defaults in the same places."""
+(declared once, in python/src/poly4_module.cpp), every public class has a stub, and every public
+function has a stub with the same parameter names, in the same order, with defaults in the same
+places."""
 import ast
 import inspect
 import os
@@ -17,11 +18,12 @@ def _stub():
     constants = {n.target.id for n in tree.body if isinstance(n, ast.AnnAssign) and isinstance(n.target, ast.Name)
                  and isinstance(n.annotation, ast.Name) and n.annotation.id == "int"}
     functions = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
-    return constants, functions
+    classes = {n.name for n in tree.body if isinstance(n, ast.ClassDef)}
+    return constants, functions, classes
 
 
 def test_constants_are_declared_once_and_stubbed():
-    constants, _ = _stub()
+    constants, _, _ = _stub()
     assert constants == set(_poly4.CONSTANTS)
     for name, value in _poly4.CONSTANTS.items():
         assert getattr(poly4, name) == value
@@ -29,9 +31,10 @@ def test_constants_are_declared_once_and_stubbed():
 
 
 def test_every_public_function_has_a_matching_stub():
-    _, functions = _stub()
-    public = {name for name in poly4.__all__ if callable(getattr(poly4, name))}
+    _, functions, classes = _stub()
+    public = {name for name in poly4.__all__ if callable(getattr(poly4, name)) and not isinstance(getattr(poly4, name), type)}
     assert public == set(functions)
+    assert {name for name in poly4.__all__ if isinstance(getattr(poly4, name), type)} == classes
     for name in public:
         f = getattr(poly4, name)
         try:

@@ -117,6 +117,7 @@ struct CV_EXPORTS_W_SIMPLE RansacParams
     CV_PROP_RW double seedRejection = 3.0;      //!< see above; <= 0: no rejection by the residual of (4)
     CV_PROP_RW double unitingTolerance = 3.0;   //!< see above; <= 0: no uniting (each seed its own pose)
     CV_PROP_RW bool localOptimization = true;   //!< refine each new best hypothesis on its inliers (LO-RANSAC)
+    CV_PROP_RW bool useExtrinsicGuess = false;  //!< score the pose given in rvec, tvec as the first hypothesis
     CV_PROP_RW int finalLoss = 0;               //!< a RefineLoss for the final refinement on the inliers
     CV_PROP_RW double finalLossScale = 1.0;     //!< its scale, pixels (Huber, Cauchy)
 };
@@ -159,8 +160,8 @@ CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints
 /** @brief The SOLVEPNP_POLY4 RANSAC with all of its parameters, and (optionally) what it did.
 Deterministic for a given params.randomSeed; safe to call from several threads at once. */
 CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
-                                 InputArray distCoeffs, OutputArray rvec, OutputArray tvec, OutputArray inliers,
-                                 const RansacParams& params, CV_OUT RansacStats* stats = nullptr);
+                                 InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec,
+                                 OutputArray inliers, const RansacParams& params, CV_OUT RansacStats* stats = nullptr);
 
 /** @brief Levenberg-Marquardt refinement of a pose in Ceres, on the pixel reprojection error with
 OpenCV's distortion model; the counterpart of cv::solvePnPRefineLM.

@@ -95,10 +95,11 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputOutput
 }
 
 bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
-                    OutputArray rvec, OutputArray tvec, OutputArray inliers, const RansacParams& params,
+                    InputOutputArray rvec, InputOutputArray tvec, OutputArray inliers, const RansacParams& params,
                     RansacStats* stats)
 {
-    return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, false, inliers, params, stats);
+    return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, params.useExtrinsicGuess,
+                     inliers, params, stats);
 }
 
 }}  // namespace cv::poly4

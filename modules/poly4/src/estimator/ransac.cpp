@@ -16,7 +16,9 @@ namespace cv { namespace poly4 { namespace detail {
 namespace {
 
 const int kFamiliesPerBatch = 16;   // families solved per batch-core call
-const int kLocalSteps = 3;          // refine-and-rescore rounds of the local optimisation
+const int kLocalSteps = 2;          // refine-and-rescore rounds of the local optimisation
+const int kLocalPoints = 256;       // it refines on at most this many of the inliers, evenly spaced
+const int kLocalIterations = 5;
 const int kFinalRounds = 2;         // refine, take the inliers again, ...
 const int kMinInliers = 4;
 // the final refinement leaves out inliers far beyond the noise level that the inliers' median error
@@ -54,8 +56,9 @@ private:
     //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded() const;
     void localOptimize();
-    //! refine (R, t) on the points `used`, with the trivial loss or the final robust loss
-    void refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool finalLoss) const;
+    //! refine (R, t) on the points `used`: a few trivial-loss steps, or the final refinement (with
+    //! the final loss)
+    void refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool final) const;
 
     const PnPEstimator& problem_;
     const RansacParams& params_;
@@ -122,7 +125,7 @@ void RansacDriver::sample(const std::vector<int>& pool)
     stats_.poses += counters.poses;
 }
 
-void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool finalLoss) const
+void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool final) const
 {
     std::vector<Vec3d> P(used.size());
     std::vector<Vec2d> p(used.size());
@@ -132,11 +135,11 @@ void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, 
         p[k] = problem_.imagePoints()[used[k]];
     }
     RefineSettings s;
-    s.maxIterations = finalLoss ? 30 : 10;
+    s.maxIterations = final ? 30 : kLocalIterations;
     s.parameterTolerance = 1e-10;
-    s.relativeCostTolerance = finalLoss ? 0 : 1e-6;
+    s.relativeCostTolerance = final ? 1e-10 : 1e-6;
     const int n = static_cast<int>(used.size());
-    if (finalLoss && params_.finalLoss != REFINE_LOSS_TRIVIAL)
+    if (final && params_.finalLoss != REFINE_LOSS_TRIVIAL)
     {
         s.loss = params_.finalLoss;
         s.lossScale = params_.finalLossScale;
@@ -158,11 +161,18 @@ void RansacDriver::localOptimize()
         problem_.inliers(best_.R, best_.t, thr2_, used);
         if (static_cast<int>(used.size()) < 6)
             return;
+        if (static_cast<int>(used.size()) > kLocalPoints)
+        {
+            const double step = static_cast<double>(used.size()) / kLocalPoints;
+            for (int k = 0; k < kLocalPoints; k++)
+                used[k] = used[static_cast<int>(k * step)];
+            used.resize(kLocalPoints);
+        }
         Matx33d R = best_.R;
         Vec3d t = best_.t;
         refineOn(used, R, t, false);
         int inliers = 0;
-        const double cost = problem_.msacCost(R, t, thr2_, order_.data(), HUGE_VAL, &inliers);
+        const double cost = problem_.msacCost(R, t, thr2_, order_.data(), best_.cost, &inliers);
         if (!(cost < best_.cost))
             return;
         best_.R = R;
