@@ -4,3 +4,8 @@
 add_executable(poly4_accuracy_table accuracy_table.cpp ${PROJECT_SOURCE_DIR}/test/noise_study.cpp)
 target_include_directories(poly4_accuracy_table PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
+
+# what the parts of the POLY4 RANSAC earn (seed rejection, uniting, local optimisation)
+add_executable(poly4_ransac_study ransac_study.cpp)
+target_include_directories(poly4_ransac_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_ransac_study PRIVATE opencv_poly4)

@@ -113,6 +113,8 @@ def methods():
 def run(args):
     table = []
     all_methods = methods()
+    if args.methods:
+        all_methods = {k: v for k, v in all_methods.items() if k.startswith(tuple(args.methods))}
     for n in args.n:
         for outliers in args.outliers:
             rng = np.random.default_rng(int(n * 100 + outliers * 10))
@@ -145,7 +147,9 @@ def ratios(table):
     for n in sorted({r["n"] for r in table}):
         for o in sorted({r["outliers"] for r in table}):
             rows = [r for r in table if r["n"] == n and r["outliers"] == o]
-            ours = next(r for r in rows if r["method"] == "POLY4")
+            ours = next((r for r in rows if r["method"] == "POLY4"), None)
+            if ours is None:
+                continue
             cv = [r for r in rows if not r["method"].startswith(("POLY4", "PoseLib")) and r["success"] >= ours["success"]]
             pl = [r for r in rows if r["method"].startswith("PoseLib")]
             line = "N=%-6d out=%.0f%%: " % (n, o * 100)
@@ -183,6 +187,7 @@ def main():
     ap.add_argument("--scenes", type=int, default=20)
     ap.add_argument("--n", type=int, nargs="+", default=[100, 1000, 10000])
     ap.add_argument("--outliers", type=float, nargs="+", default=[0.3, 0.5, 0.7])
+    ap.add_argument("--methods", nargs="+", help="only the methods whose name starts with one of these")
     ap.add_argument("--json")
     ap.add_argument("--png")
     args = ap.parse_args()
