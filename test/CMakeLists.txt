@@ -11,6 +11,7 @@ add_executable(opencv_poly4_test
   test_bad_input.cpp
   test_degenerate.cpp
   test_refine_ceres.cpp
+  test_solvepnp_ransac.cpp
   test_noise_comparison.cpp
   noise_study.cpp
 )

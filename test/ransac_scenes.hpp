@@ -1,8 +1,10 @@
 // Synthetic RANSAC scenes shared by the tests and the study program: an object of size 2 seen by an
 // 800 px camera, tilted up to 60 degrees, with Gaussian pixel noise on the inliers and outliers drawn
-// uniformly over the 640 x 480 image. Non-planar objects fill [-1, 1]^3 at depth 4-8; planar ones
-// [-1, 1]^2 at depth 2-3 (closer, so that the pose of a few planar inliers is still determined to
-// 1 degree at 1 px: at depth 4-8 even the true inliers alone miss that in a fifth of the scenes).
+// uniformly over the 640 x 480 image. Non-planar objects fill [-1, 1]^3 at depth 3-5, planar ones
+// [-1, 1]^2 at depth 2-3: close enough that the pose of the ~15 inliers of 50 points at 70% outliers
+// is determined to 1 degree at 1 px when the inliers are known (at depth 4-8 the true inliers alone
+// miss that in 2% of the non-planar scenes and a fifth of the planar ones, a limit of the data that no
+// RANSAC can pass).
 #ifndef OPENCV_POLY4_TEST_RANSAC_SCENES_HPP
 #define OPENCV_POLY4_TEST_RANSAC_SCENES_HPP
 
@@ -26,7 +28,7 @@ inline RansacScene makeRansacScene(cv::RNG& rng, int n, double outlierRate, doub
     RansacScene s;
     cv::Vec3d axis(rng.gaussian(1.0), rng.gaussian(1.0), rng.gaussian(1.0));
     s.rvec = axis * (rng.uniform(0.0, 60.0) * CV_PI / 180 / cv::norm(axis));
-    s.tvec = cv::Vec3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), planar ? rng.uniform(2.0, 3.0) : rng.uniform(4.0, 8.0));
+    s.tvec = cv::Vec3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), planar ? rng.uniform(2.0, 3.0) : rng.uniform(3.0, 5.0));
     for (int i = 0; i < n; i++)
         s.objectPoints.push_back(cv::Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), planar ? 0.0 : rng.uniform(-1.0, 1.0)));
     cv::projectPoints(s.objectPoints, s.rvec, s.tvec, s.K, cv::noArray(), s.imagePoints);

@@ -8,42 +8,9 @@
 // other cases: for them POLY4 must return false (it refuses a planar image whose homography puts
 // points behind the camera; a few with points only just behind get through) and never a pose with a
 // point behind the camera.
-#include "test_precomp.hpp"
+#include "opencv_protocol.hpp"
 
 namespace opencv_test { namespace {
-
-enum { NONPLANAR = 0, PLANAR = 1, PLANAR_TAG = 2 };
-
-vector<Point3f> protocolPoints(int kind, RNG& rng)
-{
-    vector<Point3f> points;
-    if (kind == PLANAR_TAG)
-    {
-        const float h = rng.uniform(0.01f, 1.0f) / 2;
-        points = {Point3f(-h, h, 0), Point3f(h, h, 0), Point3f(h, -h, 0), Point3f(-h, -h, 0)};
-    }
-    else if (kind == PLANAR)
-    {
-        // 30 points of the z = 0 square moved by a random pose: a plane in general position
-        points.resize(30);
-        Mat rvec, tvec;
-        generatePose(vector<Point3d>(30), rvec, tvec, rng);
-        Matx33d R;
-        Rodrigues(rvec, R);
-        for (Point3f& p : points)
-        {
-            const Vec3d q = R * Vec3d(rng.uniform(-1.f, 1.f), rng.uniform(-1.f, 1.f), 0) + Vec3d(tvec);
-            p = Point3f(Vec3f(q));
-        }
-    }
-    else
-    {
-        points.resize(500);
-        for (Point3f& p : points)
-            p = Point3f(rng.uniform(-1.f, 1.f), rng.uniform(-1.f, 1.f), rng.uniform(5.f, 10.f));
-    }
-    return points;
-}
 
 struct ProtocolResult
 {
@@ -61,28 +28,13 @@ ProtocolResult runProtocol(int kind, bool distortion, int flag, int cases, doubl
     vector<double> rotErr, transErr;
     for (int c = 0; c < cases; c++)
     {
-        Mat K = Mat::zeros(3, 3, CV_64F);
-        K.at<double>(0, 0) = rng.uniform(1e-3, 100.0);
-        K.at<double>(1, 1) = rng.uniform(1e-3, 100.0);
-        K.at<double>(0, 2) = rng.uniform(1e-3, 100.0);
-        K.at<double>(1, 2) = rng.uniform(1e-3, 100.0);
-        K.at<double>(2, 2) = 1;
-        Mat dist = Mat::zeros(4, 1, CV_64F);
-        if (distortion)
-            for (int i = 0; i < 3; i++)
-                dist.at<double>(i) = rng.uniform(0.0, 1e-6);
-        Mat rvecTrue, tvecTrue;
-        generatePose(toDouble(points), rvecTrue, tvecTrue, rng);
-        vector<Point2d> projected64;
-        projectPoints(toDouble(points), rvecTrue, tvecTrue, K, dist, projected64);
+        const ProtocolCase pc = protocolCase(points, distortion, rng);
+        const Mat &K = pc.K, &dist = pc.dist, &rvecTrue = pc.rvecTrue, &tvecTrue = pc.tvecTrue;
+        const vector<Point2d>& projected64 = pc.projected;
         vector<Point2f> projected32(projected64.begin(), projected64.end());
         InputArray projected = floatImagePoints ? _InputArray(projected32) : _InputArray(projected64);
         Mat rvec, tvec;
-        Matx33d R;
-        Rodrigues(rvecTrue, R);
-        bool inFront = true;
-        for (const Point3f& p : points)
-            inFront = inFront && (R * Vec3d(p.x, p.y, p.z) + Vec3d(tvecTrue))[2] > 0;
+        const bool inFront = pc.inFront;
         if (!inFront)
         {
             res.behindCamera++;

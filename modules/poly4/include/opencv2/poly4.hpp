@@ -138,7 +138,9 @@ struct CV_EXPORTS_W_SIMPLE RansacStats
 /** @brief Finds an object pose from 3D-2D correspondences with outliers; a drop-in for cv::solvePnPRansac.
 
 The same arguments, defaults and outputs as cv::solvePnPRansac: inliers gets the indices of the points
-whose reprojection error at the returned pose is below reprojectionError, as an Nx1 CV_32S array.
+whose reprojection error at the returned pose is below reprojectionError, as an Nx1 CV_32S array (and
+of the points more than 63 degrees off axis whose error is within three standard deviations of their
+predicted position: there a tiny change of the pose moves the image by many pixels).
 With flags = SOLVEPNP_POLY4 the POLY4 RANSAC runs (RansacParams with the threshold, confidence and
 iterationsCount given here, which is an upper bound on the hypotheses: adaptive termination stops
 earlier); any other flag calls cv::solvePnPRansac unchanged. With useExtrinsicGuess the given pose is

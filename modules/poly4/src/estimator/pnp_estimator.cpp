@@ -144,6 +144,17 @@ double PnPEstimator::squaredError(const Matx33d& R, const Vec3d& t, bool* inFron
     return reprojectionSquaredError(P_, p_, n_, cam_, R, t, inFront);
 }
 
+double PnPEstimator::pointSquaredError(const Matx33d& R, const Vec3d& t, int i) const
+{
+    const Vec3d X = R * P_[i] + t;
+    if (!(X[2] > 0))
+        return HUGE_VAL;
+    double uv[2];
+    projectCameraPoint(cam_, X.val, uv);
+    const double dx = uv[0] - p_[i][0], dy = uv[1] - p_[i][1];
+    return dx * dx + dy * dy;
+}
+
 int PnPEstimator::refine(Matx33d& R, Vec3d& t, const RefineSettings& settings, double* squaredError,
                          bool* stopped) const
 {

@@ -71,6 +71,8 @@ public:
 
     //! score over every point with the full camera model (distorted pixels); see reprojectionSquaredError
     double squaredError(const Matx33d& R, const Vec3d& t, bool* inFront = nullptr) const;
+    //! the squared error of point i alone (the full camera model; +inf behind the camera)
+    double pointSquaredError(const Matx33d& R, const Vec3d& t, int i) const;
 
     //! refine: refinePoseRt on every point (see refine.hpp)
     int refine(Matx33d& R, Vec3d& t, const RefineSettings& settings, double* squaredError = nullptr,

@@ -25,6 +25,13 @@ const int kMinInliers = 4;
 // implies (2D Gaussian noise: the median error is 1.1774 sigma): kNoiseCap sigmas at most
 const double kNoiseCap = 3.5;
 const double kRayleighMedian = 1.1774;
+// A point far off axis (normalized radius above kFarOffAxis: beyond 63 degrees) moves by many pixels for
+// a tiny change of the pose, so that a pixel threshold rejects it even at the best pose the data allow;
+// such a point also counts as an inlier when its error is within kGateSigmas standard deviations of its
+// predicted position (the pose's covariance from the inliers propagated to it)
+const double kFarOffAxis2 = 4.0;
+const double kGateSigmas = 3.0;
+const int kCovariancePoints = 256;  // the pose covariance from at most this many inliers
 
 struct Best
 {
@@ -56,6 +63,8 @@ private:
     //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded() const;
     void localOptimize();
+    //! appends to `inliers` the far off-axis points within kGateSigmas of their predicted position
+    void admitFarOffAxis(const Matx33d& R, const Vec3d& t, std::vector<int>& inliers) const;
     //! refine (R, t) on the points `used`: a few trivial-loss steps, or the final refinement (with
     //! the final loss)
     void refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool final) const;
@@ -214,9 +223,68 @@ bool RansacDriver::finish(RansacOutcome& out)
     problem_.inliers(R, t, thr2_, out.inliers);
     if (static_cast<int>(out.inliers.size()) < kMinInliers)
         return false;
+    admitFarOffAxis(R, t, out.inliers);
     out.R = R;
     out.t = t;
     return true;
+}
+
+// the 2 x 6 Jacobians (rvec, tvec) of the projections of points `idx`, as cv::projectPoints gives them
+Mat projectionJacobians(const PnPEstimator& problem, const std::vector<int>& idx, const Vec3d& rvec, const Vec3d& t)
+{
+    std::vector<Point3d> P;
+    for (int i : idx)
+        P.push_back(Point3d(problem.objectPoints()[i]));
+    const CameraModel& cam = problem.camera();
+    const Matx33d K(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
+    std::vector<Point2d> uv;
+    Mat J;
+    projectPoints(P, rvec, t, K, Mat(1, 14, CV_64F, const_cast<double*>(cam.k)), uv, J);
+    return J.colRange(0, 6).clone();
+}
+
+void RansacDriver::admitFarOffAxis(const Matx33d& R, const Vec3d& t, std::vector<int>& inliers) const
+{
+    const int n = problem_.size();
+    std::vector<char> isInlier(n, 0);
+    for (int i : inliers)
+        isInlier[i] = 1;
+    std::vector<int> candidates;
+    for (int i = 0; i < n; i++)
+    {
+        const Vec3d X = R * problem_.objectPoints()[i] + t;
+        if (!isInlier[i] && X[2] > 0 && X[0] * X[0] + X[1] * X[1] > kFarOffAxis2 * X[2] * X[2])
+            candidates.push_back(i);
+    }
+    if (candidates.empty())
+        return;
+    // the pose covariance sigma^2 (J^T J)^-1, from evenly spaced inliers (J^T J scaled to all of them)
+    std::vector<int> sample;
+    const int m = static_cast<int>(inliers.size()), step = std::max(1, m / kCovariancePoints);
+    for (int k = 0; k < m; k += step)
+        sample.push_back(inliers[k]);
+    Vec3d rvec;
+    Rodrigues(R, rvec);
+    const Mat Js = projectionJacobians(problem_, sample, rvec, t);
+    Mat A = Js.t() * Js * (static_cast<double>(m) / sample.size());
+    double sum2 = 0;
+    for (int i : inliers)
+        sum2 += problem_.pointSquaredError(R, t, i);
+    const double sigma2 = sum2 / std::max(1, 2 * m - 6);
+    Mat covariance;
+    if (invert(A, covariance, DECOMP_CHOLESKY) == 0)
+        return;
+    covariance *= sigma2;
+    const Mat Jc = projectionJacobians(problem_, candidates, rvec, t);
+    for (size_t k = 0; k < candidates.size(); k++)
+    {
+        const Mat Jk = Jc.rowRange(2 * static_cast<int>(k), 2 * static_cast<int>(k) + 2);
+        const double spread = std::sqrt(trace(Jk * covariance * Jk.t())[0]);
+        const double gate = params_.threshold + kGateSigmas * spread;
+        if (problem_.pointSquaredError(R, t, candidates[k]) < gate * gate)
+            inliers.push_back(candidates[k]);
+    }
+    std::sort(inliers.begin(), inliers.end());
 }
 
 // four points: the solutions of the seed search, the one with the most inliers
