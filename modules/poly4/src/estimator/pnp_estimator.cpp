@@ -117,13 +117,17 @@ double PnPEstimator::msacCost(const Matx33d& R, const Vec3d& t, double threshold
 }
 
 void PnPEstimator::inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out,
-                           std::vector<double>* errors) const
+                           std::vector<double>* errors, const int* order, int maxCount,
+                           std::vector<int>* farOffAxis) const
 {
     out.clear();
     if (errors)
         errors->clear();
-    for (int i = 0; i < n_; i++)
+    if (farOffAxis)
+        farOffAxis->clear();
+    for (int k = 0; k < n_ && static_cast<int>(out.size()) < maxCount; k++)
     {
+        const int i = order ? order[k] : k;
         const Vec3d X = R * P_[i] + t;
         if (!(X[2] > 0))
             continue;
@@ -136,6 +140,8 @@ void PnPEstimator::inliers(const Matx33d& R, const Vec3d& t, double threshold2, 
             if (errors)
                 errors->push_back(std::sqrt(e2));
         }
+        else if (farOffAxis && X[0] * X[0] + X[1] * X[1] > 4 * X[2] * X[2])
+            farOffAxis->push_back(i);
     }
 }
 

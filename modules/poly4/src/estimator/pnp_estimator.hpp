@@ -7,6 +7,8 @@
 #ifndef OPENCV_POLY4_ESTIMATOR_PNP_ESTIMATOR_HPP
 #define OPENCV_POLY4_ESTIMATOR_PNP_ESTIMATOR_HPP
 
+#include <climits>
+
 #include "api/input_checks.hpp"
 #include "estimator/scratch.hpp"
 #include "estimator/seed_batch.hpp"
@@ -64,10 +66,13 @@ public:
     double msacCost(const Matx33d& R, const Vec3d& t, double threshold2, const int* order, double bound,
                     int* inliers = nullptr) const;
 
-    //! The indices of the points in front of the camera whose squared reprojection error (pixels, the
-    //! full camera model, as cv::solvePnPRansac measures it) is below threshold2, and those errors.
+    /** The indices of the points in front of the camera whose squared reprojection error (pixels, the
+    full camera model, as cv::solvePnPRansac measures it) is below threshold2, and those errors; with
+    `order`, the first `maxCount` such points in that order of all the points. `farOffAxis` (if given)
+    gets the other points in front that are more than 63 degrees off axis (normalized radius > 2). */
     void inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out,
-                 std::vector<double>* errors = nullptr) const;
+                 std::vector<double>* errors = nullptr, const int* order = nullptr, int maxCount = INT_MAX,
+                 std::vector<int>* farOffAxis = nullptr) const;
 
     //! score over every point with the full camera model (distorted pixels); see reprojectionSquaredError
     double squaredError(const Matx33d& R, const Vec3d& t, bool* inFront = nullptr) const;

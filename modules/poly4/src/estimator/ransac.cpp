@@ -19,7 +19,8 @@ const int kFamiliesPerBatch = 16;   // families solved per batch-core call
 const int kLocalSteps = 2;          // refine-and-rescore rounds of the local optimisation
 const int kLocalPoints = 256;       // it refines on at most this many of the inliers, evenly spaced
 const int kLocalIterations = 5;
-const int kFinalRounds = 2;         // refine, take the inliers again, ...
+const int kFinalRounds = 2;         // refine, take the inliers again, refine again
+const int kFinalFirstPoints = 1024; // the first final round refines on at most this many inliers
 const int kMinInliers = 4;
 // the final refinement leaves out inliers far beyond the noise level that the inliers' median error
 // implies (2D Gaussian noise: the median error is 1.1774 sigma): kNoiseCap sigmas at most
@@ -29,7 +30,6 @@ const double kRayleighMedian = 1.1774;
 // a tiny change of the pose, so that a pixel threshold rejects it even at the best pose the data allow;
 // such a point also counts as an inlier when its error is within kGateSigmas standard deviations of its
 // predicted position (the pose's covariance from the inliers propagated to it)
-const double kFarOffAxis2 = 4.0;
 const double kGateSigmas = 3.0;
 const int kCovariancePoints = 256;  // the pose covariance from at most this many inliers
 
@@ -63,8 +63,9 @@ private:
     //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded() const;
     void localOptimize();
-    //! appends to `inliers` the far off-axis points within kGateSigmas of their predicted position
-    void admitFarOffAxis(const Matx33d& R, const Vec3d& t, std::vector<int>& inliers) const;
+    //! adds to `inliers` the `candidates` (far off axis) within kGateSigmas of their predicted position
+    void admitFarOffAxis(const Matx33d& R, const Vec3d& t, const std::vector<int>& candidates,
+                         std::vector<int>& inliers) const;
     //! refine (R, t) on the points `used`: a few trivial-loss steps, or the final refinement (with
     //! the final loss)
     void refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool final) const;
@@ -136,8 +137,11 @@ void RansacDriver::sample(const std::vector<int>& pool)
 
 void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, bool final) const
 {
-    std::vector<Vec3d> P(used.size());
-    std::vector<Vec2d> p(used.size());
+    // (per thread, so that a large problem's copies do not fault their pages in again on every call)
+    thread_local std::vector<Vec3d> P;
+    thread_local std::vector<Vec2d> p;
+    P.resize(used.size());
+    p.resize(used.size());
     for (size_t k = 0; k < used.size(); k++)
     {
         P[k] = problem_.objectPoints()[used[k]];
@@ -146,7 +150,7 @@ void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, 
     RefineSettings s;
     s.maxIterations = final ? 30 : kLocalIterations;
     s.parameterTolerance = 1e-10;
-    s.relativeCostTolerance = final ? 1e-10 : 1e-6;
+    s.relativeCostTolerance = 1e-6;
     const int n = static_cast<int>(used.size());
     if (final && params_.finalLoss != REFINE_LOSS_TRIVIAL)
     {
@@ -167,16 +171,11 @@ void RansacDriver::localOptimize()
     std::vector<int> used;
     for (int step = 0; step < kLocalSteps; step++)
     {
-        problem_.inliers(best_.R, best_.t, thr2_, used);
+        // the first kLocalPoints inliers in the random order: a random sample, found without a pass
+        // over every point
+        problem_.inliers(best_.R, best_.t, thr2_, used, nullptr, order_.data(), kLocalPoints);
         if (static_cast<int>(used.size()) < 6)
             return;
-        if (static_cast<int>(used.size()) > kLocalPoints)
-        {
-            const double step = static_cast<double>(used.size()) / kLocalPoints;
-            for (int k = 0; k < kLocalPoints; k++)
-                used[k] = used[static_cast<int>(k * step)];
-            used.resize(kLocalPoints);
-        }
         Matx33d R = best_.R;
         Vec3d t = best_.t;
         refineOn(used, R, t, false);
@@ -201,7 +200,12 @@ bool RansacDriver::finish(RansacOutcome& out)
     std::vector<double> errors;
     for (int round = 0; round < kFinalRounds; round++)
     {
-        problem_.inliers(R, t, thr2_, used, &errors);
+        // the first round refines on a random sample of the inliers (the first ones in the random
+        // order: no pass over every point), the second on all of them
+        if (round == 0)
+            problem_.inliers(R, t, thr2_, used, &errors, order_.data(), kFinalFirstPoints);
+        else
+            problem_.inliers(R, t, thr2_, used, &errors);
         if (static_cast<int>(used.size()) < kMinInliers)
             break;
         // leave out the inliers far beyond the noise level the median error implies
@@ -212,18 +216,20 @@ bool RansacDriver::finish(RansacOutcome& out)
         for (size_t k = 0; k < used.size(); k++)
             if (errors[k] <= cap)
                 tight.push_back(used[k]);
+        const std::vector<int>& fit = static_cast<int>(tight.size()) >= 6 ? tight : used;
         Matx33d R2 = R;
         Vec3d t2 = t;
-        refineOn(static_cast<int>(tight.size()) >= 6 ? tight : used, R2, t2, true);
+        refineOn(fit, R2, t2, true);
         if (!std::isfinite(t2[0] + t2[1] + t2[2]))
             break;
         R = R2;
         t = t2;
     }
-    problem_.inliers(R, t, thr2_, out.inliers);
+    std::vector<int> farOffAxis;
+    problem_.inliers(R, t, thr2_, out.inliers, nullptr, nullptr, INT_MAX, &farOffAxis);
     if (static_cast<int>(out.inliers.size()) < kMinInliers)
         return false;
-    admitFarOffAxis(R, t, out.inliers);
+    admitFarOffAxis(R, t, farOffAxis, out.inliers);
     out.R = R;
     out.t = t;
     return true;
@@ -243,19 +249,9 @@ Mat projectionJacobians(const PnPEstimator& problem, const std::vector<int>& idx
     return J.colRange(0, 6).clone();
 }
 
-void RansacDriver::admitFarOffAxis(const Matx33d& R, const Vec3d& t, std::vector<int>& inliers) const
+void RansacDriver::admitFarOffAxis(const Matx33d& R, const Vec3d& t, const std::vector<int>& candidates,
+                                   std::vector<int>& inliers) const
 {
-    const int n = problem_.size();
-    std::vector<char> isInlier(n, 0);
-    for (int i : inliers)
-        isInlier[i] = 1;
-    std::vector<int> candidates;
-    for (int i = 0; i < n; i++)
-    {
-        const Vec3d X = R * problem_.objectPoints()[i] + t;
-        if (!isInlier[i] && X[2] > 0 && X[0] * X[0] + X[1] * X[1] > kFarOffAxis2 * X[2] * X[2])
-            candidates.push_back(i);
-    }
     if (candidates.empty())
         return;
     // the pose covariance sigma^2 (J^T J)^-1, from evenly spaced inliers (J^T J scaled to all of them)

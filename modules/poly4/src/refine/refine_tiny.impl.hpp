@@ -389,10 +389,11 @@ using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsSchur>
 
 // Up to this many points, a thread keeps its TinySolver for variable sizes between calls: its
 // buffers (the 2n x 6 Jacobian among them) are reused instead of allocated, and freed memory that
-// malloc hands back to the system no longer page-faults in again on every call (5% at n = 1000).
-// They take 128 bytes a point (the Jacobian and two residual vectors): at most 260 kB per thread.
+// malloc hands back to the system no longer page-faults in again on every call (the RANSAC's final
+// refinement on thousands of inliers among them).
+// They take 128 bytes a point (the Jacobian and two residual vectors): at most 2 MB per thread.
 // Beyond that, a solver per call.
-const int kPooledSolverPoints = 2048;
+const int kPooledSolverPoints = 16384;
 
 template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s,
