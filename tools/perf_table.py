@@ -92,6 +92,31 @@ def cases_table(rows):
     return lines
 
 
+def ransac_table(rows):
+    """The PnPRansac family: ms per call by N and outlier rate, the success rate in brackets, and
+    POLY4's speed-up over the fastest OpenCV method that succeeds as often."""
+    groups = {}
+    for name, b in rows.items():
+        m = re.match(r"PnPRansac/solvePnPRansac/n:(\d+)/outliers:(\d+)/algo:(\w+)", name)
+        if m:
+            unit = {"ns": 1e-6, "us": 1e-3, "ms": 1.0}[b["time_unit"]]
+            groups.setdefault((int(m.group(1)), int(m.group(2))), {})[m.group(3)] = (b["real_time"] * unit,
+                                                                                    b.get("success", float("nan")))
+    if not groups:
+        return []
+    algos = ["POLY4", "RANSAC", "RANSAC_AP3P", "USAC_DEFAULT", "USAC_MAGSAC", "USAC_ACCURATE"]
+    lines = ["| N | outliers % | " + " | ".join(algos) + " | fastest OpenCV / POLY4 |", "|---" * (3 + len(algos)) + "|"]
+    for key in sorted(groups):
+        g = groups[key]
+        cells = [f"{g[a][0]:.3g} ({g[a][1] * 100:.0f}%)" if a in g else "-" for a in algos]
+        ratio = "-"
+        if "POLY4" in g:
+            peers = [g[a][0] for a in algos[1:] if a in g and g[a][1] >= g["POLY4"][1]]
+            ratio = f"{min(peers) / g['POLY4'][0]:.1f}x" if peers else "-"
+        lines.append(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + f" | {ratio} |")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results")
@@ -118,6 +143,11 @@ def main():
     if clines:
         print("\n## solvePnP, mean per call over 64 random problems (us; in brackets: time / POLY4)\n")
         print("\n".join(clines))
+    rlines = ransac_table(rows)
+    if rlines:
+        print("\n## solvePnPRansac, ms per call (success rate: rotation < 1 deg, translation < 1 %), "
+              "1 px, threshold 3 px, confidence 0.999\n")
+        print("\n".join(rlines))
     if args.png:
         try:
             import matplotlib
