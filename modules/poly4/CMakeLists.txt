@@ -13,6 +13,7 @@ set(POLY4_SOURCES
   src/estimator/minima.cpp
   src/estimator/seed_search.cpp
   src/estimator/seed_families.cpp
+  src/estimator/msac_score.cpp
   src/estimator/ransac.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp

@@ -16,16 +16,16 @@ namespace {
 
 // Every build compiled in, one row per path. A path missing here is not compiled for this target.
 const InstructionSetKernels kTable[] = {
-    {P4P_BATCH_SCALAR, p4pBatchKernelScalar, nullptr, refineTinyBaseline},
+    {P4P_BATCH_SCALAR, p4pBatchKernelScalar, nullptr, refineTinyBaseline, msacKernelScalar},
 #ifdef POLY4_HAVE_SIMD128
-    {P4P_BATCH_SIMD128, p4pBatchKernelSimd128, hornBatchKernelSimd128, refineTinyBaseline},
+    {P4P_BATCH_SIMD128, p4pBatchKernelSimd128, hornBatchKernelSimd128, refineTinyBaseline, msacKernelSimd128},
 #endif
 #ifdef POLY4_HAVE_AVX2
-    {P4P_BATCH_AVX2, p4pBatchKernelAvx2, hornBatchKernelAvx2, refineTinyAvx2},
+    {P4P_BATCH_AVX2, p4pBatchKernelAvx2, hornBatchKernelAvx2, refineTinyAvx2, msacKernelAvx2},
 #endif
 #ifdef POLY4_HAVE_AVX512
-    {P4P_BATCH_AVX512, p4pBatchKernelAvx512, hornBatchKernelAvx512, refineTinyAvx2},
-    {P4P_BATCH_AVX512_256, p4pBatchKernelAvx512x256, hornBatchKernelAvx512x256, refineTinyAvx2},
+    {P4P_BATCH_AVX512, p4pBatchKernelAvx512, hornBatchKernelAvx512, refineTinyAvx2, msacKernelAvx512},
+    {P4P_BATCH_AVX512_256, p4pBatchKernelAvx512x256, hornBatchKernelAvx512x256, refineTinyAvx2, msacKernelAvx512x256},
 #endif
 };
 

@@ -1,5 +1,6 @@
 // Internal: the one table of instruction-set builds. Every kernel that is compiled once per
-// instruction set (the P4P batch kernel, the Horn batch kernel, the TinySolver refinement) has a
+// instruction set (the P4P batch kernel, the Horn batch kernel, the TinySolver refinement, the MSAC
+// score) has a
 // column here; the path chosen at run time (P4P_BATCH_AUTO, setP4PBatchPath, POLY4_BATCH_PATH) is a
 // row. A new kernel adds a column, a new instruction set adds a row.
 #ifndef OPENCV_POLY4_BATCH_DISPATCH_HPP
@@ -9,12 +10,14 @@
 
 #include "batch/horn_kernel.hpp"
 #include "batch/p4p_kernel.hpp"
+#include "batch/score_kernel.hpp"
 #include "refine/refine.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
 typedef void (*P4PBatchKernel)(const P4PBatchKernelArgs&);
 typedef void (*HornBatchKernel)(const HornBatchKernelArgs&);
+typedef void (*MsacKernel)(MsacKernelArgs&);
 typedef int (*RefineTinyKernel)(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
                                 const RefineSettings& s, double* squaredError, bool* stopped);
 
@@ -25,6 +28,7 @@ struct InstructionSetKernels
     P4PBatchKernel p4p;       //!< the Lehavi-Osserman batch kernel
     HornBatchKernel horn;     //!< Horn's batch kernel; null: every row goes to the scalar Horn
     RefineTinyKernel refine;  //!< the TinySolver refinement (its AVX2 + FMA build on the AVX2 and AVX-512 rows)
+    MsacKernel msac;          //!< the RANSAC's truncated score of one pose over many points
 };
 
 //! The row of the path a batch of `count` rows runs on now (AUTO resolved; see P4P_BATCH_AUTO).

@@ -1,4 +1,4 @@
-// The batch P4P and Horn kernels for AVX-512 F/CD/BW/DQ/VL; CMake gives this file the matching compiler flags.
+// The batch P4P, Horn and score kernels for AVX-512 F/CD/BW/DQ/VL; CMake gives this file the matching compiler flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_avx512
 #include "batch/simd/intrin_isa.hpp"
 
@@ -7,6 +7,8 @@
 #include "batch/p4p_kernel.simd.hpp"
 #define POLY4_HORN_KERNEL_NAME hornBatchKernelAvx512
 #include "batch/horn_kernel.simd.hpp"
+#define POLY4_SCORE_KERNEL_NAME msacKernelAvx512
+#include "batch/score_kernel.simd.hpp"
 #else
 #error "kernels_avx512.cpp needs its instruction set: check the flags CMake gives it"
 #endif

@@ -1,4 +1,4 @@
-// The batch P4P and Horn kernels at 4 lanes on an AVX-512 CPU: universal intrinsics at 256 bits (as the
+// The batch P4P, Horn and score kernels at 4 lanes on an AVX-512 CPU: universal intrinsics at 256 bits (as the
 // AVX2 unit), compiled with AVX-512 F/CD/BW/DQ/VL, so that the compiler has 32 vector registers instead
 // of 16 (the AVX2 kernel spills) and the reciprocal takes the 14-bit estimate. AUTO's choice for up to
 // 4 tuples, solvePnP's case, on such a CPU (doc/benchmarks.md). CMake gives this file the flags.
@@ -11,6 +11,8 @@
 #include "batch/p4p_kernel.simd.hpp"
 #define POLY4_HORN_KERNEL_NAME hornBatchKernelAvx512x256
 #include "batch/horn_kernel.simd.hpp"
+#define POLY4_SCORE_KERNEL_NAME msacKernelAvx512x256
+#include "batch/score_kernel.simd.hpp"
 #else
 #error "kernels_avx512_256.cpp needs its instruction set: check the flags CMake gives it"
 #endif

@@ -1,6 +1,7 @@
 // The scalar reference kernels of the batch core (the P4P_BATCH_SCALAR row of the dispatch table):
 // the Lehavi-Osserman formula tuple by tuple through the public building blocks, and Horn's
-// absolute orientation row by row (also the fallback for rows a vector kernel leaves unsolved).
+// absolute orientation row by row (also the fallback for rows a vector kernel leaves unsolved), and
+// the MSAC score point by point (also the tail of the vector score kernels).
 #include "precomp.hpp"
 #include "batch/dispatch.hpp"
 #include "geometry/absolute_orientation.hpp"
@@ -78,6 +79,27 @@ void hornBatchScalarRow(const HornBatchKernelArgs& a, int row)
     for (int k = 0; k < 3; k++)
         pose[9 + k] = ok ? t[k] : 0.0;
     a.solved[row] = ok ? 1 : 0;
+}
+
+void msacKernelScalar(MsacKernelArgs& a)
+{
+    const double* R = a.R;
+    double cost = 0;
+    int inliers = 0;
+    for (int i = a.begin; i < a.end; i++)
+    {
+        const double x = R[0] * a.X[i] + R[1] * a.Y[i] + R[2] * a.Z[i] + a.t[0];
+        const double y = R[3] * a.X[i] + R[4] * a.Y[i] + R[5] * a.Z[i] + a.t[1];
+        const double z = R[6] * a.X[i] + R[7] * a.Y[i] + R[8] * a.Z[i] + a.t[2];
+        const double iz = 1.0 / z;
+        const double dx = a.fx * (x * iz - a.u[i]), dy = a.fy * (y * iz - a.v[i]);
+        const double e2 = dx * dx + dy * dy;
+        const bool below = z > 0 && e2 < a.threshold2;
+        cost += below ? e2 : a.threshold2;
+        inliers += below ? 1 : 0;
+    }
+    a.cost = cost;
+    a.inliers = inliers;
 }
 
 }}}  // namespace cv::poly4::detail

@@ -84,38 +84,6 @@ void PnPEstimator::scoreSeeds(const SeedBatch& batch, int begin, int end, int ra
     }
 }
 
-double PnPEstimator::msacCost(const Matx33d& R, const Vec3d& t, double threshold2, const int* order, double bound,
-                              int* inliers) const
-{
-    double cost = 0;
-    int below = 0, checkpoint = 16;
-    const double perPoint = bound / n_, spread = 1.5 * threshold2;  // 3 standard deviations of threshold2 / 2
-    for (int k = 0; k < n_; k++)
-    {
-        const int i = order[k];
-        const Vec3d X = R * P_[i] + t;
-        double e2 = threshold2;
-        if (X[2] > 0)
-        {
-            const double iz = 1.0 / X[2];
-            const double dx = cam_.fx * (X[0] * iz - xy_[i][0]), dy = cam_.fy * (X[1] * iz - xy_[i][1]);
-            const double d2 = dx * dx + dy * dy;
-            below += d2 < threshold2 ? 1 : 0;
-            e2 = d2 < threshold2 ? d2 : threshold2;  // (NaN: threshold2)
-        }
-        cost += e2;
-        if (k + 1 == checkpoint)
-        {
-            if (cost > perPoint * checkpoint + spread * std::sqrt(static_cast<double>(checkpoint)))
-                return HUGE_VAL;
-            checkpoint *= 2;
-        }
-    }
-    if (inliers)
-        *inliers = below;
-    return cost;
-}
-
 void PnPEstimator::inliers(const Matx33d& R, const Vec3d& t, double threshold2, std::vector<int>& out,
                            std::vector<double>* errors, const int* order, int maxCount,
                            std::vector<int>* farOffAxis) const

@@ -1,7 +1,8 @@
 // Internal: the three parts every search drives, for one PnP problem (the contract of PoseLib's
 // robust estimators: generate_models, score_model, refine_model; and of OpenCV's PnPRansacCallback):
 //  - generate: minimal samples -> candidate poses, through the batch core (SeedBatch);
-//  - score: a pose over the points, as a sum of squared reprojection errors or a truncated (MSAC) sum;
+//  - score: a pose over the points, as a sum of squared reprojection errors (here) or a truncated
+//    (MSAC) sum (msac_score.hpp, on the vectorized score kernel);
 //  - refine: Levenberg-Marquardt on the pixel reprojection error with the full camera model.
 // The seed search of solvePnP / solvePnPGeneric (seed_search.cpp) and the RANSAC driver both use it.
 #ifndef OPENCV_POLY4_ESTIMATOR_PNP_ESTIMATOR_HPP
@@ -56,15 +57,6 @@ public:
     their squared reprojection error in undistorted pixels over at most `rankingPoints` evenly spaced
     reliable points; a pose that puts a point behind the camera ranks after every pose that does not. */
     void scoreSeeds(const SeedBatch& batch, int begin, int end, int rankingPoints, Scratch<ScoredPose>& out) const;
-
-    /** score, for RANSAC: the truncated (MSAC) cost sum_i min(e_i^2, threshold2) of the squared
-    undistorted-pixel errors over the n points in the order `order`, or +inf as soon as a prefix of k
-    points (k = 16, 32, 64, ...) costs more than k / n of `bound` plus three standard deviations of a
-    sum of k per-point costs (at most threshold2 / 2 each): a hypothesis that cannot beat the bound
-    stops after a few points. A point behind the camera costs threshold2. `inliers` (if given) gets
-    the number of points below the threshold when the sum is complete. */
-    double msacCost(const Matx33d& R, const Vec3d& t, double threshold2, const int* order, double bound,
-                    int* inliers = nullptr) const;
 
     /** The indices of the points in front of the camera whose squared reprojection error (pixels, the
     full camera model, as cv::solvePnPRansac measures it) is below threshold2, and those errors; with

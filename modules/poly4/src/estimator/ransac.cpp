@@ -5,6 +5,7 @@
 // taken again at that pose.
 #include "precomp.hpp"
 #include "estimator/ransac.hpp"
+#include "estimator/msac_score.hpp"
 #include "estimator/seed_families.hpp"
 #include "estimator/seed_search.hpp"
 #include "geometry/rotation.hpp"
@@ -15,10 +16,13 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const int kFamiliesPerBatch = 16;   // families solved per batch-core call
+const int kSeedsPerBatch = 64;      // seeds solved per batch-core call
 const int kLocalSteps = 2;          // refine-and-rescore rounds of the local optimisation
 const int kLocalPoints = 256;       // it refines on at most this many of the inliers, evenly spaced
 const int kLocalIterations = 5;
+// a new best is optimised locally only with this many more inliers than the last one that was: a
+// marginally better hypothesis (another all-inlier seed) gains nothing the final refinement would not
+const double kLocalGain = 1.05;
 const int kFinalRounds = 2;         // refine, take the inliers again, refine again
 const int kFinalFirstPoints = 1024; // the first final round refines on at most this many inliers
 const int kMinInliers = 4;
@@ -33,6 +37,17 @@ const double kRayleighMedian = 1.1774;
 const double kGateSigmas = 3.0;
 const int kCovariancePoints = 256;  // the pose covariance from at most this many inliers
 
+// a random permutation of [0, n) (Fisher-Yates with the call's own generator): the order of scoring
+std::vector<int> randomOrder(int n, RNG& rng)
+{
+    std::vector<int> order(n);
+    for (int i = 0; i < n; i++)
+        order[i] = i;
+    for (int i = n - 1; i > 0; i--)
+        std::swap(order[i], order[rng.uniform(0, i + 1)]);
+    return order;
+}
+
 struct Best
 {
     Matx33d R;
@@ -46,13 +61,9 @@ class RansacDriver
 public:
     RansacDriver(const PnPEstimator& problem, const RansacParams& params, RansacStats& stats)
         : problem_(problem), params_(params), stats_(stats), thr2_(params.threshold * params.threshold),
-          rng_(static_cast<uint64>(static_cast<uint32_t>(params.randomSeed)) ^ 0x9E3779B97F4A7C15ULL)
+          rng_(static_cast<uint64>(static_cast<uint32_t>(params.randomSeed)) ^ 0x9E3779B97F4A7C15ULL),
+          order_(randomOrder(problem.size(), rng_)), score_(problem, order_, params.threshold)
     {
-        order_.resize(problem.size());
-        for (int i = 0; i < problem.size(); i++)
-            order_[i] = i;
-        for (int i = problem.size() - 1; i > 0; i--)  // Fisher-Yates with the call's own generator
-            std::swap(order_[i], order_[rng_.uniform(0, i + 1)]);
     }
 
     void consider(const Matx33d& R, const Vec3d& t);
@@ -76,13 +87,15 @@ private:
     const double thr2_;
     RNG rng_;
     std::vector<int> order_;
+    MsacScore score_;  // in that order
     Best best_;
+    int optimizedInliers_ = 0;  // the inliers of the last locally optimised best
 };
 
 void RansacDriver::consider(const Matx33d& R, const Vec3d& t)
 {
     int inliers = 0;
-    const double cost = problem_.msacCost(R, t, thr2_, order_.data(), best_.cost, &inliers);
+    const double cost = score_.cost(R, t, best_.cost, &inliers);
     if (cost == HUGE_VAL)
         return;
     stats_.posesScored++;
@@ -92,8 +105,11 @@ void RansacDriver::consider(const Matx33d& R, const Vec3d& t)
     best_.t = t;
     best_.cost = cost;
     best_.inliers = inliers;
-    if (params_.localOptimization)
+    if (params_.localOptimization && best_.inliers > kLocalGain * optimizedInliers_)
+    {
         localOptimize();
+        optimizedInliers_ = best_.inliers;
+    }
 }
 
 int RansacDriver::familiesNeeded() const
@@ -119,9 +135,10 @@ void RansacDriver::sample(const std::vector<int>& pool)
     SeedFamilies families(problem_, pool, settings);
     FamilyCounters counters;
     std::vector<Hypothesis> hypotheses;
+    const int familiesPerBatch = std::max(1, kSeedsPerBatch / std::max(1, params_.seedsPerFamily));
     for (int drawn = 0; drawn < familiesNeeded();)
     {
-        const int batch = std::min(kFamiliesPerBatch, familiesNeeded() - drawn);
+        const int batch = std::min(familiesPerBatch, familiesNeeded() - drawn);
         hypotheses.clear();
         families.generate(rng_, batch, hypotheses, counters);
         drawn += batch;
@@ -180,7 +197,7 @@ void RansacDriver::localOptimize()
         Vec3d t = best_.t;
         refineOn(used, R, t, false);
         int inliers = 0;
-        const double cost = problem_.msacCost(R, t, thr2_, order_.data(), best_.cost, &inliers);
+        const double cost = score_.cost(R, t, best_.cost, &inliers);
         if (!(cost < best_.cost))
             return;
         best_.R = R;

@@ -67,7 +67,7 @@ void SeedFamilies::drawFamily(RNG& rng, int family)
     }
 }
 
-void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out, FamilyCounters& counters)
+void SeedFamilies::solveSeeds(RNG& rng, int families)
 {
     const int seeds = families * K_;
     indices_.resize(4 * seeds);
@@ -102,42 +102,61 @@ void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out
     args.residuals = residuals_.data();
     args.valid = valid_.data();
     runP4PBatch(args);
-    counters.seeds += seeds;
-    // the residual of (4) against what the threshold allows at this seed's depth over size
-    for (int s = 0; s < seeds; s++)
+}
+
+// the residual of (4) against what the threshold allows at this seed's depth over size
+int SeedFamilies::rejectSeeds()
+{
+    int rejected = 0;
+    for (size_t s = 0; s < residuals_.size(); s++)
     {
         tolerance_[s] = settings_.angularTolerance * meanDistance(&cameraPoints_[12 * s]) / rmsDistance(&objectQuads_[12 * s]);
         if (valid_[s] && settings_.rejection > 0 && !(residuals_[s] <= settings_.rejection * tolerance_[s]))
             valid_[s] = 0;
-        counters.rejected += valid_[s] ? 0 : 1;
+        rejected += valid_[s] ? 0 : 1;
     }
+    return rejected;
+}
+
+// the surviving seed of family f that agrees with the most others (the lower residual on a tie), and
+// those others
+void SeedFamilies::largestAgreement(int f, std::vector<int>& members) const
+{
+    members.clear();
+    int best = -1, bestCount = 0;
+    for (int a = f * K_; a < (f + 1) * K_; a++)
+    {
+        if (!valid_[a])
+            continue;
+        int count = 1;
+        for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
+            count += b != a && valid_[b] && agree(a, b) ? 1 : 0;
+        if (count > bestCount || (count == bestCount && residuals_[a] < residuals_[best]))
+        {
+            best = a;
+            bestCount = count;
+        }
+    }
+    if (best < 0)
+        return;
+    members.push_back(best);
+    for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
+        if (b != best && valid_[b] && agree(best, b))
+            members.push_back(b);
+}
+
+void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out, FamilyCounters& counters)
+{
+    solveSeeds(rng, families);
+    counters.seeds += families * K_;
+    counters.rejected += rejectSeeds();
     const size_t first = out.size();
     std::vector<int> members;
     for (int f = 0; f < families; f++)
     {
-        // the seed that agrees with the most others of its family, and those others
-        int best = -1, bestCount = 0;
-        for (int a = f * K_; a < (f + 1) * K_; a++)
-        {
-            if (!valid_[a])
-                continue;
-            int count = 1;
-            for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
-                count += b != a && valid_[b] && agree(a, b) ? 1 : 0;
-            if (count > bestCount || (count == bestCount && residuals_[a] < residuals_[best]))
-            {
-                best = a;
-                bestCount = count;
-            }
-        }
-        if (best < 0)
-            continue;
-        members.assign(1, best);
-        for (int b = f * K_; b < (f + 1) * K_ && settings_.uniting > 0; b++)
-            if (b != best && valid_[b] && agree(best, b))
-                members.push_back(b);
+        largestAgreement(f, members);
         Hypothesis h;
-        if (unitedPose(members, h))
+        if (!members.empty() && unitedPose(members, h))
         {
             out.push_back(h);
             counters.poses++;

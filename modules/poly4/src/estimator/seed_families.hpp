@@ -44,6 +44,11 @@ public:
 
 private:
     void drawFamily(RNG& rng, int family);
+    //! draws the families and runs the batch core on their seeds
+    void solveSeeds(RNG& rng, int families);
+    //! marks invalid the seeds whose residual of (4) is too high; returns the invalid ones
+    int rejectSeeds();
+    void largestAgreement(int family, std::vector<int>& members) const;
     //! whether seed a and seed b of one family agree on the depths of their triple
     bool agree(int a, int b) const;
     //! Horn's pose from the union of the seeds `members` of one family
