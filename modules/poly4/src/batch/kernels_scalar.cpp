@@ -95,6 +95,8 @@ void msacKernelScalar(MsacKernelArgs& a)
         const double dx = a.fx * (x * iz - a.u[i]), dy = a.fy * (y * iz - a.v[i]);
         const double e2 = dx * dx + dy * dy;
         const bool below = z > 0 && e2 < a.threshold2;
+        if (a.errors2)
+            a.errors2[i - a.begin] = z > 0 ? e2 : HUGE_VAL;
         cost += below ? e2 : a.threshold2;
         inliers += below ? 1 : 0;
     }

@@ -10,13 +10,15 @@ namespace cv { namespace poly4 { namespace detail {
 (u, v). For the pose (R row-major, t) a point's error is e^2 = (fx (x/z - u))^2 + (fy (y/z - v))^2 at
 its camera-frame point (x, y, z). Outputs: cost = sum of min(e^2, threshold2), where a point behind
 the camera (z <= 0) or with a NaN error costs threshold2; inliers = the points with z > 0 and
-e^2 < threshold2. */
+e^2 < threshold2; errors2 (if not null) gets point i's e^2 at errors2[i - begin], +inf behind the
+camera. */
 struct MsacKernelArgs
 {
     const double *X, *Y, *Z, *u, *v;
     int begin, end;
     double R[9], t[3];
     double fx, fy, threshold2;
+    double* errors2;  //!< optional output, from begin on
     double cost;   //!< output
     int inliers;   //!< output
 };

@@ -15,6 +15,7 @@ void POLY4_SCORE_KERNEL_NAME(MsacKernelArgs& a)
         R[k] = vset(a.R[k]);
     for (int k = 0; k < 3; k++)
         t[k] = vset(a.t[k]);
+    const V inf = vset(HUGE_VAL);
     V sum = zero, count = zero;
     int i = a.begin;
     for (; i + kLanes <= a.end; i += kLanes)
@@ -27,7 +28,9 @@ void POLY4_SCORE_KERNEL_NAME(MsacKernelArgs& a)
         const V dx = v_mul(fx, v_sub(v_mul(x, iz), vx_load(a.u + i)));
         const V dy = v_mul(fy, v_sub(v_mul(y, iz), vx_load(a.v + i)));
         const V e2 = v_fma(dx, dx, v_mul(dy, dy));
-        const LaneMask below = v_and(lanes_gt(z, zero), lanes_lt(e2, thr2));
+        const LaneMask front = lanes_gt(z, zero), below = v_and(front, lanes_lt(e2, thr2));
+        if (a.errors2)
+            v_store(a.errors2 + (i - a.begin), v_select(front, e2, inf));
         sum = v_add(sum, v_select(below, e2, thr2));
         count = v_add(count, v_select(below, one, zero));
     }
@@ -46,6 +49,7 @@ void POLY4_SCORE_KERNEL_NAME(MsacKernelArgs& a)
     {
         MsacKernelArgs tail = a;
         tail.begin = i;
+        tail.errors2 = a.errors2 ? a.errors2 + (i - a.begin) : nullptr;
         msacKernelScalar(tail);
         a.cost += tail.cost;
         a.inliers += tail.inliers;

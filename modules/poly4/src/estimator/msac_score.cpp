@@ -11,7 +11,7 @@ const int kFirstCheckpoint = 16, kLastCheckpoint = 1024;
 }  // namespace
 
 MsacScore::MsacScore(const PnPEstimator& problem, const std::vector<int>& order, double threshold)
-    : fx_(problem.camera().fx), fy_(problem.camera().fy), threshold2_(threshold * threshold)
+    : order_(order), fx_(problem.camera().fx), fy_(problem.camera().fy), threshold2_(threshold * threshold)
 {
     const size_t n = order.size();
     X_.resize(n);
@@ -31,9 +31,8 @@ MsacScore::MsacScore(const PnPEstimator& problem, const std::vector<int>& order,
     }
 }
 
-double MsacScore::cost(const Matx33d& R, const Vec3d& t, double bound, int* inliers) const
+MsacKernelArgs MsacScore::args(const Matx33d& R, const Vec3d& t) const
 {
-    const int n = static_cast<int>(X_.size());
     MsacKernelArgs a;
     a.X = X_.data();
     a.Y = Y_.data();
@@ -45,6 +44,40 @@ double MsacScore::cost(const Matx33d& R, const Vec3d& t, double bound, int* inli
     a.fx = fx_;
     a.fy = fy_;
     a.threshold2 = threshold2_;
+    a.errors2 = nullptr;
+    return a;
+}
+
+void MsacScore::inliers(const Matx33d& R, const Vec3d& t, std::vector<int>& out, std::vector<double>* errors,
+                        int maxCount) const
+{
+    const int n = static_cast<int>(X_.size()), chunk = 256;
+    out.clear();
+    if (errors)
+        errors->clear();
+    MsacKernelArgs a = args(R, t);
+    double e2[chunk];
+    a.errors2 = e2;
+    const MsacKernel kernel = kernelsFor(n).msac;
+    for (int begin = 0; begin < n && static_cast<int>(out.size()) < maxCount; begin += chunk)
+    {
+        a.begin = begin;
+        a.end = std::min(n, begin + chunk);
+        kernel(a);
+        for (int i = begin; i < a.end && static_cast<int>(out.size()) < maxCount; i++)
+            if (e2[i - begin] < threshold2_)
+            {
+                out.push_back(order_[i]);
+                if (errors)
+                    errors->push_back(std::sqrt(e2[i - begin]));
+            }
+    }
+}
+
+double MsacScore::cost(const Matx33d& R, const Vec3d& t, double bound, int* inliers) const
+{
+    const int n = static_cast<int>(X_.size());
+    MsacKernelArgs a = args(R, t);
     const MsacKernel kernel = kernelsFor(n).msac;
     const double perPoint = bound / n, spread = 1.5 * threshold2_;  // 3 standard deviations of threshold2 / 2
     double cost = 0;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "batch/score_kernel.hpp"
 #include "estimator/pnp_estimator.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
@@ -23,7 +24,16 @@ public:
     gets the number of points below the threshold when the sum is complete. */
     double cost(const Matx33d& R, const Vec3d& t, double bound, int* inliers = nullptr) const;
 
+    /** The points (indices of the estimator) whose squared undistorted-pixel error is below
+    threshold^2, in the random order, and their errors (pixels); the first maxCount of them. For an
+    undistorted camera these are the inliers as cv::solvePnPRansac measures them. */
+    void inliers(const Matx33d& R, const Vec3d& t, std::vector<int>& out, std::vector<double>* errors,
+                 int maxCount) const;
+
 private:
+    MsacKernelArgs args(const Matx33d& R, const Vec3d& t) const;
+
+    const std::vector<int>& order_;
     std::vector<double> X_, Y_, Z_, u_, v_;
     double fx_, fy_, threshold2_;
 };

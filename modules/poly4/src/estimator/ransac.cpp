@@ -74,6 +74,10 @@ private:
     //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded() const;
     void localOptimize();
+    //! the inliers of (R, t) and their errors (pixels), the first maxCount in the random order: by the
+    //! score kernel for an undistorted camera, with the full camera model otherwise
+    void inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>& used, std::vector<double>* errors,
+                   int maxCount) const;
     //! adds to `inliers` the `candidates` (far off axis) within kGateSigmas of their predicted position
     void admitFarOffAxis(const Matx33d& R, const Vec3d& t, const std::vector<int>& candidates,
                          std::vector<int>& inliers) const;
@@ -183,6 +187,15 @@ void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, 
     refinePoseRt(P.data(), p.data(), n, problem_.camera(), R, t, s);
 }
 
+void RansacDriver::inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>& used, std::vector<double>* errors,
+                             int maxCount) const
+{
+    if (problem_.camera().distorted)
+        problem_.inliers(R, t, thr2_, used, errors, order_.data(), maxCount);
+    else
+        score_.inliers(R, t, used, errors, maxCount);
+}
+
 void RansacDriver::localOptimize()
 {
     std::vector<int> used;
@@ -190,7 +203,7 @@ void RansacDriver::localOptimize()
     {
         // the first kLocalPoints inliers in the random order: a random sample, found without a pass
         // over every point
-        problem_.inliers(best_.R, best_.t, thr2_, used, nullptr, order_.data(), kLocalPoints);
+        inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints);
         if (static_cast<int>(used.size()) < 6)
             return;
         Matx33d R = best_.R;
@@ -219,10 +232,7 @@ bool RansacDriver::finish(RansacOutcome& out)
     {
         // the first round refines on a random sample of the inliers (the first ones in the random
         // order: no pass over every point), the second on all of them
-        if (round == 0)
-            problem_.inliers(R, t, thr2_, used, &errors, order_.data(), kFinalFirstPoints);
-        else
-            problem_.inliers(R, t, thr2_, used, &errors);
+        inliersOf(R, t, used, &errors, round == 0 ? kFinalFirstPoints : INT_MAX);
         if (static_cast<int>(used.size()) < kMinInliers)
             break;
         // leave out the inliers far beyond the noise level the median error implies
