@@ -1,7 +1,7 @@
 // Prints what the parts of the SOLVEPNP_POLY4 RANSAC earn, on fixed scenes (test/ransac_scenes.hpp):
-// each configuration (all parts; no seed rejection; no uniting; neither; no local optimisation) with
-// its success rate (rotation < 1 deg, translation < 1 %), median rotation error, mean time per call
-// and the work counted by RansacStats.
+// each configuration (the default; no seed rejection; no local optimisation; families of seeds that
+// share a triple, united or not) with its success rate (rotation < 1 deg, translation < 1 %), median
+// rotation error, mean time per call and the work counted by RansacStats.
 //
 //   poly4_ransac_study [scenes=200] [N=1000] [outlier rates...=0.5 0.7]
 #include "ransac_scenes.hpp"
@@ -80,10 +80,12 @@ int main(int argc, char** argv)
     if (rates.empty())
         rates = {0.5, 0.7};
     const Config configs[] = {
-        {"all parts (families of 4)", 3, 3, true, 4}, {"no seed rejection", 0, 3, true, 4},
-        {"no uniting (families of 4)", 3, 0, true, 4}, {"no uniting: independent seeds", 3, 0, true, 1},
-        {"neither: independent seeds", 0, 0, true, 1}, {"families of 2", 3, 3, true, 2},
-        {"families of 8", 3, 3, true, 8}, {"all parts, no LO", 3, 3, false, 4}};
+        {"default: independent seeds, rejection, LO", 3, 3, true, 1}, {"no seed rejection", 0, 3, true, 1},
+        {"no LO", 3, 3, false, 1},
+        {"families of 2, uniting", 3, 3, true, 2},
+        {"families of 4, uniting", 3, 3, true, 4},
+        {"families of 4, no uniting", 3, 0, true, 4},
+        {"families of 8, uniting", 3, 3, true, 8}};
     for (bool planar : {false, true})
         for (double rate : rates)
         {

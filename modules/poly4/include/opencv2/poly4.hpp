@@ -97,23 +97,24 @@ CV_EXPORTS_W int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints
 /** @brief The parameters of the SOLVEPNP_POLY4 RANSAC (solvePnPRansac with RansacParams). The defaults
 work without tuning; threshold, confidence and maxIterations mean what they mean for cv::solvePnPRansac.
 
-The sampling follows §4 of Lehavi-Osserman: each hypothesis comes from a *family* of seeds, a random
-triple of correspondences with `seedsPerFamily` random fourth ones, all solved at once by the batch
-core. A seed whose residual of equations (4) exceeds seedRejection * (threshold / f) * (depth / size)
-is dropped before any pose is computed (f the mean focal length in pixels, depth the seed's mean camera
+The sampling follows §4 of Lehavi-Osserman: random 4-point seeds, 64 at a time through the batch core.
+A seed whose residual of equations (4) exceeds seedRejection * (threshold / f) * (depth / size) is
+dropped before any pose is computed (f the mean focal length in pixels, depth the seed's mean camera
 distance, size the RMS distance between its object points: the residual is dimensionless and scales
-with the angular error times depth over size). Surviving seeds of a family whose depths of the shared
-triple agree within unitingTolerance * (threshold / f) * (depth / size) (relative) are united: one
-pose by Horn from all their points. A family whose seeds do not unite still gives the pose of its best
-seed. */
+with the angular error times depth over size). With seedsPerFamily > 1 each hypothesis comes from a
+*family* of seeds, a random triple of correspondences with that many random fourth ones; surviving
+seeds of a family whose depths of the shared triple agree within unitingTolerance * (threshold / f) *
+(depth / size) (relative) are united: one pose by Horn from all their points. Uniting is off by
+default (seedsPerFamily = 1): on the scenes of doc/benchmarks.md families cost more seeds and poses
+than independent seeds for the same success, and uniting does not change the final accuracy. */
 struct CV_EXPORTS_W_SIMPLE RansacParams
 {
     CV_WRAP RansacParams() {}
     CV_PROP_RW double threshold = 8.0;          //!< inlier threshold, pixels (reprojection error)
     CV_PROP_RW double confidence = 0.99;        //!< in (0, 1): adaptive termination
-    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seed families)
+    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seeds, or seed families)
     CV_PROP_RW int randomSeed = 0x506f6c34;     //!< the result is a function of the input and this seed
-    CV_PROP_RW int seedsPerFamily = 4;          //!< fourth correspondences per random triple (1..16)
+    CV_PROP_RW int seedsPerFamily = 1;          //!< fourth correspondences per random triple (1..16; 1: independent seeds)
     CV_PROP_RW double seedRejection = 3.0;      //!< see above; <= 0: no rejection by the residual of (4)
     CV_PROP_RW double unitingTolerance = 3.0;   //!< see above; <= 0: no uniting (each seed its own pose)
     CV_PROP_RW bool localOptimization = true;   //!< refine each new best hypothesis on its inliers (LO-RANSAC)

@@ -13,7 +13,7 @@ namespace cv { namespace poly4 { namespace detail {
 
 struct FamilySettings
 {
-    int seedsPerFamily = 4;
+    int seedsPerFamily = 1;
     double angularTolerance = 0;   //!< threshold / f: the angular size of an inlier's error
     double rejection = 3.0;        //!< residual of (4) allowed, in angularTolerance * depth / size (<= 0: off)
     double uniting = 3.0;          //!< relative depth agreement, in the same unit (<= 0: no uniting)
