@@ -42,7 +42,9 @@ V det4v(const V N[4][4])
 }
 
 // R (row-major) and t of each lane into out[0..8] and out[9..11]; `solved` where the adjugate gave
-// a well-conditioned quaternion and the pose is finite
+// a well-conditioned quaternion and the pose is finite. (One function on purpose, over the length
+// the project allows: its ~60 live vectors stay in registers from the cross-covariance to the pose;
+// split into calls, they would go through memory at every boundary.)
 void hornLanes(const V P[4][3], const V X[4][3], V out[12], LaneMask& solved)
 {
     const V zero = vx_setzero_f64(), quarter = vset(0.25);

@@ -54,6 +54,18 @@ struct Best
     Vec3d t;
     double cost = HUGE_VAL;
     int inliers = 0;
+
+    //! takes (R, t) when its MSAC cost is lower; false otherwise
+    bool improve(const Matx33d& R_, const Vec3d& t_, double cost_, int inliers_)
+    {
+        if (!(cost_ < cost))
+            return false;
+        R = R_;
+        t = t_;
+        cost = cost_;
+        inliers = inliers_;
+        return true;
+    }
 };
 
 class RansacDriver
@@ -103,12 +115,8 @@ void RansacDriver::consider(const Matx33d& R, const Vec3d& t)
     if (cost == HUGE_VAL)
         return;
     stats_.posesScored++;
-    if (!(cost < best_.cost))
+    if (!best_.improve(R, t, cost, inliers))
         return;
-    best_.R = R;
-    best_.t = t;
-    best_.cost = cost;
-    best_.inliers = inliers;
     if (params_.localOptimization && best_.inliers > kLocalGain * optimizedInliers_)
     {
         localOptimize();
@@ -211,12 +219,8 @@ void RansacDriver::localOptimize()
         refineOn(used, R, t, false);
         int inliers = 0;
         const double cost = score_.cost(R, t, best_.cost, &inliers);
-        if (!(cost < best_.cost))
+        if (!best_.improve(R, t, cost, inliers))
             return;
-        best_.R = R;
-        best_.t = t;
-        best_.cost = cost;
-        best_.inliers = inliers;
     }
 }
 
