@@ -217,6 +217,21 @@ TEST(Poly4_SolvePnPRansac, all_outliers_return_false)
     EXPECT_EQ(countNonZero(rvec != 1), 0);  // untouched
 }
 
+TEST(Poly4_SolvePnPRansac, collinear_points_return_false)
+{
+    vector<Point3d> obj;
+    for (int i = 0; i < 50; i++)
+        obj.push_back(Point3d(0.1 * i, 0.2 * i, 0.05 * i));
+    vector<Point2d> img;
+    const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    projectPoints(obj, Vec3d(0.1, 0.2, 0.3), Vec3d(0, 0, 5), K, noArray(), img);
+    Mat rvec, tvec;
+    vector<int> inliers;
+    EXPECT_FALSE(poly4::solvePnPRansac(obj, img, K, noArray(), rvec, tvec, false, 100, 3, 0.99, inliers,
+                                       poly4::SOLVEPNP_POLY4));
+    EXPECT_TRUE(rvec.empty());
+}
+
 TEST(Poly4_SolvePnPRansac, outputs_follow_opencv)
 {
     const Problem p = someProblem();

@@ -339,6 +339,8 @@ void ransacPoly4(const PnPInput& input, const RansacParams& params, const double
 {
     PnPEstimator problem(input, std::pmr::get_default_resource());
     out = RansacOutcome();
+    if (problem.degenerate())  // collinear object points: no unique pose, as for solvePnP
+        return;
     const double thr2 = params.threshold * params.threshold;
     if (problem.size() == 4)
     {
