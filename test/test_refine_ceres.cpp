@@ -183,3 +183,49 @@ TEST(Poly4_RefineCeres, jacobian_gives_quadratic_convergence)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+// Regressions of the hardening issue's probe: a maxCount of INT_MAX (its "+ 1" overflowed and the run
+// made no iteration), 1x1 3-channel poses (never written back), an rvec so large that the rotation
+// overflows (a NaN rvec came back).
+TEST(Poly4_RefineCeres, int_max_iterations_still_refine)
+{
+    const vector<double> noDist;
+    const NoisyScene s(10, noDist, 0.5, 31);
+    Mat r = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t = (Mat_<double>(3, 1) << 0.25, 0.05, 7.3);
+    const double before = rmsError(s, noDist, r, t);
+    poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
+                               TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, INT_MAX, 1e-12));
+    EXPECT_LT(rmsError(s, noDist, r, t), 0.1 * before);
+}
+
+TEST(Poly4_RefineCeres, one_by_one_three_channel_poses_are_written_back)
+{
+    const vector<double> noDist;
+    const NoisyScene s(10, noDist, 0.5, 32);
+    Mat r(1, 1, CV_64FC3, Scalar(-0.25, 0.45, 0.15)), t(1, 1, CV_64FC3, Scalar(0.25, 0.05, 7.3));
+    vector<Point3d> tv = {Point3d(0.25, 0.05, 7.3)};
+    Mat r2 = r.clone();
+    const double before = rmsError(s, noDist, Vec3d(-0.25, 0.45, 0.15), Vec3d(0.25, 0.05, 7.3));
+    poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t);
+    poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r2, tv);
+    const Vec3d rv = r.at<Vec3d>(0), tvec = t.at<Vec3d>(0);
+    EXPECT_LT(rmsError(s, noDist, rv, tvec), 0.1 * before);
+    EXPECT_LT(norm(Vec3d(tv[0]) - tvec), 1e-9);  // the vector<Point3d> layout too
+    EXPECT_LT(norm(r2.at<Vec3d>(0) - rv), 1e-9);
+}
+
+TEST(Poly4_RefineCeres, overflowing_rotation_leaves_the_pose_unchanged)
+{
+    const vector<double> noDist;
+    const NoisyScene s(10, noDist, 0.5, 33);
+    Mat r = (Mat_<double>(3, 1) << 1e155, 0, 0), t = (Mat_<double>(3, 1) << 0.2, 0.1, 7);
+    const Mat r0 = r.clone(), t0 = t.clone();
+    poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t);
+    EXPECT_TRUE(checkRange(r) && checkRange(t));
+    EXPECT_EQ(norm(r, r0, NORM_INF), 0);
+    EXPECT_EQ(norm(t, t0, NORM_INF), 0);
+}
+
+}}  // namespace opencv_test

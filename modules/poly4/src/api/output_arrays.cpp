@@ -48,11 +48,12 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
 
 // the 3 values into the 3-vector m of the floating-point `depth` (element i in memory order when m is
 // continuous, also a 1x3 one; row i otherwise)
-static void store3(Mat& m, int depth, const double v[3])
+void store3(Mat& m, const double v[3])
 {
+    const int depth = m.depth();
     for (int i = 0; i < 3; i++)
     {
-        uchar* e = m.isContinuous() ? m.data + i * m.elemSize() : m.ptr(i);
+        uchar* e = m.isContinuous() ? m.data + i * m.elemSize1() : m.ptr(i);
         if (depth == CV_64F)
             *reinterpret_cast<double*>(e) = v[i];
         else
@@ -75,7 +76,7 @@ void writeVector3(OutputArray dst, const double v[3])
         if (depth == CV_64F || depth == CV_32F)
         {
             m.create(3, 1, depth);
-            store3(m, depth, v);
+            store3(m, v);
             return;
         }
     }
@@ -87,7 +88,7 @@ void writeVector3(OutputArray dst, const double v[3])
     }
     dst.create(3, 1, depth);
     Mat m = dst.getMat();
-    store3(m, depth, v);
+    store3(m, v);
 }
 
 }}}  // namespace cv::poly4::detail

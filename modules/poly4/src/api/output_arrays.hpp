@@ -16,6 +16,10 @@ void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values);
 //! cv::solvePnPGeneric's reprojectionError: one RMS value per solution, CV_32FC1 or CV_64FC1.
 void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDepth);
 
+//! The 3 values into the 3-element floating-point Mat m in place: element i in memory order when m is
+//! continuous (3x1, 1x3, 1x1 3-channel), row i otherwise.
+void store3(Mat& m, const double v[3]);
+
 //! cv::solvePnP's convention for rvec / tvec: the depth of a preallocated output kept, CV_64F
 //! otherwise, a 3x1 vector.
 void writeVector3(OutputArray dst, const double v[3]);

@@ -96,10 +96,14 @@ void solvePnPRefineCeres(InputArray objectPoints, InputArray imagePoints, InputA
     cam.set(input.cameraMatrix, input.distCoeffs);
     const int n = static_cast<int>(input.objectPoints.size());
     detail::refinePose(input.objectPoints.data(), input.imagePoints.data(), n, cam, params, settings);
-    // in place, in the caller's layout and depth (as cv::solvePnPRefineLM)
+    // A refinement that overflowed (an rvec of 1e154 and more) leaves the pose as it was: never NaN.
+    if (!detail::allFinite(params, 6))
+        return;
+    // in place, in the caller's layout and depth (as cv::solvePnPRefineLM), every layout readPose
+    // accepts (3x1, 1x3, 1x1 3-channel, a vector of one Point3d)
     Mat r = rvec.getMat(), t = tvec.getMat();
-    Mat(3, 1, CV_64F, params).reshape(1, r.rows).convertTo(r, r.depth());
-    Mat(3, 1, CV_64F, params + 3).reshape(1, t.rows).convertTo(t, t.depth());
+    detail::store3(r, params);
+    detail::store3(t, params + 3);
 }
 
 }}  // namespace cv::poly4

@@ -14,6 +14,8 @@
 
 #include <ceres/jet.h>
 
+#include <climits>
+
 // TinySolver's normal equations for 4 points, J^T J and J^T r of its 8 x 6 column-major Jacobian
 // (and any A^T B, A^T b of those shapes), in the AVX2 unit. Eigen makes each entry a dot product of
 // two columns with its own horizontal sum (about ten instructions an entry).
@@ -413,7 +415,8 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
     // scale-free stopping: the relative step size, the cost change relative to the cost before the
     // step, and the iteration count end the run (the absolute cost and gradient thresholds of
     // TinySolver would stop early at tiny focal lengths)
-    solver.options.max_num_iterations = s.maxIterations + 1;  // TinySolver counts from 1
+    // TinySolver counts from 1 (without overflow for a count of INT_MAX)
+    solver.options.max_num_iterations = s.maxIterations < INT_MAX ? s.maxIterations + 1 : INT_MAX;
     solver.options.parameter_tolerance = s.parameterTolerance;
     solver.options.gradient_tolerance = 0;
     solver.options.cost_threshold = 0;
