@@ -229,3 +229,47 @@ TEST(Poly4_RefineCeres, overflowing_rotation_leaves_the_pose_unchanged)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+// Regressions: criteria with a negative epsilon or maxCount were passed to Ceres, which refused them
+// on stderr and left the pose unrefined; a pose that overflows a float output came back as inf.
+TEST(Poly4_RefineCeres, negative_criteria_parts_raise)
+{
+    const vector<double> noDist;
+    const NoisyScene s(10, noDist, 0.5, 34);
+    Mat r(s.rvec), t(s.tvec);
+    for (int loss : {int(poly4::REFINE_LOSS_TRIVIAL), int(poly4::REFINE_LOSS_HUBER), int(poly4::REFINE_LOSS_CAUCHY)})
+    {
+        expectCvError([&] {
+            poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
+                                       TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 20, -1.0), loss);
+        }, "epsilon");
+        expectCvError([&] {
+            poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
+                                       TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, -3, 1e-6), loss);
+        }, "maxCount");
+    }
+}
+
+TEST(Poly4_SolvePnP, float_outputs_that_overflow_raise)
+{
+    const vector<double> noDist;
+    const NoisyScene s(10, noDist, 0.5, 35);
+    const Mat guessR(Vec3d(0.1, 0.2, 0.3)), guessT(Vec3d(0, 0, 1e300));
+    vector<Vec3f> rvecs, tvecs;
+    vector<float> errors;
+    try
+    {
+        const int n = poly4::solvePnPGeneric(s.obj, s.img, s.K, noArray(), rvecs, tvecs, true, poly4::SOLVEPNP_POLY4,
+                                             guessR, guessT, errors);
+        for (int k = 0; k < n; k++)  // (a refined pose that fits is fine; it must be finite)
+            EXPECT_TRUE(std::isfinite(tvecs[k][2]) && std::isfinite(errors[k]));
+    }
+    catch (const cv::Exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("CV_32F"), std::string::npos) << e.what();
+    }
+}
+
+}}  // namespace opencv_test

@@ -10,6 +10,9 @@ void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values)
     const int n = static_cast<int>(values.size());
     const int depth = out.fixedType() ? out.depth() : CV_64F;
     const bool vectorOfVec = out.fixedType() && out.kind() == _InputArray::STD_VECTOR;
+    if (depth == CV_32F)
+        for (const Vec3d& v : values)
+            checkFitsFloat(v.val, 3);
     out.create(n, 1, CV_MAKETYPE(depth, vectorOfVec ? 3 : 1));
     for (int i = 0; i < n; i++)
     {
@@ -35,6 +38,8 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
     const int type = (out.fixedType() || !out.empty()) ? out.type() : CV_MAKETYPE(defaultDepth, 1);
     if (type != CV_32FC1 && type != CV_64FC1)
         CV_Error(Error::StsBadArg, "poly4::solvePnPGeneric: reprojectionError must be CV_32FC1 or CV_64FC1");
+    if (type == CV_32FC1)
+        checkFitsFloat(rms.data(), static_cast<int>(rms.size()));
     out.create(static_cast<int>(rms.size()), 1, type);
     Mat m = out.getMat();
     for (size_t i = 0; i < rms.size(); i++)
@@ -48,9 +53,18 @@ void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDep
 
 // the 3 values into the 3-vector m of the floating-point `depth` (element i in memory order when m is
 // continuous, also a 1x3 one; row i otherwise)
+void checkFitsFloat(const double* v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (std::abs(v[i]) > FLT_MAX)
+            CV_Error_(Error::StsOutOfRange, ("poly4: a result (%g) does not fit the caller's CV_32F output", v[i]));
+}
+
 void store3(Mat& m, const double v[3])
 {
     const int depth = m.depth();
+    if (depth == CV_32F)
+        checkFitsFloat(v, 3);
     for (int i = 0; i < 3; i++)
     {
         uchar* e = m.isContinuous() ? m.data + i * m.elemSize1() : m.ptr(i);

@@ -10,11 +10,14 @@
 namespace cv { namespace poly4 { namespace detail {
 
 //! cv::solvePnPGeneric's convention for rvecs / tvecs: CV_64F unless the caller fixed the type; a
-//! fixed-type vector<Vec3f/Vec3d> gets elements written in place.
+//! fixed-type vector<Vec3f/Vec3d> gets elements written in place. (Float outputs: see checkFitsFloat.)
 void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values);
 
 //! cv::solvePnPGeneric's reprojectionError: one RMS value per solution, CV_32FC1 or CV_64FC1.
 void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDepth);
+
+//! Raises cv::Exception (StsOutOfRange) when a value does not fit a float: a result is never inf.
+void checkFitsFloat(const double* v, int n);
 
 //! The 3 values into the 3-element floating-point Mat m in place: element i in memory order when m is
 //! continuous (3x1, 1x3, 1x1 3-channel), row i otherwise.

@@ -87,6 +87,11 @@ void solvePnPRefineCeres(InputArray objectPoints, InputArray imagePoints, InputA
         CV_Error_(Error::StsOutOfRange, ("%s: lossScale must be a positive number of pixels (got %g)", func, lossScale));
     if (!criteria.isValid())
         CV_Error(Error::StsBadArg, std::string(func) + ": criteria needs COUNT with maxCount > 0 or EPS with epsilon > 0");
+    if ((criteria.type & TermCriteria::COUNT) && criteria.maxCount <= 0)
+        CV_Error_(Error::StsBadArg, ("%s: criteria.maxCount must be positive with COUNT (got %d)", func, criteria.maxCount));
+    if ((criteria.type & TermCriteria::EPS) && !(criteria.epsilon >= 0 && std::isfinite(criteria.epsilon)))
+        CV_Error_(Error::StsBadArg, ("%s: criteria.epsilon must be a non-negative number with EPS (got %g)", func,
+                                     criteria.epsilon));
     detail::RefineSettings settings;
     settings.maxIterations = (criteria.type & TermCriteria::COUNT) ? criteria.maxCount : 100;
     settings.parameterTolerance = (criteria.type & TermCriteria::EPS) ? criteria.epsilon : 0.0;
