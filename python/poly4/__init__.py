@@ -39,12 +39,32 @@ def _error(func, what):
     return e
 
 
+def _number(value, kind, func, name):
+    """value as int or float, or cv2.error naming the argument (cv2 raises its own error type, never
+    ValueError, for an argument it cannot convert)."""
+    if isinstance(value, (str, bytes)) or (isinstance(value, np.ndarray) and value.size != 1):
+        raise _error(func, "%s must be a number (got %r)" % (name, value))
+    try:
+        return kind(value)
+    except (TypeError, ValueError):
+        raise _error(func, "%s must be a number (got %r)" % (name, value)) from None
+
+
+def _flag(value, func, name):
+    """a boolean argument: a Python or numpy scalar, not an array of several values"""
+    if isinstance(value, np.ndarray) and value.size != 1:
+        raise _error(func, "%s must be a boolean, not an array of %d values" % (name, value.size))
+    return bool(value)
+
+
 def _into(out, value, func, name):
     """cv2's convention for an output argument: a preallocated float array keeps its dtype and is
     written in place, anything else gets a new (3, 1) float64 array."""
     if out is None:
         return value
     if isinstance(out, np.ndarray) and out.dtype in (np.float32, np.float64) and out.size == 3:
+        if not out.flags.writeable:
+            raise _error(func, "%s is a read-only array: it cannot take the result" % name)
         out[...] = value.reshape(out.shape).astype(out.dtype)
         return out
     if isinstance(out, np.ndarray) and out.size == 0:
@@ -76,9 +96,9 @@ def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tve
                                 useExtrinsicGuess, flags)
     if rvec is None and tvec is None:  # (the common call: the C++ tuple as it is)
         return _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, None, None,
-                               bool(useExtrinsicGuess))
+                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"))
     ok, r, t = _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                               bool(useExtrinsicGuess))
+                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"))
     if not ok:
         return False, rvec, tvec
     return True, _into(rvec, r, "poly4.solvePnP", "rvec"), _into(tvec, t, "poly4.solvePnP", "tvec")
@@ -101,7 +121,7 @@ def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=N
         return _CV2["solvePnPGeneric"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs,
                                        useExtrinsicGuess, flags, rvec, tvec, reprojectionError)
     return _poly4.solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                                  bool(useExtrinsicGuess))
+                                  _flag(useExtrinsicGuess, "poly4.solvePnPGeneric", "useExtrinsicGuess"))
 
 
 RansacParams = _poly4.RansacParams
@@ -113,10 +133,11 @@ def _is_usac(args, kwargs):
 
 
 def _ransac_params(iterationsCount, reprojectionError, confidence):
+    func = "poly4.solvePnPRansac"
     p = RansacParams()
-    p.maxIterations = int(iterationsCount)
-    p.threshold = float(reprojectionError)
-    p.confidence = float(confidence)
+    p.maxIterations = _number(iterationsCount, int, func, "iterationsCount")
+    p.threshold = _number(reprojectionError, float, func, "reprojectionError")
+    p.confidence = _number(confidence, float, func, "confidence")
     return p
 
 
@@ -150,7 +171,8 @@ def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=Non
     elif not isinstance(params, RansacParams):
         raise _error("poly4.solvePnPRansac", "params must be a poly4.RansacParams or a cv2.UsacParams")
     ok, r, t, idx, _ = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                                             bool(useExtrinsicGuess), params)
+                                             _flag(useExtrinsicGuess, "poly4.solvePnPRansac", "useExtrinsicGuess"),
+                                             params)
     if not ok:
         return False, None, None, None
     func = "poly4.solvePnPRansac"
@@ -180,10 +202,15 @@ def solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rve
 .   REFINE_LOSS_CAUCHY (ceres::Solve) with lossScale in pixels. rvec and tvec are refined in place
 .   when they are float arrays of 3 elements, and returned.
     """
+    func = "poly4.solvePnPRefineCeres"
+    if isinstance(criteria, (str, bytes)) or not hasattr(criteria, "__len__") or len(criteria) != 3:
+        raise _error(func, "criteria must be a (type, maxCount, epsilon) tuple (got %r)" % (criteria,))
     t, count, eps = criteria
     r2, t2 = _poly4.solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                                        int(t), int(count), float(eps), int(loss), float(lossScale))
-    func = "poly4.solvePnPRefineCeres"
+                                        _number(t, int, func, "criteria type"),
+                                        _number(count, int, func, "criteria maxCount"),
+                                        _number(eps, float, func, "criteria epsilon"),
+                                        _number(loss, int, func, "loss"), _number(lossScale, float, func, "lossScale"))
     return _into(rvec, r2, func, "rvec"), _into(tvec, t2, func, "tvec")
 
 

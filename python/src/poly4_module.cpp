@@ -87,7 +87,21 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
     }
     if (!contiguous)
         badArgument(func, std::string(name) + " is not a numpy array, neither a sequence of numbers");
-    const py::array a = py::reinterpret_borrow<py::array>(contiguous);
+    py::array a = py::reinterpret_borrow<py::array>(contiguous);
+    // another byte order than the machine's (e.g. '>f8' here): converted, never read as native
+    const char order = a.dtype().byteorder();
+    const uint16_t probe = 1;
+    const bool littleEndian = *reinterpret_cast<const unsigned char*>(&probe) == 1;
+    if ((order == '>' && littleEndian) || (order == '<' && !littleEndian))
+    {
+        a = py::reinterpret_steal<py::array>(
+            a.attr("astype")(a.dtype().attr("newbyteorder")("=")).release());
+        contiguous = a;
+    }
+    for (py::ssize_t k = 0; k < a.ndim(); k++)
+        if (a.shape(k) > INT_MAX)
+            badArgument(func, std::string(name) + " has a dimension of " + std::to_string(a.shape(k)) +
+                                  " elements, more than an OpenCV matrix can hold (2^31 - 1)");
     const int depth = depthOf(a.dtype());
     if (depth < 0)
         badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
@@ -109,6 +123,9 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
         break;
     default: break;
     }
+    if (nd == 3)
+        badArgument(func, std::string(name) + " has " + std::to_string(a.shape(2)) + " channels in its last dimension (" +
+                              std::to_string(CV_CN_MAX) + " at most)");
     badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
 }
 

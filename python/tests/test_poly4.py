@@ -305,3 +305,39 @@ def test_threads_get_correct_results():
 def test_docstrings_read_like_cv2():
     assert poly4.solvePnP.__doc__.startswith("solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs[, rvec")
     assert "-> retval, rvecs, tvecs, reprojectionError" in poly4.solvePnPGeneric.__doc__
+
+
+# Regressions of the hardening probe: arguments cv2 would refuse with cv2.error (or TypeError) came
+# out as ValueError, and some arrays were misread.
+@pytest.mark.parametrize("kwargs, needle", [
+    ({"criteria": (3, 20)}, "criteria"),
+    ({"criteria": "abc"}, "criteria"),
+    ({"loss": "huber"}, "loss"),
+    ({"lossScale": "x"}, "lossScale"),
+])
+def test_refine_arguments_raise_cv2_error(kwargs, needle):
+    obj, img, rtrue, ttrue = make_case(8, seed=41)
+    with pytest.raises(cv2.error, match=needle):
+        poly4.solvePnPRefineCeres(obj, img, K, None, rtrue.reshape(3, 1).copy(), ttrue.reshape(3, 1).copy(), **kwargs)
+
+
+def test_guess_flag_array_and_read_only_outputs_raise_cv2_error():
+    obj, img, rtrue, ttrue = make_case(8, seed=42)
+    with pytest.raises(cv2.error, match="useExtrinsicGuess"):
+        poly4.solvePnP(obj, img, K, None, useExtrinsicGuess=np.array([1, 0]), flags=poly4.SOLVEPNP_POLY4)
+    r = np.zeros((3, 1))
+    r.setflags(write=False)
+    with pytest.raises(cv2.error, match="read-only"):
+        poly4.solvePnP(obj, img, K, None, rvec=r, tvec=np.zeros((3, 1)), flags=poly4.SOLVEPNP_POLY4)
+
+
+def test_byte_swapped_arrays_are_read_as_numbers():
+    obj, img, rtrue, ttrue = make_case(8, seed=43)
+    ok, r, t = poly4.solvePnP(obj.astype(">f8"), img.astype(">f8"), K.astype(">f8"), None, flags=poly4.SOLVEPNP_POLY4)
+    assert ok and pose_error(r, t, rtrue, ttrue) < 1e-6
+
+
+def test_too_many_channels_is_named():
+    obj, img, _, _ = make_case(8, seed=44)
+    with pytest.raises(cv2.error, match="channels"):
+        poly4.solvePnP(np.zeros((1, 1, 600)), img, K, None, flags=poly4.SOLVEPNP_POLY4)
