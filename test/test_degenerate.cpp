@@ -132,3 +132,54 @@ TEST(Poly4_Degenerate, random_garbage_never_gives_a_nan_pose)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+// Regression of the hardening issue's defect 3: the mirror seed of a planar target lost its
+// orthonormality where its turn came near 180 degrees, the refinement kept the non-rigid matrix, and
+// the reported error and the in-front check were those of another pose than the returned rvec. On
+// random planar 4-6 point problems (focal lengths 0.03 to 1000 px) every returned solution must have
+// the reported RMS error and every point in front. (Before the fix: 1.5% of the calls failed.)
+TEST(Poly4_Degenerate, reported_error_is_the_returned_poses)
+{
+    RNG rng(77);
+    int bad = 0, calls = 0;
+    for (int c = 0; c < 5000; c++)
+    {
+        const int n = 4 + c % 3;
+        const double f = std::pow(10.0, rng.uniform(-1.5, 3.0));
+        const Matx33d K(f, 0, rng.uniform(0., 100.), 0, f * rng.uniform(0.5, 2.0), rng.uniform(0., 100.), 0, 0, 1);
+        vector<Point3d> obj;
+        for (int i = 0; i < n; i++)
+            obj.push_back(Point3d(rng.uniform(-1., 1.), rng.uniform(-1., 1.), 0));
+        const Vec3d r(rng.uniform(-2., 2.), rng.uniform(-2., 2.), rng.uniform(-2., 2.));
+        const Vec3d t(rng.uniform(-1., 1.), rng.uniform(-1., 1.), rng.uniform(0.5, 10.));
+        vector<Point2d> img;
+        projectPoints(obj, r, t, K, noArray(), img);
+        for (Point2d& p : img)
+            p += Point2d(rng.gaussian(0.3), rng.gaussian(0.3));
+        vector<Mat> rs, ts;
+        vector<double> err;
+        const int m = poly4::solvePnPGeneric(obj, img, K, noArray(), rs, ts, false, poly4::SOLVEPNP_POLY4, noArray(),
+                                             noArray(), err);
+        calls++;
+        for (int k = 0; k < m; k++)
+        {
+            vector<Point2d> proj;
+            projectPoints(obj, rs[k], ts[k], K, noArray(), proj);
+            double sum = 0;
+            for (int i = 0; i < n; i++)
+                sum += (proj[i] - img[i]).dot(proj[i] - img[i]);
+            Matx33d R;
+            Rodrigues(rs[k], R);
+            bool front = true;
+            for (const Point3d& P : obj)
+                front = front && (R * Vec3d(P) + Vec3d(ts[k]))[2] > 0;
+            const double rms = std::sqrt(sum / (2 * n));
+            bad += (std::abs(rms - err[k]) > 1e-6 * err[k] + 1e-9 || !front) ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(bad, 0) << "of " << calls << " calls";
+}
+
+}}  // namespace opencv_test

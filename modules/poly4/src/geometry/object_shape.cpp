@@ -218,25 +218,19 @@ void flippedPlanarPose(const Matx33d& R, const Vec3d& t, const Vec3d& objectCent
 {
     const Vec3d c = R * objectCentre + t, v = c * (1.0 / norm(c));
     const Vec3d n = R * objectNormal, n2 = 2 * n.dot(v) * v - n;
-    // the least rotation taking the unit vector n to n2: I + [a]_x + [a]_x^2 / (1 + cos) with
-    // a = n x n2 (sin times the axis), cos = n . n2, no trigonometry; n2 = -n (the line of sight in
-    // the plane) has no least rotation and keeps R, as a vanishing turn does
+    // the least rotation taking the unit vector n to n2, from the quaternion (1 + cos, n x n2) made unit
+    // length: a rotation to rounding however close n2 comes to -n (the Rodrigues form's 1 / (1 + cos)
+    // amplified rounding there into a non-rigid matrix); n2 = -n (the line of sight in the plane) has
+    // no least rotation and keeps R, as a vanishing turn does
     const Vec3d a = n.cross(n2);
-    const double cs = n.dot(n2);
+    const double w = 1 + n.dot(n2), q2 = w * w + a.dot(a);
     Matx33d Q = Matx33d::eye();
-    if (cs > -1 + 1e-12)
+    if (q2 > 1e-24)
     {
-        // [a]_x^2 = a a^T - |a|^2 I, written out (cheaper than the Matx products)
-        const double k = 1 / (1 + cs), a2 = a.dot(a);
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                Q(i, j) += k * (a[i] * a[j] - (i == j ? a2 : 0.0));
-        Q(0, 1) -= a[2];
-        Q(1, 0) += a[2];
-        Q(0, 2) += a[1];
-        Q(2, 0) -= a[1];
-        Q(1, 2) -= a[0];
-        Q(2, 1) += a[0];
+        const double s = 1 / std::sqrt(q2), qw = w * s, qx = a[0] * s, qy = a[1] * s, qz = a[2] * s;
+        Q = Matx33d(1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qw * qz), 2 * (qx * qz + qw * qy),
+                    2 * (qx * qy + qw * qz), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qw * qx),
+                    2 * (qx * qz - qw * qy), 2 * (qy * qz + qw * qx), 1 - 2 * (qx * qx + qy * qy));
     }
     R2 = Q * R;
     t2 = c - R2 * objectCentre;
