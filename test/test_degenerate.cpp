@@ -183,3 +183,37 @@ TEST(Poly4_Degenerate, reported_error_is_the_returned_poses)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+// Regression of the hardening issue's defect 6: solvePnP and solvePnPGeneric disagreed on whether a
+// pose exists (their searches stop differently). On arbitrary image points (most have no exact pose,
+// many none in front of the camera) either both return a pose or neither does. (Before the fix: about
+// 5% of these calls disagreed.)
+TEST(Poly4_Degenerate, solvePnP_and_generic_agree_on_existence)
+{
+    RNG rng(99);
+    int disagree = 0;
+    for (int c = 0; c < 2000; c++)
+    {
+        const int n = 4 + c % 4;
+        const bool planar = c % 2;
+        const double f = std::pow(10.0, rng.uniform(-1.0, 3.0));
+        const Matx33d K(f, 0, rng.uniform(0., 100.), 0, f, rng.uniform(0., 100.), 0, 0, 1);
+        vector<Point3d> obj;
+        vector<Point2d> img;
+        for (int i = 0; i < n; i++)
+        {
+            obj.push_back(Point3d(rng.uniform(-1., 1.), rng.uniform(-1., 1.), planar ? 0 : rng.uniform(-1., 1.)));
+            img.push_back(Point2d(rng.uniform(0., 200.), rng.uniform(0., 200.)));
+        }
+        Mat r, t;
+        vector<Mat> rs, ts;
+        const bool one = poly4::solvePnP(obj, img, K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4);
+        const int all = poly4::solvePnPGeneric(obj, img, K, noArray(), rs, ts, false, poly4::SOLVEPNP_POLY4);
+        disagree += one != (all > 0) ? 1 : 0;
+    }
+    EXPECT_EQ(disagree, 0);
+}
+
+}}  // namespace opencv_test

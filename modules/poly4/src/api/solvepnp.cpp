@@ -9,8 +9,6 @@ namespace cv { namespace poly4 {
 
 namespace {
 
-const int kMaxGenericSolutions = 4;
-
 // (the points of a small problem and the solutions on a stack arena of the caller's, past it on the heap)
 const size_t kCallArenaBytes = 4096;
 
@@ -55,7 +53,7 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     const detail::Poly4Solutions solutions =
         runPoly4("poly4::solvePnPGeneric", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
-                 tvec, kMaxGenericSolutions, &arena);
+                 tvec, detail::kMaxGenericSolutions, &arena);
     std::vector<Vec3d> r, t;
     std::vector<double> rms;
     for (const detail::Poly4Solution& s : solutions)

@@ -281,6 +281,11 @@ Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* gu
         if (!searchSubsets(problem, &arena, subsets))
             return solutions;  // some points are behind the camera: no valid pose
         search.staged(subsets);
+        // One rule for solvePnP and solvePnPGeneric on whether a pose exists: where one search (one
+        // pose, early stops; or every minimum) finds none, the other runs too, so that either both
+        // return a pose or neither does. (Only data where a search fails pays for it.)
+        if (solutions.empty())
+            SeedSearch(problem, maxSolutions > 1 ? 1 : kMaxGenericSolutions, solutions, &arena).staged(subsets);
     }
     std::sort(solutions.begin(), solutions.end(),
               [](const Poly4Solution& a, const Poly4Solution& b) { return a.rms < b.rms; });

@@ -8,6 +8,9 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
+//! The most solutions solvePnPGeneric reports.
+const int kMaxGenericSolutions = 4;
+
 /** Solves the checked input. Returns up to maxSolutions distinct solutions, best first (see the
 solvePnPGeneric documentation for which are kept), or none for degenerate data. With `guess`
 (rvec, tvec) the pose is refined from the guess instead of solved. The solutions draw from `memory`
