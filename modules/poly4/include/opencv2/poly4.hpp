@@ -85,7 +85,8 @@ CV_EXPORTS_W bool solvePnP(InputArray objectPoints, InputArray imagePoints, Inpu
 For SOLVEPNP_POLY4 it returns the distinct refined solutions whose RMS reprojection error is at most
 twice the best plus 0.1% of the mean focal length (in pixels) - for instance both poses of a planar
 square seen nearly head-on - sorted by ascending RMS reprojection error; 0 for degenerate data (see
-solvePnP). Outputs follow cv::solvePnPGeneric: rvecs/tvecs get one 3x1 vector per solution (CV_64F
+solvePnP). It returns 0 exactly where solvePnP returns false (where one search finds no pose, the
+other runs too). Outputs follow cv::solvePnPGeneric: rvecs/tvecs get one 3x1 vector per solution (CV_64F
 unless the caller fixed the type), reprojectionError one RMS value per solution.
 */
 CV_EXPORTS_W int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
