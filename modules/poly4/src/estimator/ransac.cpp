@@ -83,8 +83,8 @@ public:
     bool finish(RansacOutcome& out);
 
 private:
-    //! the families needed for the confidence at the best inlier ratio (at most maxIterations)
-    int familiesNeeded() const;
+    //! the families of K seeds needed for the confidence at the best inlier ratio (at most maxIterations)
+    int familiesNeeded(int K) const;
     void localOptimize();
     //! the inliers of (R, t) and their errors (pixels), the first maxCount in the random order: by the
     //! score kernel for an undistorted camera, with the full camera model otherwise
@@ -124,10 +124,9 @@ void RansacDriver::consider(const Matx33d& R, const Vec3d& t)
     }
 }
 
-int RansacDriver::familiesNeeded() const
+int RansacDriver::familiesNeeded(int K) const
 {
     const double w = static_cast<double>(best_.inliers) / problem_.size();
-    const int K = std::max(1, std::min(params_.seedsPerFamily, problem_.size() - 3));
     const double pFamily = w * w * w * (1 - std::pow(1 - w, K));  // a family holds an all-inlier seed
     if (!(pFamily > 0))
         return params_.maxIterations;
@@ -147,10 +146,10 @@ void RansacDriver::sample(const std::vector<int>& pool)
     SeedFamilies families(problem_, pool, settings);
     FamilyCounters counters;
     std::vector<Hypothesis> hypotheses;
-    const int familiesPerBatch = std::max(1, kSeedsPerBatch / std::max(1, params_.seedsPerFamily));
-    for (int drawn = 0; drawn < familiesNeeded();)
+    const int K = families.seedsPerFamily(), familiesPerBatch = std::max(1, kSeedsPerBatch / K);
+    for (int drawn = 0; drawn < familiesNeeded(K);)
     {
-        const int batch = std::min(familiesPerBatch, familiesNeeded() - drawn);
+        const int batch = std::min(familiesPerBatch, familiesNeeded(K) - drawn);
         hypotheses.clear();
         families.generate(rng_, batch, hypotheses, counters);
         drawn += batch;

@@ -42,6 +42,9 @@ public:
     most supported first within this call. */
     void generate(RNG& rng, int families, std::vector<Hypothesis>& out, FamilyCounters& counters);
 
+    //! the seeds of a family (settings.seedsPerFamily, at most the pool's size less the triple)
+    int seedsPerFamily() const { return K_; }
+
 private:
     void drawFamily(RNG& rng, int family);
     //! draws the families and runs the batch core on their seeds
