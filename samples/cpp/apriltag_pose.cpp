@@ -1,0 +1,327 @@
+// AprilTag poses with SOLVEPNP_POLY4: detects the tags of one family in images, a directory, a video
+// or a camera, solves each tag's pose from its four corners with cv::poly4::solvePnPGeneric, keeps
+// both planar solutions, and draws, prints and writes them.
+//
+//   apriltag_pose INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
+//                 [--out-dir DIR] [--ground-truth TRUTH.json] [--compare [--plot PLOT.png]]
+//                 [--intrinsics fx,fy,cx,cy [--distortion k1,k2,p1,p2[,k3...]]] [--track | --no-track]
+//
+// INPUT is an image, a directory of images, a video file or a camera index. samples/README.md says more.
+#include "apriltag/tag_compare.hpp"
+#include "apriltag/tag_detector.hpp"
+#include "apriltag/tag_io.hpp"
+#include "apriltag/tag_pose.hpp"
+
+#include <apriltag/apriltag.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <sys/stat.h>
+
+using namespace tag_samples;
+
+namespace {
+
+struct Options
+{
+    std::string input, cameraFile, family = "tag36h11", json, outDir, groundTruth, plot;
+    std::vector<double> intrinsics, distortion;
+    double tagSize = 0;
+    bool compare = false;
+    int track = -1;  // -1: on for video and cameras, off for images
+};
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& option)
+{
+    std::vector<double> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+        char* end = nullptr;
+        const double x = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !std::isfinite(x))
+            throw UsageError(option + ": '" + text + "' is not a comma-separated list of numbers");
+        v.push_back(x);
+    }
+    return v;
+}
+
+Options parseOptions(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; i++)
+    {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw UsageError(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--camera") o.cameraFile = value();
+        else if (a == "--tag-size") o.tagSize = parseNumbers(value(), a).at(0);
+        else if (a == "--family") o.family = value();
+        else if (a == "--json") o.json = value();
+        else if (a == "--out-dir") o.outDir = value();
+        else if (a == "--ground-truth") o.groundTruth = value();
+        else if (a == "--plot") o.plot = value();
+        else if (a == "--compare") o.compare = true;
+        else if (a == "--track") o.track = 1;
+        else if (a == "--no-track") o.track = 0;
+        else if (a == "--intrinsics") o.intrinsics = parseNumbers(value(), a);
+        else if (a == "--distortion") o.distortion = parseNumbers(value(), a);
+        else if (!a.empty() && a[0] == '-' && a.size() > 1 && !std::isdigit((unsigned char)a[1]))
+            throw UsageError("unknown option " + a);
+        else if (o.input.empty()) o.input = a;
+        else throw UsageError("more than one INPUT: " + o.input + ", " + a);
+    }
+    if (o.input.empty())
+        throw UsageError("no INPUT (an image, a directory of images, a video file or a camera index)");
+    if (!(o.tagSize > 0))
+        throw UsageError("--tag-size must be a positive number of metres");
+    if (o.cameraFile.empty() == o.intrinsics.empty())
+        throw UsageError("give the camera as --camera CAMERA.yml or as --intrinsics fx,fy,cx,cy (one of them)");
+    if (!o.intrinsics.empty() && (o.intrinsics.size() != 4 || !(o.intrinsics[0] > 0 && o.intrinsics[1] > 0)))
+        throw UsageError("--intrinsics needs fx,fy,cx,cy with positive focal lengths");
+    if (o.compare && o.groundTruth.empty())
+        throw UsageError("--compare needs --ground-truth TRUTH.json");
+    return o;
+}
+
+Camera cameraFromOptions(const Options& o)
+{
+    if (!o.cameraFile.empty())
+        return readCamera(o.cameraFile);
+    Camera c;
+    c.matrix = cv::Matx33d(o.intrinsics[0], 0, o.intrinsics[2], 0, o.intrinsics[1], o.intrinsics[3], 0, 0, 1);
+    const size_t n = o.distortion.size();
+    if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+        throw UsageError("--distortion needs 4, 5, 8, 12 or 14 numbers");
+    if (n)
+        c.distortion = cv::Mat(o.distortion, true).reshape(1, 1);
+    return c;
+}
+
+std::string baseName(const std::string& path)
+{
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Frames of an image, a directory of images (sorted by name), a video file or a camera index
+class FrameSource
+{
+public:
+    explicit FrameSource(const std::string& input)
+    {
+        struct stat st;
+        const bool digits = input.find_first_not_of("0123456789") == std::string::npos;
+        if (digits)
+            openVideo(cv::VideoCapture(std::stoi(input)), "camera " + input);
+        else if (stat(input.c_str(), &st) != 0)
+            throw UsageError("no such file or directory: " + input);
+        else if (S_ISDIR(st.st_mode))
+            listDirectory(input);
+        else if (cv::haveImageReader(input))
+            files_.push_back(input);
+        else
+            openVideo(cv::VideoCapture(input), input);
+    }
+    bool isVideo() const { return video_.isOpened(); }
+    bool next(cv::Mat& frame, std::string& name)
+    {
+        if (isVideo())
+        {
+            name = videoName_ + ":" + std::to_string(index_++);
+            return video_.read(frame) && !frame.empty();
+        }
+        if (index_ >= (int)files_.size())
+            return false;
+        name = files_[index_++];
+        frame = cv::imread(name, cv::IMREAD_GRAYSCALE);
+        if (frame.empty())
+            throw UsageError("cannot read the image " + name);
+        return true;
+    }
+
+private:
+    void openVideo(cv::VideoCapture capture, const std::string& name)
+    {
+        if (!capture.isOpened())
+            throw UsageError("cannot open " + name + " as an image or a video");
+        video_ = capture;
+        videoName_ = baseName(name);
+    }
+    void listDirectory(const std::string& dir)
+    {
+        std::vector<cv::String> all;
+        cv::glob(dir + "/*", all, false);
+        for (const cv::String& f : all)
+            if (cv::haveImageReader(f))
+                files_.push_back(f);
+        if (files_.empty())
+            throw UsageError("no images in " + dir);
+    }
+    std::vector<std::string> files_;
+    cv::VideoCapture video_;
+    std::string videoName_;
+    int index_ = 0;
+};
+
+void drawDetection(cv::Mat& canvas, const TagDetection& d, double tagSize, const Camera& camera)
+{
+    const cv::Scalar green(40, 200, 40), red(40, 40, 230);
+    for (int i = 0; i < 4; i++)
+        cv::line(canvas, d.corners[i], d.corners[(i + 1) % 4], green, 2, cv::LINE_AA);
+    cv::putText(canvas, std::to_string(d.id), d.corners[3] + cv::Point2d(2, -6), cv::FONT_HERSHEY_SIMPLEX, 0.5, red, 1,
+                cv::LINE_AA);
+    if (d.picked >= 0)
+        cv::drawFrameAxes(canvas, camera.matrix, camera.distortion, d.solutions[d.picked].rvec,
+                          d.solutions[d.picked].tvec, (float)(tagSize / 2), 2);
+}
+
+void printDetection(const std::string& name, const TagDetection& d)
+{
+    std::printf("%s id %d", baseName(name).c_str(), d.id);
+    if (d.picked < 0)
+    {
+        std::printf(": no pose\n");
+        return;
+    }
+    const TagSolution& s = d.solutions[d.picked];
+    std::printf(": rvec [%.6f %.6f %.6f] tvec [%.6f %.6f %.6f] rms %.3f px", s.rvec[0], s.rvec[1], s.rvec[2], s.tvec[0],
+                s.tvec[1], s.tvec[2], s.rms);
+    if (d.solutions.size() > 1)
+        std::printf(" (other solution: rms %.3f px)", d.solutions[1 - d.picked].rms);
+    std::printf("\n");
+}
+
+// Accumulates each tag's error against the ground truth and, with --compare, every method's
+struct TruthReport
+{
+    GroundTruth truth;
+    ComparisonTable comparison;
+    std::vector<std::string> lines;
+    int matched = 0, missed = 0;
+};
+
+void reportAgainstTruth(TruthReport& report, const std::string& name, const TagDetection& d, const apriltag_detection* raw,
+                        const Options& o, const Camera& camera)
+{
+    const TruthTag* t = report.truth.find(baseName(name), d.id);
+    if (!t)
+        return;
+    report.matched++;
+    char line[200];
+    if (d.picked < 0)
+        std::snprintf(line, sizeof(line), "| %s | %d | %.1f | no pose | | |", baseName(name).c_str(), d.id, tagWidthPx(d.corners));
+    else
+    {
+        const PoseError e = poseError(d.solutions[d.picked].rvec, d.solutions[d.picked].tvec, *t);
+        std::snprintf(line, sizeof(line), "| %s | %d | %.1f | %.3f | %.3f | %s |", baseName(name).c_str(), d.id,
+                      tagWidthPx(d.corners), e.rotationDeg, e.translationPct, e.flipped ? "yes" : "no");
+    }
+    report.lines.push_back(line);
+    if (o.compare)
+        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(raw, d, o.tagSize, camera), *t);
+}
+
+void printTruthReport(TruthReport& report, const Options& o)
+{
+    std::printf("\nPOLY4 against the ground truth (%d tags detected of %d)\n", report.matched, [&] {
+        int n = 0;
+        for (const auto& image : report.truth.images)
+            n += (int)image.second.size();
+        return n;
+    }());
+    std::printf("| image | id | width px | rotation deg | translation %% | flipped |\n|---|---|---|---|---|---|\n");
+    for (const std::string& l : report.lines)
+        std::printf("%s\n", l.c_str());
+    if (!o.compare)
+        return;
+    std::ostringstream table;
+    report.comparison.print(table);
+    std::printf("\nComparison on the same corners%s", table.str().c_str());
+    if (!o.plot.empty())
+        report.comparison.savePng(o.plot);
+}
+
+int run(const Options& o)
+{
+    const Camera camera = cameraFromOptions(o);
+    TagDetector detector(o.family);
+    FrameSource source(o.input);
+    const bool track = o.track < 0 ? source.isVideo() : o.track == 1;
+    TruthReport report;
+    if (!o.groundTruth.empty())
+        report.truth = readGroundTruth(o.groundTruth);
+    if (!o.outDir.empty())
+        cv::utils::fs::createDirectories(o.outDir);
+    std::vector<ImageResult> results;
+    std::map<int, TagSolution> previous;  // the last frame's pose of each tag id (--track)
+    cv::Mat gray;
+    std::string name;
+    while (source.next(gray, name))
+    {
+        if (gray.channels() == 3)
+            cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
+        ImageResult result{baseName(name), {}};
+        std::map<int, TagSolution> current;
+        cv::Mat canvas;
+        cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
+        for (const apriltag_detection_t* raw : detector.detect(gray))
+        {
+            TagDetection d;
+            d.id = raw->id;
+            for (int i = 0; i < 4; i++)
+                d.corners[i] = aprilTagToOpenCVPixel(raw->p[i]);
+            d.solutions = solveTagPoses(d.corners, o.tagSize, camera.matrix, camera.distortion);
+            const auto last = previous.find(d.id);
+            d.picked = pickSolution(d.solutions, track && last != previous.end() ? &last->second : nullptr);
+            if (d.picked >= 0)
+                current[d.id] = d.solutions[d.picked];
+            printDetection(name, d);
+            drawDetection(canvas, d, o.tagSize, camera);
+            if (!o.groundTruth.empty())
+                reportAgainstTruth(report, name, d, raw, o, camera);
+            result.detections.push_back(d);
+        }
+        previous = current;
+        if (!o.outDir.empty() && !cv::imwrite(o.outDir + "/" + result.file + (source.isVideo() ? ".png" : ""), canvas))
+            throw UsageError("cannot write into " + o.outDir);
+        results.push_back(result);
+    }
+    if (!o.json.empty())
+        writeJson(o.json, results);
+    if (!o.groundTruth.empty())
+        printTruthReport(report, o);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        return run(parseOptions(argc, argv));
+    }
+    catch (const UsageError& e)
+    {
+        std::fprintf(stderr, "apriltag_pose: %s\n", e.what());
+        return 2;
+    }
+    catch (const cv::Exception& e)
+    {
+        std::fprintf(stderr, "apriltag_pose: OpenCV error: %s\n", e.what());
+        return 1;
+    }
+}

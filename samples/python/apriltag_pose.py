@@ -1,0 +1,325 @@
+#!/usr/bin/python3
+"""AprilTag poses with SOLVEPNP_POLY4, the Python twin of samples/cpp/apriltag_pose.cpp.
+
+Detects the tags of one family (Debian's python3-apriltag, libapriltag 3.3 with the settings the C++
+sample uses too), solves each tag's pose from its four corners with poly4.solvePnPGeneric, keeps both
+planar solutions, and draws, prints and writes them. The command line, the JSON and the numbers are
+the C++ sample's. --compare here covers POLY4 and cv2.solvePnP (IPPE_SQUARE, SQPNP, ITERATIVE):
+python3-apriltag has no binding of AprilTag's estimate_tag_pose, which the C++ sample compares too.
+
+  apriltag_pose.py INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
+                   [--out-dir DIR] [--ground-truth TRUTH.json] [--compare]
+                   [--intrinsics fx,fy,cx,cy [--distortion k1,k2,...]] [--track | --no-track]
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+import time
+
+import cv2
+import numpy as np
+
+try:
+    import apriltag
+    import poly4
+except ImportError as e:  # an expected error: say what to install
+    sys.exit("apriltag_pose.py: %s (install python3-apriltag, and poly4 with bash scripts/demo.sh)" % e)
+
+FAMILIES = ["tag36h11", "tag25h9", "tag16h5", "tagCircle21h7", "tagCircle49h12", "tagStandard41h12",
+            "tagStandard52h13", "tagCustom48h12"]
+AMBIGUITY_FACTOR = 2.0  # --track: solutions within this factor of the lowest error may be picked
+
+
+class UsageError(Exception):
+    pass
+
+
+def tag_object_points(size):
+    """AprilTag's corner order, which is cv2.SOLVEPNP_IPPE_SQUARE's; x right, y down, z away at R = I."""
+    h = size / 2
+    return np.array([[-h, h, 0], [h, h, 0], [h, -h, 0], [-h, -h, 0]], dtype=np.float64)
+
+
+def apriltag_to_opencv_pixels(corners):
+    """AprilTag 3.3 puts (0, 0) at the first pixel's top-left corner, OpenCV at its centre."""
+    return np.asarray(corners, dtype=np.float64) - 0.5
+
+
+def solve_tag_poses(corners, size, K, dist):
+    """Both planar poses by poly4.solvePnPGeneric(SOLVEPNP_POLY4), lowest error first."""
+    n, rvecs, tvecs, errors = poly4.solvePnPGeneric(tag_object_points(size), corners, K, dist,
+                                                    flags=poly4.SOLVEPNP_POLY4)
+    return [{"rvec": rvecs[i].ravel(), "tvec": tvecs[i].ravel(), "rms": float(errors.ravel()[i])} for i in range(n)]
+
+
+def rotation_angle_deg(rvec_a, rvec_b):
+    Ra, _ = cv2.Rodrigues(np.asarray(rvec_a, dtype=np.float64))
+    Rb, _ = cv2.Rodrigues(np.asarray(rvec_b, dtype=np.float64))
+    D = Ra.T @ Rb
+    c = min(1.0, max(-1.0, (np.trace(D) - 1) / 2))
+    s = 0.5 * np.linalg.norm([D[2, 1] - D[1, 2], D[0, 2] - D[2, 0], D[1, 0] - D[0, 1]])
+    return float(np.degrees(np.arctan2(s, c)))
+
+
+def pick_solution(solutions, previous):
+    """The lowest error; with the tag's previous pose (video), the closest rotation among the
+    solutions within AMBIGUITY_FACTOR of the lowest error (the C++ sample's pickSolution)."""
+    if not solutions:
+        return -1
+    best = min(range(len(solutions)), key=lambda i: solutions[i]["rms"])
+    if previous is None:
+        return best
+    closest, closest_angle = best, rotation_angle_deg(solutions[best]["rvec"], previous["rvec"])
+    for i, s in enumerate(solutions):
+        angle = rotation_angle_deg(s["rvec"], previous["rvec"])
+        if s["rms"] <= AMBIGUITY_FACTOR * solutions[best]["rms"] and angle < closest_angle:
+            closest, closest_angle = i, angle
+    return closest
+
+
+def tag_width_px(corners):
+    return float(np.mean([np.linalg.norm(corners[(i + 1) % 4] - corners[i]) for i in range(4)]))
+
+
+def pose_error(rvec, tvec, truth):
+    """Rotation error (degrees), translation error (% of distance), and whether the pose is the wrong
+    planar solution (its normal closer to the truth's mirrored about the line of sight)."""
+    R, _ = cv2.Rodrigues(np.asarray(rvec, dtype=np.float64))
+    Rt, _ = cv2.Rodrigues(np.asarray(truth["rvec"], dtype=np.float64))
+    t_true = np.asarray(truth["tvec"], dtype=np.float64)
+    sight = t_true / np.linalg.norm(t_true)
+    mirrored = 2 * Rt[:, 2].dot(sight) * sight - Rt[:, 2]
+    return (rotation_angle_deg(rvec, truth["rvec"]), 100 * np.linalg.norm(np.asarray(tvec) - t_true) / np.linalg.norm(t_true),
+            bool(R[:, 2].dot(mirrored) > R[:, 2].dot(Rt[:, 2])))
+
+
+def numbers(text, option):
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError("%s: '%s' is not a comma-separated list of numbers" % (option, text))
+    if not all(np.isfinite(values)):
+        raise argparse.ArgumentTypeError("%s: '%s' has a non-finite number" % (option, text))
+    return values
+
+
+def read_camera(args):
+    if args.intrinsics:
+        fx, fy, cx, cy = args.intrinsics
+        K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
+        dist = np.array(args.distortion or [], dtype=np.float64)
+    else:
+        if not os.path.isfile(args.camera):
+            raise UsageError("cannot read the camera file %s" % args.camera)
+        try:
+            fs = cv2.FileStorage(args.camera, cv2.FILE_STORAGE_READ)
+        except cv2.error:
+            raise UsageError("cannot parse the camera file %s" % args.camera)
+        K = fs.getNode("camera_matrix").mat()
+        d = fs.getNode("distortion_coefficients").mat()
+        if K is None or K.shape != (3, 3):
+            raise UsageError("the camera file %s has no 3x3 camera_matrix" % args.camera)
+        dist = np.zeros(0) if d is None else d.astype(np.float64).ravel()
+    K = np.asarray(K, dtype=np.float64)
+    if not (K[0, 0] > 0 and K[1, 1] > 0 and np.isfinite(K).all()):
+        raise UsageError("the camera matrix needs positive finite focal lengths")
+    if dist.size not in (0, 4, 5, 8, 12, 14):
+        raise UsageError("the distortion needs 4, 5, 8, 12 or 14 numbers")
+    return K, dist
+
+
+def frames(source):
+    """(name, grayscale frame, is_video) of an image, a directory of images, a video or a camera."""
+    if source.isdigit() or (os.path.isfile(source) and not cv2.haveImageReader(source)):
+        capture = cv2.VideoCapture(int(source) if source.isdigit() else source)
+        if not capture.isOpened():
+            raise UsageError("cannot open %s as an image or a video" % source)
+        k = 0
+        while True:
+            ok, frame = capture.read()
+            if not ok or frame is None:
+                return
+            yield "%s:%d" % (os.path.basename(source), k), cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY), True
+            k += 1
+    if os.path.isdir(source):
+        files = [f for f in sorted(glob.glob(os.path.join(source, "*"))) if os.path.isfile(f) and cv2.haveImageReader(f)]
+        if not files:
+            raise UsageError("no images in %s" % source)
+    elif os.path.isfile(source):
+        files = [source]
+    else:
+        raise UsageError("no such file or directory: %s" % source)
+    for f in files:
+        image = cv2.imread(f, cv2.IMREAD_GRAYSCALE)
+        if image is None:
+            raise UsageError("cannot read the image %s" % f)
+        yield f, image, False
+
+
+def draw(canvas, det, size, K, dist):
+    pts = det["corners"]
+    for i in range(4):
+        p, q = pts[i], pts[(i + 1) % 4]
+        cv2.line(canvas, (int(round(p[0])), int(round(p[1]))), (int(round(q[0])), int(round(q[1]))), (40, 200, 40), 2, cv2.LINE_AA)
+    cv2.putText(canvas, str(det["id"]), (int(pts[3][0]) + 2, int(pts[3][1]) - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.5,
+                (40, 40, 230), 1, cv2.LINE_AA)
+    if det["picked"] >= 0:
+        s = det["solutions"][det["picked"]]
+        cv2.drawFrameAxes(canvas, K, dist, s["rvec"], s["tvec"], size / 2, 2)
+
+
+def compare_methods(corners, size, K, dist):
+    """(method, rvec, tvec, seconds) for POLY4 (the sample's pick) and cv2.solvePnP's planar methods."""
+    out = []
+    start = time.perf_counter()
+    sols = solve_tag_poses(corners, size, K, dist)
+    k = pick_solution(sols, None)
+    out.append(("POLY4", sols[k]["rvec"] if k >= 0 else None, sols[k]["tvec"] if k >= 0 else None, time.perf_counter() - start))
+    for name in ("IPPE_SQUARE", "SQPNP", "ITERATIVE"):
+        start = time.perf_counter()
+        ok, r, t = cv2.solvePnP(tag_object_points(size), corners, K, dist, flags=getattr(cv2, "SOLVEPNP_" + name))
+        out.append((name, r.ravel() if ok else None, t.ravel() if ok else None, time.perf_counter() - start))
+    return out
+
+
+def print_comparison(rows):
+    classes = [("all tags", 0, 1e9), ("narrower than 60 px", 0, 60), ("60-100 px", 60, 100), ("wider than 100 px", 100, 1e9)]
+    methods = [m[0] for m in rows[0][1]] if rows else []
+    for title, lo, hi in classes:
+        chosen = [r for r in rows if lo <= r[0] < hi]
+        print("\n%s (%d tags)\n| method | rotation deg median / p90 | translation %% median / p90 | flips | failed | us per tag |"
+              "\n|---|---|---|---|---|---|" % (title, len(chosen)))
+        for m, name in enumerate(methods):
+            errs = [r[2][m] for r in chosen if r[2][m] is not None]
+            rot = [e[0] for e in errs] or [np.nan]
+            tr = [e[1] for e in errs] or [np.nan]
+            us = np.median([r[1][m][3] * 1e6 for r in chosen]) if chosen else np.nan
+            print("| %s | %.3f / %.3f | %.3f / %.3f | %d | %d | %.1f |" % (
+                name, np.median(rot), np.percentile(rot, 90), np.median(tr), np.percentile(tr, 90),
+                sum(e[2] for e in errs), len(chosen) - len(errs), us))
+
+
+def detections_of(detector, gray, args, K, dist, previous, track):
+    dets = []
+    for d in detector.detect(gray):
+        corners = apriltag_to_opencv_pixels(d["lb-rb-rt-lt"])
+        solutions = solve_tag_poses(corners, args.tag_size, K, dist)
+        picked = pick_solution(solutions, previous.get(int(d["id"])) if track else None)
+        dets.append({"id": int(d["id"]), "corners": corners, "solutions": solutions, "picked": picked})
+    return dets
+
+
+def print_detection(name, det):
+    if det["picked"] < 0:
+        print("%s id %d: no pose" % (os.path.basename(name), det["id"]))
+        return
+    s = det["solutions"][det["picked"]]
+    line = "%s id %d: rvec [%.6f %.6f %.6f] tvec [%.6f %.6f %.6f] rms %.3f px" % (
+        (os.path.basename(name), det["id"]) + tuple(s["rvec"]) + tuple(s["tvec"]) + (s["rms"],))
+    if len(det["solutions"]) > 1:
+        line += " (other solution: rms %.3f px)" % det["solutions"][1 - det["picked"]]["rms"]
+    print(line)
+
+
+def detection_json(det):
+    def sol(s):
+        return {"rvec": [float(x) for x in s["rvec"]], "tvec": [float(x) for x in s["tvec"]], "rms": s["rms"]}
+    picked = sol(det["solutions"][det["picked"]]) if det["picked"] >= 0 else {"rvec": None, "tvec": None, "rms": None}
+    return dict({"id": det["id"], "corners": det["corners"].tolist()}, **picked, solutions=[sol(s) for s in det["solutions"]])
+
+
+def truth_lookup(path):
+    try:
+        with open(path) as f:
+            truth = json.load(f)
+        return {(im["file"], t["id"]): t for im in truth["images"] for t in im["tags"]}, \
+            sum(len(im["tags"]) for im in truth["images"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise UsageError("cannot read the ground truth file %s (%s)" % (path, e))
+
+
+def run(args):
+    K, dist = read_camera(args)
+    if args.family not in FAMILIES:
+        raise UsageError("unknown tag family '%s' (known: %s)" % (args.family, ", ".join(FAMILIES)))
+    detector = apriltag.apriltag(args.family)
+    truth, truth_count = truth_lookup(args.ground_truth) if args.ground_truth else ({}, 0)
+    if args.out_dir:
+        os.makedirs(args.out_dir, exist_ok=True)
+    images, previous, report, compared = [], {}, [], []
+    for name, gray, is_video in frames(args.input):
+        track = is_video if args.track is None else args.track
+        dets = detections_of(detector, gray, args, K, dist, previous, track)
+        previous = {d["id"]: d["solutions"][d["picked"]] for d in dets if d["picked"] >= 0}
+        canvas = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
+        base = os.path.basename(name)
+        for d in dets:
+            print_detection(name, d)
+            draw(canvas, d, args.tag_size, K, dist)
+            t = truth.get((base, d["id"]))
+            if t is None:
+                continue
+            width = tag_width_px(d["corners"])
+            err = pose_error(d["solutions"][d["picked"]]["rvec"], d["solutions"][d["picked"]]["tvec"], t) if d["picked"] >= 0 else None
+            report.append((base, d["id"], width, err))
+            if args.compare:
+                poses = compare_methods(d["corners"], args.tag_size, K, dist)
+                compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
+        if args.out_dir and not cv2.imwrite(os.path.join(args.out_dir, base + (".png" if is_video else "")), canvas):
+            raise UsageError("cannot write into %s" % args.out_dir)
+        images.append({"file": base, "detections": [detection_json(d) for d in dets]})
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"images": images}, f, indent=1)
+    if args.ground_truth:
+        print("\nPOLY4 against the ground truth (%d tags detected of %d)" % (len(report), truth_count))
+        print("| image | id | width px | rotation deg | translation % | flipped |\n|---|---|---|---|---|---|")
+        for base, tag_id, width, err in report:
+            print("| %s | %d | %.1f | %s |" % (base, tag_id, width, "no pose | |" if err is None else
+                                             "%.3f | %.3f | %s" % (err[0], err[1], "yes" if err[2] else "no")))
+    if args.compare:
+        print("\nComparison on the same corners")
+        print_comparison(compared)
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("input", help="an image, a directory of images, a video file or a camera index")
+    ap.add_argument("--camera", help="OpenCV FileStorage file with camera_matrix and distortion_coefficients")
+    ap.add_argument("--intrinsics", type=lambda s: numbers(s, "--intrinsics"), help="fx,fy,cx,cy instead of --camera")
+    ap.add_argument("--distortion", type=lambda s: numbers(s, "--distortion"), help="k1,k2,p1,p2[,k3...] with --intrinsics")
+    ap.add_argument("--tag-size", type=float, required=True, help="the black border's outer width, metres")
+    ap.add_argument("--family", default="tag36h11")
+    ap.add_argument("--json")
+    ap.add_argument("--out-dir")
+    ap.add_argument("--ground-truth")
+    ap.add_argument("--compare", action="store_true")
+    ap.add_argument("--track", dest="track", action="store_true", default=None,
+                    help="prefer the solution closest to the previous frame's (default for video)")
+    ap.add_argument("--no-track", dest="track", action="store_false")
+    args = ap.parse_args(argv)
+    if not (args.tag_size > 0):
+        ap.error("--tag-size must be a positive number of metres")
+    if (args.camera is None) == (args.intrinsics is None):
+        ap.error("give the camera as --camera CAMERA.yml or as --intrinsics fx,fy,cx,cy (one of them)")
+    if args.intrinsics is not None and (len(args.intrinsics) != 4 or not (args.intrinsics[0] > 0 and args.intrinsics[1] > 0)):
+        ap.error("--intrinsics needs fx,fy,cx,cy with positive focal lengths")
+    if args.compare and not args.ground_truth:
+        ap.error("--compare needs --ground-truth TRUTH.json")
+    return args
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    try:
+        run(args)
+    except UsageError as e:
+        print("apriltag_pose.py: %s" % e, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
