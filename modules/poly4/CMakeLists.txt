@@ -25,6 +25,7 @@ set(POLY4_SOURCES
   src/geometry/absolute_orientation.cpp
   src/refine/refine_ceres.cpp
   src/refine/refine_tiny.cpp
+  src/refine/square_tag_edges.cpp
 )
 # The kernels once per instruction set (batch/kernels_<isa>.cpp include batch/*.simd.hpp;
 # refine/refine_tiny_avx2.cpp the TinySolver refinement), registered in batch/dispatch.cpp's table.

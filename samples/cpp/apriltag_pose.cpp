@@ -5,6 +5,7 @@
 //   apriltag_pose INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
 //                 [--out-dir DIR] [--ground-truth TRUTH.json] [--compare [--plot PLOT.png]]
 //                 [--intrinsics fx,fy,cx,cy [--distortion k1,k2,p1,p2[,k3...]]] [--track | --no-track]
+//                 [--no-border]
 //
 // INPUT is an image, a directory of images, a video file or a camera index. samples/README.md says more.
 #include "apriltag/tag_compare.hpp"
@@ -35,7 +36,7 @@ struct Options
     std::string input, cameraFile, family = "tag36h11", json, outDir, groundTruth, plot;
     std::vector<double> intrinsics, distortion;
     double tagSize = 0;
-    bool compare = false;
+    bool compare = false, onBorder = true;
     int track = -1;  // -1: on for video and cameras, off for images
 };
 
@@ -74,6 +75,7 @@ Options parseOptions(int argc, char** argv)
         else if (a == "--ground-truth") o.groundTruth = value();
         else if (a == "--plot") o.plot = value();
         else if (a == "--compare") o.compare = true;
+        else if (a == "--no-border") o.onBorder = false;
         else if (a == "--track") o.track = 1;
         else if (a == "--no-track") o.track = 0;
         else if (a == "--intrinsics") o.intrinsics = parseNumbers(value(), a);
@@ -184,8 +186,7 @@ void drawDetection(cv::Mat& canvas, const TagDetection& d, double tagSize, const
     cv::putText(canvas, std::to_string(d.id), d.corners[3] + cv::Point2d(2, -6), cv::FONT_HERSHEY_SIMPLEX, 0.5, red, 1,
                 cv::LINE_AA);
     if (d.picked >= 0)
-        cv::drawFrameAxes(canvas, camera.matrix, camera.distortion, d.solutions[d.picked].rvec,
-                          d.solutions[d.picked].tvec, (float)(tagSize / 2), 2);
+        cv::drawFrameAxes(canvas, camera.matrix, camera.distortion, d.pose.rvec, d.pose.tvec, (float)(tagSize / 2), 2);
 }
 
 void printDetection(const std::string& name, const TagDetection& d)
@@ -196,9 +197,11 @@ void printDetection(const std::string& name, const TagDetection& d)
         std::printf(": no pose\n");
         return;
     }
-    const TagSolution& s = d.solutions[d.picked];
+    const TagSolution& s = d.pose;
     std::printf(": rvec [%.6f %.6f %.6f] tvec [%.6f %.6f %.6f] rms %.3f px", s.rvec[0], s.rvec[1], s.rvec[2], s.tvec[0],
                 s.tvec[1], s.tvec[2], s.rms);
+    if (d.onBorder)
+        std::printf(" (refined on the border)");
     if (d.solutions.size() > 1)
         std::printf(" (other solution: rms %.3f px)", d.solutions[1 - d.picked].rms);
     std::printf("\n");
@@ -213,8 +216,8 @@ struct TruthReport
     int matched = 0, missed = 0;
 };
 
-void reportAgainstTruth(TruthReport& report, const std::string& name, const TagDetection& d, const apriltag_detection* raw,
-                        const Options& o, const Camera& camera)
+void reportAgainstTruth(TruthReport& report, const cv::Mat& gray, const std::string& name, const TagDetection& d,
+                        const apriltag_detection* raw, const Options& o, int borderCells, const Camera& camera)
 {
     const TruthTag* t = report.truth.find(baseName(name), d.id);
     if (!t)
@@ -225,13 +228,13 @@ void reportAgainstTruth(TruthReport& report, const std::string& name, const TagD
         std::snprintf(line, sizeof(line), "| %s | %d | %.1f | no pose | | |", baseName(name).c_str(), d.id, tagWidthPx(d.corners));
     else
     {
-        const PoseError e = poseError(d.solutions[d.picked].rvec, d.solutions[d.picked].tvec, *t);
+        const PoseError e = poseError(d.pose.rvec, d.pose.tvec, *t);
         std::snprintf(line, sizeof(line), "| %s | %d | %.1f | %.3f | %.3f | %s |", baseName(name).c_str(), d.id,
                       tagWidthPx(d.corners), e.rotationDeg, e.translationPct, e.flipped ? "yes" : "no");
     }
     report.lines.push_back(line);
     if (o.compare)
-        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(raw, d, o.tagSize, camera), *t);
+        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(gray, raw, d, o.tagSize, borderCells, camera), *t);
 }
 
 void printTruthReport(TruthReport& report, const Options& o)
@@ -260,6 +263,7 @@ int run(const Options& o)
     TagDetector detector(o.family);
     FrameSource source(o.input);
     const bool track = o.track < 0 ? source.isVideo() : o.track == 1;
+    const int borderCells = o.onBorder && !detector.reversedBorder() ? detector.borderCells() : 0;
     TruthReport report;
     if (!o.groundTruth.empty())
         report.truth = readGroundTruth(o.groundTruth);
@@ -287,11 +291,16 @@ int run(const Options& o)
             const auto last = previous.find(d.id);
             d.picked = pickSolution(d.solutions, track && last != previous.end() ? &last->second : nullptr);
             if (d.picked >= 0)
-                current[d.id] = d.solutions[d.picked];
+            {
+                d.pose = d.solutions[d.picked];
+                d.onBorder = borderCells > 0 && refineOnBorder(gray, d.corners, o.tagSize, borderCells, camera.matrix,
+                                                              camera.distortion, d.pose);
+                current[d.id] = d.pose;
+            }
             printDetection(name, d);
             drawDetection(canvas, d, o.tagSize, camera);
             if (!o.groundTruth.empty())
-                reportAgainstTruth(report, name, d, raw, o, camera);
+                reportAgainstTruth(report, gray, name, d, raw, o, borderCells, camera);
             result.detections.push_back(d);
         }
         previous = current;

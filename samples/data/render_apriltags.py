@@ -3,7 +3,7 @@
 
 The tag bitmaps come from the AprilTag library itself (libapriltag's apriltag_to_image, through
 ctypes), so the detector sees exactly the codes it decodes. Each image holds one to six tags at
-0.4-2.5 m, tilted up to 60 degrees (some within 5 degrees of fronto-parallel, where the planar
+0.4-2.5 m (the images with one or two tags up to 1.2 m), tilted up to 60 degrees (some within 5 degrees of fronto-parallel, where the planar
 two-fold ambiguity bites), under a lighting gradient, defocus blur and sensor noise, through one
 camera with radial distortion. Rendering is an exact inverse map: every sub-pixel (3x3 per pixel)
 is undistorted to its ray and intersected with the tag planes.
@@ -96,8 +96,9 @@ def place_tags(rng, count):
     for c in range(count):
         x0, y0 = (c % cols) * cell_w, (c // cols) * cell_h
         z_min = max(0.4, 1.6 * s * CAMERA_MATRIX[0, 0] / min(cell_w, cell_h))
+        z_max = 1.2 if count <= 2 else 2.5  # big tags in the images with few
         for _ in range(200):
-            z = np.exp(rng.uniform(np.log(z_min), np.log(2.5)))
+            z = np.exp(rng.uniform(np.log(z_min), np.log(z_max)))
             max_tilt = 5.0 if rng.uniform() < 0.25 else 60.0
             R = random_rotation(rng, max_tilt)
             u = rng.uniform(x0 + 0.3 * cell_w, x0 + 0.7 * cell_w)
@@ -173,7 +174,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     here = os.path.dirname(os.path.abspath(__file__))
     ap.add_argument("--out", default=os.path.join(here, "apriltag"))
-    ap.add_argument("--images", type=int, default=16)
+    ap.add_argument("--images", type=int, default=20)
     ap.add_argument("--seed", type=int, default=20261217)
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
@@ -183,7 +184,7 @@ def main():
     truth = {"family": "tag36h11", "tag_size": TAG_SIZE, "camera_file": "camera.yml",
              "pixel_convention": "OpenCV: (0, 0) is the centre of the first pixel", "images": []}
     for k in range(args.images):
-        count = int(rng.choice([1, 2, 3, 4, 6]))
+        count = int(rng.choice([1, 1, 2, 2, 3, 4, 6]))
         poses = place_tags(rng, count)
         ids = rng.choice(ncodes, len(poses), replace=False)
         tags = [(int(i), R, t) for i, (R, t) in zip(ids, poses)]

@@ -17,7 +17,7 @@ namespace tag_samples {
 
 const std::vector<std::string>& comparedMethods()
 {
-    static const std::vector<std::string> names = {"POLY4", "AprilTag", "IPPE_SQUARE", "SQPNP", "ITERATIVE"};
+    static const std::vector<std::string> names = {"POLY4", "POLY4 corners", "AprilTag", "IPPE_SQUARE", "SQPNP", "ITERATIVE"};
     return names;
 }
 
@@ -117,8 +117,8 @@ struct MethodSummary
 
 }  // namespace
 
-std::vector<MethodPose> estimateWithAllMethods(const apriltag_detection* detection, const TagDetection& tag,
-                                               double tagSize, const Camera& camera)
+std::vector<MethodPose> estimateWithAllMethods(const cv::Mat& gray, const apriltag_detection* detection, const TagDetection& tag,
+                                               double tagSize, int borderCells, const Camera& camera)
 {
     const std::vector<cv::Point3d> object = tagObjectPoints(tagSize);
     const std::vector<cv::Point2d> image(tag.corners.begin(), tag.corners.end());
@@ -128,15 +128,21 @@ std::vector<MethodPose> estimateWithAllMethods(const apriltag_detection* detecti
         };
     };
     std::vector<MethodPose> poses;
-    poses.push_back(timed([&](cv::Vec3d& r, cv::Vec3d& t) {
-        const std::vector<TagSolution> s = solveTagPoses(tag.corners, tagSize, camera.matrix, camera.distortion);
-        const int k = pickSolution(s, nullptr);
-        if (k < 0)
-            return false;
-        r = s[k].rvec;
-        t = s[k].tvec;
-        return true;
-    }));
+    auto poly4 = [&](bool onBorder) {
+        return [&, onBorder](cv::Vec3d& r, cv::Vec3d& t) {
+            std::vector<TagSolution> s = solveTagPoses(tag.corners, tagSize, camera.matrix, camera.distortion);
+            const int k = pickSolution(s, nullptr);
+            if (k < 0)
+                return false;
+            if (onBorder && borderCells > 0)
+                refineOnBorder(gray, tag.corners, tagSize, borderCells, camera.matrix, camera.distortion, s[k]);
+            r = s[k].rvec;
+            t = s[k].tvec;
+            return true;
+        };
+    };
+    poses.push_back(timed(poly4(true)));
+    poses.push_back(timed(poly4(false)));
     poses.push_back(timed([&](cv::Vec3d& r, cv::Vec3d& t) { return aprilTagPose(detection, tag, tagSize, camera, r, t); }));
     poses.push_back(timed(opencv(cv::SOLVEPNP_IPPE_SQUARE)));
     poses.push_back(timed(opencv(cv::SOLVEPNP_SQPNP)));
@@ -240,7 +246,7 @@ void ComparisonTable::savePng(const std::string& path) const
     const std::vector<std::string>& methods = comparedMethods();
     const int width = 900, height = 420, left = 60, bottom = 360, groupWidth = 200;
     cv::Mat plot(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-    const cv::Scalar colors[] = {{40, 40, 220}, {60, 160, 60}, {200, 120, 30}, {150, 60, 150}, {90, 90, 90}};
+    const cv::Scalar colors[] = {{30, 180, 230}, {40, 40, 220}, {60, 160, 60}, {200, 120, 30}, {150, 60, 150}, {90, 90, 90}};
     const std::vector<std::vector<MethodSummary>> table = summaryTable(rows_);
     double top = 0;
     for (const auto& group : table)

@@ -13,7 +13,8 @@ struct apriltag_detection;
 
 namespace tag_samples {
 
-//! The compared methods, in the table's column order; POLY4 is the sample's own pick.
+//! The compared methods, in the table's column order. POLY4 is the sample's own pose (the pick of
+//! solvePnPGeneric's solutions, refined on the tag's border); "POLY4 corners" the pick alone.
 const std::vector<std::string>& comparedMethods();
 
 //! One method's pose of one tag; `ok` false when it found none.
@@ -24,11 +25,12 @@ struct MethodPose
     double seconds = 0;
 };
 
-//! Every compared method on one detection. AprilTag's estimate_tag_pose has no distortion model:
+//! Every compared method on one detection (borderCells 0: no border refinement). AprilTag's estimate_tag_pose has no distortion model:
 //! it gets the undistorted corners (and their homography); the others get the corners and the
 //! distortion, as the sample's POLY4 does.
-std::vector<MethodPose> estimateWithAllMethods(const apriltag_detection* detection, const TagDetection& tag,
-                                               double tagSize, const Camera& camera);
+std::vector<MethodPose> estimateWithAllMethods(const cv::Mat& gray, const apriltag_detection* detection,
+                                               const TagDetection& tag, double tagSize, int borderCells,
+                                               const Camera& camera);
 
 //! A pose against the truth: rotation error (degrees), translation error (% of the distance), and
 //! whether it is the wrong one of the two planar solutions: its normal lies closer to the truth's

@@ -1,5 +1,7 @@
 #include "tag_io.hpp"
 
+#include <opencv2/core/utils/filesystem.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,8 @@ namespace {
 cv::FileStorage openStorage(const std::string& path, const char* what)
 {
     cv::FileStorage fs;
+    if (!cv::utils::fs::exists(path) || cv::utils::fs::isDirectory(path))  // before OpenCV logs its own error
+        throw UsageError(std::string("cannot read the ") + what + " file " + path);
     try
     {
         fs.open(path, cv::FileStorage::READ);
@@ -58,9 +62,10 @@ std::string detectionJson(const TagDetection& d)
         out << (i ? ", " : "") << "[" << number(d.corners[i].x) << ", " << number(d.corners[i].y) << "]";
     out << "]";
     if (d.picked >= 0)
-        out << ", " << solutionFields(d.solutions[d.picked]);
+        out << ", " << solutionFields(d.pose);
     else
         out << ", \"rvec\": null, \"tvec\": null, \"rms\": null";
+    out << ", \"refined_on_border\": " << (d.onBorder ? "true" : "false");
     out << ", \"solutions\": [";
     for (size_t i = 0; i < d.solutions.size(); i++)
         out << (i ? ", " : "") << "{" << solutionFields(d.solutions[i]) << "}";

@@ -33,6 +33,8 @@ struct TagDetection
     TagCorners corners;                   // OpenCV's pixel convention
     std::vector<TagSolution> solutions;   // both planar poses, lowest error first
     int picked = -1;                      // index into solutions, -1 when none was found
+    TagSolution pose;                     // the reported pose: solutions[picked], refined on the border
+    bool onBorder = false;                // whether the border refinement took
 };
 
 struct ImageResult
@@ -41,8 +43,9 @@ struct ImageResult
     std::vector<TagDetection> detections;
 };
 
-//! {"images": [{"file", "detections": [{"id", "corners", "rvec", "tvec", "rms", "solutions": [...]}]}]};
-//! corners in AprilTag's order and OpenCV's pixel convention; numbers with 17 significant digits.
+//! {"images": [{"file", "detections": [{"id", "corners", "rvec", "tvec", "rms", "refined_on_border",
+//! "solutions": [...]}]}]}: rvec / tvec / rms the reported pose, solutions solvePnPGeneric's; corners
+//! in AprilTag's order and OpenCV's pixel convention; numbers with 17 significant digits.
 void writeJson(const std::string& path, const std::vector<ImageResult>& images);
 
 struct TruthTag

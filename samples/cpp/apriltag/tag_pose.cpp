@@ -38,6 +38,23 @@ std::vector<TagSolution> solveTagPoses(const TagCorners& corners, double tagSize
     return solutions;
 }
 
+bool refineOnBorder(const cv::Mat& gray, const TagCorners& corners, double tagSize, int borderCells,
+                    const cv::Matx33d& cameraMatrix, const cv::Mat& distCoeffs, TagSolution& solution)
+{
+    if (!cv::poly4::refineSquareTagPose(gray, tagSize, borderCells, cameraMatrix, distCoeffs, solution.rvec, solution.tvec))
+        return false;
+    std::vector<cv::Point2d> projected;
+    cv::projectPoints(tagObjectPoints(tagSize), solution.rvec, solution.tvec, cameraMatrix, distCoeffs, projected);
+    double sum = 0;
+    for (int i = 0; i < 4; i++)
+    {
+        const cv::Point2d d = projected[i] - corners[i];
+        sum += d.dot(d);
+    }
+    solution.rms = std::sqrt(sum / 4);
+    return true;
+}
+
 double rotationAngleDeg(const cv::Vec3d& rvecA, const cv::Vec3d& rvecB)
 {
     cv::Matx33d Ra, Rb;

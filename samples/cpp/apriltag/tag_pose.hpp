@@ -43,6 +43,11 @@ std::vector<TagSolution> solveTagPoses(const TagCorners& corners, double tagSize
 //! from frame to frame).
 int pickSolution(const std::vector<TagSolution>& solutions, const TagSolution* previous, double ambiguityFactor = 2.0);
 
+//! The solution refined on the image of the tag's border (cv::poly4::refineSquareTagPose), its rms
+//! recomputed on the corners; false, leaving it unchanged, where the border gives too few edge points.
+bool refineOnBorder(const cv::Mat& gray, const TagCorners& corners, double tagSize, int borderCells,
+                    const cv::Matx33d& cameraMatrix, const cv::Mat& distCoeffs, TagSolution& solution);
+
 //! The angle of R_a^T R_b, in degrees.
 double rotationAngleDeg(const cv::Vec3d& rvecA, const cv::Vec3d& rvecB);
 

@@ -183,6 +183,35 @@ CV_EXPORTS_W void solvePnPRefineCeres(InputArray objectPoints, InputArray imageP
                                                                            20, FLT_EPSILON),
                                       int loss = REFINE_LOSS_TRIVIAL, double lossScale = 1.0);
 
+/** @brief Refines the pose of a square fiducial (AprilTag, ArUco) on the image of its border's outer edge.
+
+The corners a tag detector reports are the intersections of straight lines fitted to the border,
+which lens distortion bends, blur shifts and four numbers summarize poorly. This refinement goes
+back to the image: points along the four sides of the border's outer edge (the square of side
+tagSize) are projected with the camera's distortion, the light-to-dark step is located along each
+one's edge normal (the crossing of the mid level between the light margin and the dark border),
+and the pose minimizes the normal distances (Gauss-Newton with Huber weights, three rounds of
+measure-and-fit). The search stays within 0.35 of a cell of the border, so that neither the
+margin's far side nor the data bits inside reach it.
+
+@param image 8-bit grayscale (CV_8UC1) image the tag was detected in.
+@param tagSize side of the border's outer edge, in the units of tvec.
+@param borderCells cells across that edge (AprilTag's width_at_border: 8 for tag36h11, 7 for
+tag25h9, 6 for tag16h5; 6 for a 4x4 ArUco marker): the border is one cell wide.
+@param cameraMatrix, distCoeffs as for solvePnP.
+@param rvec, tvec the initial pose (for example solvePnP(SOLVEPNP_POLY4) on the four corners), in
+cv::SOLVEPNP_IPPE_SQUARE's tag frame: corners (-s/2, s/2, 0), (s/2, s/2, 0), (s/2, -s/2, 0),
+(-s/2, -s/2, 0), z into the tag; refined in place (3x1 or 1x3, CV_32F or CV_64F, kept).
+@return true when the pose was refined; false, leaving it unchanged, where too few edge points
+are found (the tag is too small or too blurred for a border step, or leaves the image) or the fit
+does not give a finite pose in front of the camera.
+
+A dark border on a light margin is assumed (AprilTag's classic families, ArUco); AprilTag's
+reversed-border families (tagStandard41h12, tagCircle21h7, ...) are not refined by this.
+*/
+CV_EXPORTS_W bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
+                                      InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec);
+
 //! @}
 
 }}  // namespace cv::poly4

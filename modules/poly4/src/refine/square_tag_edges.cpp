@@ -1,0 +1,210 @@
+// refineSquareTagPose: a square tag's pose fitted to the image of its border's outer edge (see
+// opencv2/poly4.hpp for what it does and why).
+#include "precomp.hpp"
+#include "api/input_checks.hpp"
+#include "api/output_arrays.hpp"
+
+#include <opencv2/calib3d.hpp>
+
+namespace cv { namespace poly4 {
+
+namespace detail {
+
+namespace {
+
+const int kSamplesPerSide = 24;     // along the middle 80% of each side
+const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
+const int kRounds = 3;             // measure-and-fit rounds
+const int kStepsPerRound = 4;      // Gauss-Newton steps per round
+
+
+double bilinear(const Mat& gray, double x, double y)
+{
+    const int x0 = (int)std::floor(x), y0 = (int)std::floor(y);
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= gray.cols || y0 + 1 >= gray.rows)
+        return NAN;
+    const double fx = x - x0, fy = y - y0;
+    const uchar* r0 = gray.ptr<uchar>(y0) + x0;
+    const uchar* r1 = gray.ptr<uchar>(y0 + 1) + x0;
+    return (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+}
+
+// An edge observation: a point of the border's outer edge in the tag frame, the image normal of the
+// edge there (pointing into the tag), and the measured edge position along it.
+struct EdgeSample
+{
+    Point3d object;
+    Point2d normal, measured;
+};
+
+// The step's position along the normal through `p`: the strongest light-to-dark derivative in
+// [-window, window], to a fraction of a pixel by a parabola through its neighbours.
+bool locateEdge(const Mat& gray, const Point2d& p, const Point2d& n, double window, double& offset)
+{
+    const double step = 0.25;
+    const int count = 2 * (int)std::ceil(window / step) + 1;
+    std::vector<double> I(count);
+    for (int i = 0; i < count; i++)
+    {
+        const double tau = (i - count / 2) * step;
+        I[i] = bilinear(gray, p.x + tau * n.x, p.y + tau * n.y);
+        if (std::isnan(I[i]))
+            return false;
+    }
+    int best = -1;
+    double bestDrop = 0;
+    std::vector<double> drop(count, 0.0);
+    for (int i = 1; i + 1 < count; i++)
+    {
+        drop[i] = I[i - 1] - I[i + 1];  // light outside, dark inside: positive
+        if (drop[i] > bestDrop)
+        {
+            bestDrop = drop[i];
+            best = i;
+        }
+    }
+    const double contrast = *std::max_element(I.begin(), I.end()) - *std::min_element(I.begin(), I.end());
+    if (best < 2 || best > count - 3 || contrast < 20 || bestDrop < 0.2 * contrast * 2 * step)
+        return false;
+    // the crossing of the mid level between the light and the dark plateau next to the step
+    const int q = std::max(1, count / 4);
+    double light = 0, dark = 0;
+    for (int i = 0; i < q; i++)
+    {
+        light += I[i];
+        dark += I[count - 1 - i];
+    }
+    const double mid = 0.5 * (light + dark) / q;
+    int i = best;
+    while (i > 0 && I[i] < mid)
+        i--;
+    while (i + 1 < count && I[i + 1] >= mid)
+        i++;
+    if (i + 1 >= count || !(I[i] >= mid && I[i + 1] < mid))
+        return false;
+    const double frac = (I[i] - mid) / (I[i] - I[i + 1]);
+    offset = ((i - count / 2) + frac) * step;
+    return true;
+}
+
+std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const Matx33d& K, const Mat& dist,
+                                     const Vec3d& rvec, const Vec3d& tvec)
+{
+    const double h = tagSize / 2, cell = tagSize / borderCells;
+    const Point3d corner[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+    std::vector<Point3d> object, inside, outside;
+    for (int e = 0; e < 4; e++)
+    {
+        const Point3d a = corner[e], b = corner[(e + 1) % 4];
+        const Point3d mid = 0.5 * (a + b);
+        const Point3d inward = -mid * (1.0 / norm(mid));
+        const int samples = kSamplesPerSide;
+        for (int i = 0; i < samples; i++)
+        {
+            const double u = 0.1 + 0.8 * (i + 0.5) / samples;
+            const Point3d P = a + u * (b - a);
+            object.push_back(P);
+            inside.push_back(P + 0.25 * cell * inward);
+            outside.push_back(P - 0.25 * cell * inward);
+        }
+    }
+    std::vector<Point2d> p, pin, pout;
+    projectPoints(object, rvec, tvec, K, dist, p);
+    projectPoints(inside, rvec, tvec, K, dist, pin);
+    projectPoints(outside, rvec, tvec, K, dist, pout);
+    std::vector<EdgeSample> samples;
+    for (size_t k = 0; k < object.size(); k++)
+    {
+        Point2d n = pin[k] - pout[k];
+        const double halfCellPx = norm(n);  // the image length of half a cell across the edge
+        if (!(halfCellPx > 1e-6))
+            continue;
+        n *= 1.0 / halfCellPx;
+        double offset;
+        if (locateEdge(gray, p[k], n, std::min(kMaxSearchPx, 0.7 * halfCellPx), offset))
+            samples.push_back({object[k], n, p[k] + offset * n});
+    }
+    return samples;
+}
+
+// Gauss-Newton steps on the normal distances of the projected edge points to the measured ones,
+// with Huber weights (1 px)
+void fitPose(const std::vector<EdgeSample>& samples, const Matx33d& K, const Mat& dist, Vec3d& rvec,
+             Vec3d& tvec, int steps)
+{
+    std::vector<Point3d> object;
+    for (const EdgeSample& s : samples)
+        object.push_back(s.object);
+    for (int it = 0; it < steps; it++)
+    {
+        std::vector<Point2d> p;
+        Mat J;
+        projectPoints(object, rvec, tvec, K, dist, p, J);
+        Matx66d N = Matx66d::zeros();
+        Vec6d g = Vec6d::all(0);
+        for (size_t k = 0; k < samples.size(); k++)
+        {
+            const Point2d& n = samples[k].normal;
+            const double r = n.dot(p[k] - samples[k].measured);
+            const double w = std::abs(r) <= 1.0 ? 1.0 : 1.0 / std::abs(r);
+            Vec6d row;
+            for (int c = 0; c < 6; c++)
+                row[c] = n.x * J.at<double>(2 * (int)k, c) + n.y * J.at<double>(2 * (int)k + 1, c);
+            N += w * row * row.t();
+            g += w * r * row;
+        }
+        Vec6d delta;
+        if (!solve(N, -g, delta, DECOMP_CHOLESKY))
+            return;
+        rvec += Vec3d(delta[0], delta[1], delta[2]);
+        tvec += Vec3d(delta[3], delta[4], delta[5]);
+        if (norm(delta) < 1e-12)
+            return;
+    }
+}
+
+}  // namespace
+
+}  // namespace detail
+
+bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
+                         InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec)
+{
+    const char* func = "poly4::refineSquareTagPose";
+    if (image.empty() || image.type() != CV_8UC1 || image.dims() != 2)
+        CV_Error(Error::StsBadArg, std::string(func) + ": image must be a non-empty 8-bit grayscale (CV_8UC1) image");
+    if (!(tagSize > 0) || !std::isfinite(tagSize))
+        CV_Error(Error::StsBadArg, std::string(func) + ": tagSize must be positive and finite");
+    if (borderCells < 3)
+        CV_Error(Error::StsOutOfRange, std::string(func) + ": borderCells must be at least 3 (8 for tag36h11)");
+    // the camera and distortion as solvePnP reads them (four dummy correspondences carry the check)
+    const Matx<double, 4, 3> square(-1, 1, 0, 1, 1, 0, 1, -1, 0, -1, -1, 0);
+    const Matx<double, 4, 2> pixels = Matx<double, 4, 2>::zeros();
+    detail::PnPInput input;
+    detail::readPnPInput(func, Mat(square), Mat(pixels), cameraMatrix, distCoeffs, 4, input);
+    double pose[6];
+    detail::readPose(func, rvec, tvec, pose);
+    const Mat gray = image.getMat();
+    const Mat dist(1, 14, CV_64F, input.distCoeffs.val);
+    Vec3d r(pose[0], pose[1], pose[2]), t(pose[3], pose[4], pose[5]);
+    for (int round = 0; round < detail::kRounds; round++)
+    {
+        const std::vector<detail::EdgeSample> samples =
+            detail::measureEdges(gray, tagSize, borderCells, input.cameraMatrix, dist, r, t);
+        if (samples.size() < (size_t)detail::kSamplesPerSide)
+            return false;
+        detail::fitPose(samples, input.cameraMatrix, dist, r, t, detail::kStepsPerRound);
+    }
+    if (!checkRange(r) || !checkRange(t) || !(t[2] > 0))
+        return false;
+    Mat rm = rvec.getMat(), tm = tvec.getMat();
+    if (rm.depth() == CV_32F)
+        detail::checkFitsFloat(r.val, 3);
+    if (tm.depth() == CV_32F)
+        detail::checkFitsFloat(t.val, 3);
+    detail::store3(rm, r.val);
+    detail::store3(tm, t.val);
+    return true;
+}
+
+}}  // namespace cv::poly4
