@@ -13,6 +13,7 @@ add_executable(opencv_poly4_test
   test_refine_ceres.cpp
   test_solvepnp_ransac.cpp
   test_noise_comparison.cpp
+  test_square_tag.cpp
   noise_study.cpp
 )
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
@@ -36,4 +37,20 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   add_test(NAME ObjectsOfOneIsa
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:opencv_poly4_objects>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_objects.cmake)
+endif()
+
+# the AprilTag sample's core (samples/cpp/apriltag), where the samples are built
+if(TARGET poly4_apriltag_sample)
+  add_executable(poly4_apriltag_sample_test test_apriltag_sample.cpp test_main.cpp)
+  target_link_libraries(poly4_apriltag_sample_test PRIVATE poly4_apriltag_sample GTest::gtest)
+  gtest_discover_tests(poly4_apriltag_sample_test DISCOVERY_TIMEOUT 60)
+endif()
+
+# both AprilTag samples on the bundled renders, and their errors (samples/tests)
+if(TARGET apriltag_pose)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME apriltag_samples
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/samples/tests)
+  set_tests_properties(apriltag_samples PROPERTIES
+    ENVIRONMENT "APRILTAG_POSE_BIN=$<TARGET_FILE:apriltag_pose>;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()

@@ -16,7 +16,7 @@ globals().update(_poly4.CONSTANTS)
 
 __all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRansacStats", "RansacParams", "RansacStats",
-    "solvePnPRefineCeres", "solveP4PBatch",
+    "solvePnPRefineCeres", "refineSquareTagPose", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "patch_cv2", "unpatch_cv2",
@@ -212,6 +212,24 @@ def solvePnPRefineCeres(objectPoints, imagePoints, cameraMatrix, distCoeffs, rve
                                         _number(eps, float, func, "criteria epsilon"),
                                         _number(loss, int, func, "loss"), _number(lossScale, float, func, "lossScale"))
     return _into(rvec, r2, func, "rvec"), _into(tvec, t2, func, "tvec")
+
+
+def refineSquareTagPose(image, tagSize, borderCells, cameraMatrix, distCoeffs, rvec, tvec):
+    """refineSquareTagPose(image, tagSize, borderCells, cameraMatrix, distCoeffs, rvec, tvec) -> retval, rvec, tvec
+.   @brief Refines a square tag's pose (AprilTag, ArUco) on the image of its border's outer edge.
+.
+.   image: 8-bit grayscale; tagSize: side of the border's outer edge; borderCells: cells across it
+.   (AprilTag's width_at_border: 8 for tag36h11). rvec, tvec: the initial pose in
+.   SOLVEPNP_IPPE_SQUARE's tag frame (e.g. poly4.solvePnP on the four corners). Returns
+.   (True, rvec, tvec) refined (in place for float arrays of 3 elements), or (False, rvec, tvec)
+.   unchanged where the border gives too few edge points. See the C++ documentation.
+    """
+    func = "poly4.refineSquareTagPose"
+    ok, r2, t2 = _poly4.refineSquareTagPose(image, _number(tagSize, float, func, "tagSize"),
+                                            _number(borderCells, int, func, "borderCells"), cameraMatrix, distCoeffs,
+                                            rvec, tvec)
+    return ok, _into(rvec, r2.reshape(3, 1).astype(np.float64), func, "rvec"), \
+        _into(tvec, t2.reshape(3, 1).astype(np.float64), func, "tvec")
 
 
 def solveP4PBatch(objectQuads, rayQuads, solutionsPerTuple=1, polishIterations=4, minCosine=1e-3):

@@ -343,6 +343,22 @@ void registerRefine(py::module_& m)
 }
 
 // the batch core: solveP4PBatch, p4pBatchPoses, and the choice of instruction-set path
+void registerTags(py::module_& m)
+{
+    m.def("refineSquareTagPose", [](py::handle img, double tagSize, int borderCells, py::handle k, py::handle d,
+                                    py::handle r, py::handle t) {
+        const char* func = "poly4.refineSquareTagPose";
+        py::object keep[5];
+        const cv::Mat image = toMat(img, func, "image", false, keep[0]);
+        const cv::Mat K = toMat(k, func, "cameraMatrix", false, keep[1]);
+        const cv::Mat dist = toMat(d, func, "distCoeffs", true, keep[2]);
+        cv::Mat rv = toMat(r, func, "rvec", false, keep[3]).clone(), tv = toMat(t, func, "tvec", false, keep[4]).clone();
+        const bool ok = withoutGil(
+            [&] { return cv::poly4::refineSquareTagPose(image, tagSize, borderCells, K, dist, rv, tv); });
+        return py::make_tuple(ok, matToArray(rv), matToArray(tv));
+    });
+}
+
 void registerBatch(py::module_& m)
 {
     m.def(
@@ -425,6 +441,7 @@ PYBIND11_MODULE(_poly4, m)
     registerPnP(m);
     registerRansac(m);
     registerRefine(m);
+    registerTags(m);
     registerBatch(m);
     registerBenchmarkHooks(m);
 }

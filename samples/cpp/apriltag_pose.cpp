@@ -112,6 +112,20 @@ Camera cameraFromOptions(const Options& o)
     return c;
 }
 
+bool hasImageExtension(const std::string& path)
+{
+    const size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos)
+        return false;
+    std::string ext = path.substr(dot + 1);
+    for (char& c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    for (const char* e : {"png", "jpg", "jpeg", "bmp", "tif", "tiff", "pgm", "ppm", "pbm", "webp", "jp2", "exr", "hdr"})
+        if (ext == e)
+            return true;
+    return false;
+}
+
 std::string baseName(const std::string& path)
 {
     const size_t slash = path.find_last_of('/');
@@ -132,8 +146,8 @@ public:
             throw UsageError("no such file or directory: " + input);
         else if (S_ISDIR(st.st_mode))
             listDirectory(input);
-        else if (cv::haveImageReader(input))
-            files_.push_back(input);
+        else if (hasImageExtension(input) || cv::haveImageReader(input))
+            files_.push_back(input);  // read (or refused) as an image, never handed to a video decoder
         else
             openVideo(cv::VideoCapture(input), input);
     }
@@ -142,8 +156,12 @@ public:
     {
         if (isVideo())
         {
-            name = videoName_ + ":" + std::to_string(index_++);
-            return video_.read(frame) && !frame.empty();
+            name = videoName_ + ":" + std::to_string(index_);
+            if (video_.read(frame) && !frame.empty())
+                return ++index_, true;
+            if (index_ == 0)
+                throw UsageError("cannot read a frame from " + videoName_);
+            return false;
         }
         if (index_ >= (int)files_.size())
             return false;
@@ -167,7 +185,7 @@ private:
         std::vector<cv::String> all;
         cv::glob(dir + "/*", all, false);
         for (const cv::String& f : all)
-            if (cv::haveImageReader(f))
+            if (hasImageExtension(f) || cv::haveImageReader(f))
                 files_.push_back(f);
         if (files_.empty())
             throw UsageError("no images in " + dir);

@@ -9,7 +9,7 @@ python3-apriltag has no binding of AprilTag's estimate_tag_pose, which the C++ s
 
   apriltag_pose.py INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
                    [--out-dir DIR] [--ground-truth TRUTH.json] [--compare]
-                   [--intrinsics fx,fy,cx,cy [--distortion k1,k2,...]] [--track | --no-track]
+                   [--intrinsics fx,fy,cx,cy [--distortion k1,k2,...]] [--track | --no-track] [--no-border]
 """
 import argparse
 import glob
@@ -27,8 +27,11 @@ try:
 except ImportError as e:  # an expected error: say what to install
     sys.exit("apriltag_pose.py: %s (install python3-apriltag, and poly4 with bash scripts/demo.sh)" % e)
 
-FAMILIES = ["tag36h11", "tag25h9", "tag16h5", "tagCircle21h7", "tagCircle49h12", "tagStandard41h12",
-            "tagStandard52h13", "tagCustom48h12"]
+# cells across the border's outer edge (libapriltag's width_at_border), None for the reversed-border
+# families, which refineSquareTagPose does not refine (the C++ sample reads the same from the family)
+BORDER_CELLS = {"tag36h11": 8, "tag25h9": 7, "tag16h5": 6, "tagCircle21h7": None, "tagCircle49h12": None,
+                "tagStandard41h12": None, "tagStandard52h13": None, "tagCustom48h12": None}
+FAMILIES = list(BORDER_CELLS)
 AMBIGUITY_FACTOR = 2.0  # --track: solutions within this factor of the lowest error may be picked
 
 
@@ -52,6 +55,17 @@ def solve_tag_poses(corners, size, K, dist):
     n, rvecs, tvecs, errors = poly4.solvePnPGeneric(tag_object_points(size), corners, K, dist,
                                                     flags=poly4.SOLVEPNP_POLY4)
     return [{"rvec": rvecs[i].ravel(), "tvec": tvecs[i].ravel(), "rms": float(errors.ravel()[i])} for i in range(n)]
+
+
+def refine_on_border(gray, corners, size, border_cells, K, dist, solution):
+    """The solution refined on the tag's border (poly4.refineSquareTagPose), its rms recomputed on the
+    corners; None where the border gives too few edge points."""
+    ok, r, t = poly4.refineSquareTagPose(gray, size, border_cells, K, dist, solution["rvec"].copy(), solution["tvec"].copy())
+    if not ok:
+        return None
+    projected, _ = cv2.projectPoints(tag_object_points(size), r, t, K, dist)
+    rms = float(np.sqrt(np.mean(np.sum((projected.reshape(4, 2) - corners) ** 2, axis=1))))
+    return {"rvec": r.ravel(), "tvec": t.ravel(), "rms": rms}
 
 
 def rotation_angle_deg(rvec_a, rvec_b):
@@ -115,8 +129,8 @@ def read_camera(args):
             raise UsageError("cannot read the camera file %s" % args.camera)
         try:
             fs = cv2.FileStorage(args.camera, cv2.FILE_STORAGE_READ)
-        except cv2.error:
-            raise UsageError("cannot parse the camera file %s" % args.camera)
+        except (cv2.error, SystemError):  # cv2 4.6 reports a parse error as a SystemError
+            raise UsageError("cannot parse the camera file %s" % args.camera) from None
         K = fs.getNode("camera_matrix").mat()
         d = fs.getNode("distortion_coefficients").mat()
         if K is None or K.shape != (3, 3):
@@ -130,9 +144,17 @@ def read_camera(args):
     return K, dist
 
 
+IMAGE_EXTENSIONS = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm", ".pbm", ".webp", ".jp2", ".exr", ".hdr"}
+
+
+def is_image_file(path):
+    """read (or refused) as an image, never handed to a video decoder"""
+    return os.path.splitext(path)[1].lower() in IMAGE_EXTENSIONS or cv2.haveImageReader(path)
+
+
 def frames(source):
     """(name, grayscale frame, is_video) of an image, a directory of images, a video or a camera."""
-    if source.isdigit() or (os.path.isfile(source) and not cv2.haveImageReader(source)):
+    if source.isdigit() or (os.path.isfile(source) and not is_image_file(source)):
         capture = cv2.VideoCapture(int(source) if source.isdigit() else source)
         if not capture.isOpened():
             raise UsageError("cannot open %s as an image or a video" % source)
@@ -140,11 +162,13 @@ def frames(source):
         while True:
             ok, frame = capture.read()
             if not ok or frame is None:
+                if k == 0:
+                    raise UsageError("cannot read a frame from %s" % source)
                 return
             yield "%s:%d" % (os.path.basename(source), k), cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY), True
             k += 1
     if os.path.isdir(source):
-        files = [f for f in sorted(glob.glob(os.path.join(source, "*"))) if os.path.isfile(f) and cv2.haveImageReader(f)]
+        files = [f for f in sorted(glob.glob(os.path.join(source, "*"))) if os.path.isfile(f) and is_image_file(f)]
         if not files:
             raise UsageError("no images in %s" % source)
     elif os.path.isfile(source):
@@ -165,18 +189,22 @@ def draw(canvas, det, size, K, dist):
         cv2.line(canvas, (int(round(p[0])), int(round(p[1]))), (int(round(q[0])), int(round(q[1]))), (40, 200, 40), 2, cv2.LINE_AA)
     cv2.putText(canvas, str(det["id"]), (int(pts[3][0]) + 2, int(pts[3][1]) - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.5,
                 (40, 40, 230), 1, cv2.LINE_AA)
-    if det["picked"] >= 0:
-        s = det["solutions"][det["picked"]]
-        cv2.drawFrameAxes(canvas, K, dist, s["rvec"], s["tvec"], size / 2, 2)
+    if det["pose"] is not None:
+        cv2.drawFrameAxes(canvas, K, dist, det["pose"]["rvec"], det["pose"]["tvec"], size / 2, 2)
 
 
-def compare_methods(corners, size, K, dist):
-    """(method, rvec, tvec, seconds) for POLY4 (the sample's pick) and cv2.solvePnP's planar methods."""
+def compare_methods(gray, corners, size, border_cells, K, dist):
+    """(method, rvec, tvec, seconds) for POLY4 (the sample's pose: its pick refined on the border),
+    POLY4 on the corners alone, and cv2.solvePnP's planar methods."""
     out = []
-    start = time.perf_counter()
-    sols = solve_tag_poses(corners, size, K, dist)
-    k = pick_solution(sols, None)
-    out.append(("POLY4", sols[k]["rvec"] if k >= 0 else None, sols[k]["tvec"] if k >= 0 else None, time.perf_counter() - start))
+    for name, on_border in (("POLY4", True), ("POLY4 corners", False)):
+        start = time.perf_counter()
+        sols = solve_tag_poses(corners, size, K, dist)
+        k = pick_solution(sols, None)
+        pose = sols[k] if k >= 0 else None
+        if pose is not None and on_border and border_cells:
+            pose = refine_on_border(gray, corners, size, border_cells, K, dist, pose) or pose
+        out.append((name, pose["rvec"] if pose else None, pose["tvec"] if pose else None, time.perf_counter() - start))
     for name in ("IPPE_SQUARE", "SQPNP", "ITERATIVE"):
         start = time.perf_counter()
         ok, r, t = cv2.solvePnP(tag_object_points(size), corners, K, dist, flags=getattr(cv2, "SOLVEPNP_" + name))
@@ -201,13 +229,17 @@ def print_comparison(rows):
                 sum(e[2] for e in errs), len(chosen) - len(errs), us))
 
 
-def detections_of(detector, gray, args, K, dist, previous, track):
+def detections_of(detector, gray, args, border_cells, K, dist, previous, track):
     dets = []
     for d in detector.detect(gray):
         corners = apriltag_to_opencv_pixels(d["lb-rb-rt-lt"])
         solutions = solve_tag_poses(corners, args.tag_size, K, dist)
         picked = pick_solution(solutions, previous.get(int(d["id"])) if track else None)
-        dets.append({"id": int(d["id"]), "corners": corners, "solutions": solutions, "picked": picked})
+        pose = solutions[picked] if picked >= 0 else None
+        refined = refine_on_border(gray, corners, args.tag_size, border_cells, K, dist, pose) \
+            if pose is not None and border_cells else None
+        dets.append({"id": int(d["id"]), "corners": corners, "solutions": solutions, "picked": picked,
+                     "pose": refined or pose, "on_border": refined is not None})
     return dets
 
 
@@ -215,9 +247,11 @@ def print_detection(name, det):
     if det["picked"] < 0:
         print("%s id %d: no pose" % (os.path.basename(name), det["id"]))
         return
-    s = det["solutions"][det["picked"]]
+    s = det["pose"]
     line = "%s id %d: rvec [%.6f %.6f %.6f] tvec [%.6f %.6f %.6f] rms %.3f px" % (
         (os.path.basename(name), det["id"]) + tuple(s["rvec"]) + tuple(s["tvec"]) + (s["rms"],))
+    if det["on_border"]:
+        line += " (refined on the border)"
     if len(det["solutions"]) > 1:
         line += " (other solution: rms %.3f px)" % det["solutions"][1 - det["picked"]]["rms"]
     print(line)
@@ -226,8 +260,9 @@ def print_detection(name, det):
 def detection_json(det):
     def sol(s):
         return {"rvec": [float(x) for x in s["rvec"]], "tvec": [float(x) for x in s["tvec"]], "rms": s["rms"]}
-    picked = sol(det["solutions"][det["picked"]]) if det["picked"] >= 0 else {"rvec": None, "tvec": None, "rms": None}
-    return dict({"id": det["id"], "corners": det["corners"].tolist()}, **picked, solutions=[sol(s) for s in det["solutions"]])
+    pose = sol(det["pose"]) if det["pose"] is not None else {"rvec": None, "tvec": None, "rms": None}
+    return dict({"id": det["id"], "corners": det["corners"].tolist()}, **pose, refined_on_border=det["on_border"],
+                solutions=[sol(s) for s in det["solutions"]])
 
 
 def truth_lookup(path):
@@ -245,14 +280,15 @@ def run(args):
     if args.family not in FAMILIES:
         raise UsageError("unknown tag family '%s' (known: %s)" % (args.family, ", ".join(FAMILIES)))
     detector = apriltag.apriltag(args.family)
+    border_cells = BORDER_CELLS[args.family] if args.border else None
     truth, truth_count = truth_lookup(args.ground_truth) if args.ground_truth else ({}, 0)
     if args.out_dir:
         os.makedirs(args.out_dir, exist_ok=True)
     images, previous, report, compared = [], {}, [], []
     for name, gray, is_video in frames(args.input):
         track = is_video if args.track is None else args.track
-        dets = detections_of(detector, gray, args, K, dist, previous, track)
-        previous = {d["id"]: d["solutions"][d["picked"]] for d in dets if d["picked"] >= 0}
+        dets = detections_of(detector, gray, args, border_cells, K, dist, previous, track)
+        previous = {d["id"]: d["pose"] for d in dets if d["pose"] is not None}
         canvas = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
         base = os.path.basename(name)
         for d in dets:
@@ -262,10 +298,10 @@ def run(args):
             if t is None:
                 continue
             width = tag_width_px(d["corners"])
-            err = pose_error(d["solutions"][d["picked"]]["rvec"], d["solutions"][d["picked"]]["tvec"], t) if d["picked"] >= 0 else None
+            err = pose_error(d["pose"]["rvec"], d["pose"]["tvec"], t) if d["pose"] is not None else None
             report.append((base, d["id"], width, err))
             if args.compare:
-                poses = compare_methods(d["corners"], args.tag_size, K, dist)
+                poses = compare_methods(gray, d["corners"], args.tag_size, border_cells, K, dist)
                 compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
         if args.out_dir and not cv2.imwrite(os.path.join(args.out_dir, base + (".png" if is_video else "")), canvas):
             raise UsageError("cannot write into %s" % args.out_dir)
@@ -299,6 +335,8 @@ def parse_args(argv):
     ap.add_argument("--track", dest="track", action="store_true", default=None,
                     help="prefer the solution closest to the previous frame's (default for video)")
     ap.add_argument("--no-track", dest="track", action="store_false")
+    ap.add_argument("--no-border", dest="border", action="store_false",
+                    help="report the POLY4 pick as it is, without refinement on the tag's border")
     args = ap.parse_args(argv)
     if not (args.tag_size > 0):
         ap.error("--tag-size must be a positive number of metres")

@@ -244,17 +244,24 @@ void ComparisonTable::savePng(const std::string& path) const
 {
     // rotation error median (filled) and p90 (outline) per method, one group per size class
     const std::vector<std::string>& methods = comparedMethods();
-    const int width = 900, height = 420, left = 60, bottom = 360, groupWidth = 200;
+    const int width = 1040, height = 420, left = 40, bottom = 360, groupWidth = 245;
     cv::Mat plot(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
     const cv::Scalar colors[] = {{30, 180, 230}, {40, 40, 220}, {60, 160, 60}, {200, 120, 30}, {150, 60, 150}, {90, 90, 90}};
     const std::vector<std::vector<MethodSummary>> table = summaryTable(rows_);
-    double top = 0;
+    // the scale: the largest p90, but at most four times the largest median (a far outlier's bar is
+    // clipped and labelled with its value)
+    double top = 0, medians = 0;
     for (const auto& group : table)
         for (const MethodSummary& m : group)
             if (std::isfinite(m.rotP90))
+            {
                 top = std::max(top, m.rotP90);
-    top = top > 0 ? top * 1.1 : 1;
-    auto y = [&](double v) { return bottom - (int)std::lround(std::isfinite(v) ? v / top * (bottom - 40) : 0); };
+                medians = std::max(medians, m.rotMedian);
+            }
+    top = top > 0 ? std::min(top, 4 * medians) * 1.1 : 1;
+    auto y = [&](double v) {
+        return bottom - (int)std::lround(std::isfinite(v) ? std::min(v, top) / top * (bottom - 50) : 0);
+    };
     for (size_t g = 0; g < table.size(); g++)
     {
         const int x0 = left + (int)g * groupWidth;
@@ -264,15 +271,21 @@ void ComparisonTable::savePng(const std::string& path) const
             const int x = x0 + 10 + (int)m * 34;
             cv::rectangle(plot, {x, y(table[g][m].rotMedian)}, {x + 26, bottom}, colors[m], cv::FILLED);
             cv::rectangle(plot, {x, y(table[g][m].rotP90)}, {x + 26, bottom}, colors[m], 1);
+            if (table[g][m].rotP90 > top)
+            {
+                char value[16];
+                std::snprintf(value, sizeof(value), "%.2f", table[g][m].rotP90);
+                cv::putText(plot, value, {x - 2, y(top) - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, colors[m], 1, cv::LINE_AA);
+            }
         }
     }
     for (size_t m = 0; m < methods.size(); m++)
     {
-        cv::rectangle(plot, {left + (int)m * 160, 12}, {left + (int)m * 160 + 14, 26}, colors[m], cv::FILLED);
-        cv::putText(plot, methods[m], {left + (int)m * 160 + 20, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+        cv::rectangle(plot, {left + (int)m * 165, 12}, {left + (int)m * 165 + 14, 26}, colors[m], cv::FILLED);
+        cv::putText(plot, methods[m], {left + (int)m * 165 + 20, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     }
-    char label[64];
-    std::snprintf(label, sizeof(label), "rotation error, deg: median (bar), p90 (box); top = %.2f", top);
+    char label[96];
+    std::snprintf(label, sizeof(label), "rotation error, degrees: median (bar), p90 (box); top of the scale %.2f", top);
     cv::putText(plot, label, {left, height - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     cv::line(plot, {left, bottom}, {width - 20, bottom}, {0, 0, 0});
     if (!cv::imwrite(path, plot))

@@ -3,8 +3,12 @@
 #include "precomp.hpp"
 #include "api/input_checks.hpp"
 #include "api/output_arrays.hpp"
+#include "geometry/camera_model.hpp"
+#include "geometry/rotation.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include <ceres/jet.h>
+#include <ceres/rotation.h>
+
 
 namespace cv { namespace poly4 {
 
@@ -15,7 +19,7 @@ namespace {
 const int kSamplesPerSide = 24;     // along the middle 80% of each side
 const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
 const int kRounds = 3;             // measure-and-fit rounds
-const int kStepsPerRound = 4;      // Gauss-Newton steps per round
+const int kStepsPerRound = 2;      // Gauss-Newton steps per round
 
 
 double bilinear(const Mat& gray, double x, double y)
@@ -87,80 +91,88 @@ bool locateEdge(const Mat& gray, const Point2d& p, const Point2d& n, double wind
     return true;
 }
 
-std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const Matx33d& K, const Mat& dist,
+// The pixel of the tag point P under the pose (R, t); false behind the camera.
+bool projectTagPoint(const CameraModel& model, const Matx33d& R, const Vec3d& t, const Point3d& P, Point2d& uv)
+{
+    const Vec3d X = R * Vec3d(P.x, P.y, P.z) + t;
+    if (!(X[2] > 0))
+        return false;
+    double p[2];
+    projectCameraPoint(model, X.val, p);
+    uv = Point2d(p[0], p[1]);
+    return true;
+}
+
+std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const CameraModel& model,
                                      const Vec3d& rvec, const Vec3d& tvec)
 {
     const double h = tagSize / 2, cell = tagSize / borderCells;
     const Point3d corner[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
-    std::vector<Point3d> object, inside, outside;
+    const Matx33d R = rotationOf(rvec.val);
+    std::vector<EdgeSample> samples;
     for (int e = 0; e < 4; e++)
     {
         const Point3d a = corner[e], b = corner[(e + 1) % 4];
         const Point3d mid = 0.5 * (a + b);
         const Point3d inward = -mid * (1.0 / norm(mid));
-        const int samples = kSamplesPerSide;
-        for (int i = 0; i < samples; i++)
+        for (int i = 0; i < kSamplesPerSide; i++)
         {
-            const double u = 0.1 + 0.8 * (i + 0.5) / samples;
+            const double u = 0.1 + 0.8 * (i + 0.5) / kSamplesPerSide;
             const Point3d P = a + u * (b - a);
-            object.push_back(P);
-            inside.push_back(P + 0.25 * cell * inward);
-            outside.push_back(P - 0.25 * cell * inward);
+            Point2d p, in, out;
+            if (!projectTagPoint(model, R, tvec, P, p) || !projectTagPoint(model, R, tvec, P + 0.25 * cell * inward, in) ||
+                !projectTagPoint(model, R, tvec, P - 0.25 * cell * inward, out))
+                continue;
+            Point2d n = in - out;
+            const double halfCellPx = norm(n);  // the image length of half a cell across the edge
+            if (!(halfCellPx > 1e-6))
+                continue;
+            n *= 1.0 / halfCellPx;
+            double offset;
+            if (locateEdge(gray, p, n, std::min(kMaxSearchPx, 0.7 * halfCellPx), offset))
+                samples.push_back({P, n, p + offset * n});
         }
-    }
-    std::vector<Point2d> p, pin, pout;
-    projectPoints(object, rvec, tvec, K, dist, p);
-    projectPoints(inside, rvec, tvec, K, dist, pin);
-    projectPoints(outside, rvec, tvec, K, dist, pout);
-    std::vector<EdgeSample> samples;
-    for (size_t k = 0; k < object.size(); k++)
-    {
-        Point2d n = pin[k] - pout[k];
-        const double halfCellPx = norm(n);  // the image length of half a cell across the edge
-        if (!(halfCellPx > 1e-6))
-            continue;
-        n *= 1.0 / halfCellPx;
-        double offset;
-        if (locateEdge(gray, p[k], n, std::min(kMaxSearchPx, 0.7 * halfCellPx), offset))
-            samples.push_back({object[k], n, p[k] + offset * n});
     }
     return samples;
 }
 
 // Gauss-Newton steps on the normal distances of the projected edge points to the measured ones,
-// with Huber weights (1 px)
-void fitPose(const std::vector<EdgeSample>& samples, const Matx33d& K, const Mat& dist, Vec3d& rvec,
-             Vec3d& tvec, int steps)
+// with Huber weights (1 px). The rotation is updated on the left (R <- exp([w]x) R), so that a point's
+// derivative is the projection's (a Jet in the camera point alone) times [-(R P)x | I].
+void fitPose(const std::vector<EdgeSample>& samples, const CameraModel& model, Vec3d& rvec, Vec3d& tvec, int steps)
 {
-    std::vector<Point3d> object;
-    for (const EdgeSample& s : samples)
-        object.push_back(s.object);
+    typedef ceres::Jet<double, 3> Jet3;
+    Matx33d R = rotationOf(rvec.val);
     for (int it = 0; it < steps; it++)
     {
-        std::vector<Point2d> p;
-        Mat J;
-        projectPoints(object, rvec, tvec, K, dist, p, J);
         Matx66d N = Matx66d::zeros();
         Vec6d g = Vec6d::all(0);
-        for (size_t k = 0; k < samples.size(); k++)
+        for (const EdgeSample& s : samples)
         {
-            const Point2d& n = samples[k].normal;
-            const double r = n.dot(p[k] - samples[k].measured);
-            const double w = std::abs(r) <= 1.0 ? 1.0 : 1.0 / std::abs(r);
-            Vec6d row;
-            for (int c = 0; c < 6; c++)
-                row[c] = n.x * J.at<double>(2 * (int)k, c) + n.y * J.at<double>(2 * (int)k + 1, c);
+            const Vec3d Y = R * Vec3d(s.object.x, s.object.y, s.object.z);
+            const Jet3 X[3] = {Jet3(Y[0] + tvec[0], 0), Jet3(Y[1] + tvec[1], 1), Jet3(Y[2] + tvec[2], 2)};
+            if (!(X[2].a > 0))
+                return;
+            Jet3 uv[2];
+            projectCameraPoint(model, X, uv);
+            const Jet3 res = s.normal.x * (uv[0] - s.measured.x) + s.normal.y * (uv[1] - s.measured.y);
+            const Vec3d a(res.v[0], res.v[1], res.v[2]);  // d res / d X
+            const Vec3d dw = Y.cross(a);
+            const Vec6d row(dw[0], dw[1], dw[2], a[0], a[1], a[2]);
+            const double w = std::abs(res.a) <= 1.0 ? 1.0 : 1.0 / std::abs(res.a);
             N += w * row * row.t();
-            g += w * r * row;
+            g += w * res.a * row;
         }
         Vec6d delta;
         if (!solve(N, -g, delta, DECOMP_CHOLESKY))
-            return;
-        rvec += Vec3d(delta[0], delta[1], delta[2]);
+            break;
+        const double dw[3] = {delta[0], delta[1], delta[2]};
+        R = rotationOf(dw) * R;
         tvec += Vec3d(delta[3], delta[4], delta[5]);
         if (norm(delta) < 1e-12)
-            return;
+            break;
     }
+    rotationVectorOf(R, rvec.val);
 }
 
 }  // namespace
@@ -185,15 +197,16 @@ bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, Inpu
     double pose[6];
     detail::readPose(func, rvec, tvec, pose);
     const Mat gray = image.getMat();
-    const Mat dist(1, 14, CV_64F, input.distCoeffs.val);
+    detail::CameraModel model;
+    model.set(input.cameraMatrix, input.distCoeffs);
     Vec3d r(pose[0], pose[1], pose[2]), t(pose[3], pose[4], pose[5]);
     for (int round = 0; round < detail::kRounds; round++)
     {
         const std::vector<detail::EdgeSample> samples =
-            detail::measureEdges(gray, tagSize, borderCells, input.cameraMatrix, dist, r, t);
+            detail::measureEdges(gray, tagSize, borderCells, model, r, t);
         if (samples.size() < (size_t)detail::kSamplesPerSide)
             return false;
-        detail::fitPose(samples, input.cameraMatrix, dist, r, t, detail::kStepsPerRound);
+        detail::fitPose(samples, model, r, t, detail::kStepsPerRound);
     }
     if (!checkRange(r) || !checkRange(t) || !(t[2] > 0))
         return false;

@@ -1,0 +1,149 @@
+"""The AprilTag samples on the bundled renders: the C++ and Python samples agree, POLY4's poses are at
+least as accurate as every compared method's, and bad input gets a clear error and a non-zero exit.
+
+Run by CTest (apriltag_samples) with APRILTAG_POSE_BIN set to the C++ binary."""
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "..", "data", "apriltag")
+PY_SAMPLE = os.path.join(HERE, "..", "python", "apriltag_pose.py")
+CPP_SAMPLE = os.environ.get("APRILTAG_POSE_BIN", os.path.join(HERE, "..", "..", "build", "bin", "apriltag_pose"))
+BASE_ARGS = [DATA, "--camera", os.path.join(DATA, "camera.yml"), "--tag-size", "0.16"]
+TRUTH = os.path.join(DATA, "ground_truth.json")
+
+
+def run_cpp(*args):
+    return subprocess.run([CPP_SAMPLE, *args], capture_output=True, text=True, timeout=600)
+
+
+def run_py(*args):
+    return subprocess.run([sys.executable, PY_SAMPLE, *args], capture_output=True, text=True, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def outputs(tmp_path_factory):
+    d = tmp_path_factory.mktemp("apriltag")
+    cpp = run_cpp(*BASE_ARGS, "--json", str(d / "cpp.json"), "--out-dir", str(d / "cpp"),
+                  "--ground-truth", TRUTH, "--compare", "--plot", str(d / "compare.png"))
+    assert cpp.returncode == 0, cpp.stderr
+    py = run_py(*BASE_ARGS, "--json", str(d / "py.json"), "--out-dir", str(d / "py"))
+    assert py.returncode == 0, py.stderr
+    with open(d / "cpp.json") as f, open(d / "py.json") as g:
+        return {"dir": d, "cpp": json.load(f), "py": json.load(g), "table": cpp.stdout}
+
+
+def test_cpp_and_python_samples_agree(outputs):
+    cpp, py = outputs["cpp"], outputs["py"]
+    assert [i["file"] for i in cpp["images"]] == [i["file"] for i in py["images"]]
+    compared = 0
+    for a, b in zip(cpp["images"], py["images"]):
+        key = lambda d: d["id"]
+        assert [d["id"] for d in sorted(a["detections"], key=key)] == [d["id"] for d in sorted(b["detections"], key=key)]
+        for x, y in zip(sorted(a["detections"], key=key), sorted(b["detections"], key=key)):
+            assert x["refined_on_border"] == y["refined_on_border"]
+            for k in ("corners", "rvec", "tvec", "rms"):
+                np.testing.assert_allclose(x[k], y[k], rtol=0, atol=1e-9)
+            assert len(x["solutions"]) == len(y["solutions"])
+            for s, t in zip(x["solutions"], y["solutions"]):
+                for k in ("rvec", "tvec", "rms"):
+                    np.testing.assert_allclose(s[k], t[k], rtol=0, atol=1e-9)
+            compared += 1
+    assert compared >= 60
+
+
+def test_outputs_are_written(outputs):
+    d = outputs["dir"]
+    images = sorted(f for f in os.listdir(DATA) if f.endswith(".png"))
+    assert sorted(os.listdir(d / "cpp")) == images
+    assert sorted(os.listdir(d / "py")) == images
+    assert os.path.getsize(d / "compare.png") > 1000
+    det = outputs["cpp"]["images"][0]["detections"][0]
+    assert set(det) == {"id", "corners", "rvec", "tvec", "rms", "refined_on_border", "solutions"}
+    assert np.array(det["corners"]).shape == (4, 2)
+
+
+def comparison_rows(table):
+    """{size class: {method: (rot median, rot p90, trans median, trans p90, flips, failed)}}"""
+    classes, current = {}, None
+    for line in table.splitlines():
+        m = re.match(r"^(all tags|narrower than 60 px|60-100 px|wider than 100 px) \((\d+) tags\)$", line)
+        if m:
+            current = classes.setdefault(m.group(1), {})
+            continue
+        m = re.match(r"^\| ([A-Za-z0-9_ ]+) \| ([\d.na]+) / ([\d.na]+) \| ([\d.na]+) / ([\d.na]+) \| (\d+) \| (\d+) \|", line)
+        if m and current is not None and m.group(1) != "method":
+            current[m.group(1)] = tuple(float(v) for v in m.groups()[1:5]) + (int(m.group(6)), int(m.group(7)))
+    return classes
+
+
+def test_poly4_is_at_least_as_accurate_as_every_compared_method(outputs):
+    classes = comparison_rows(outputs["table"])
+    assert set(classes) == {"all tags", "narrower than 60 px", "60-100 px", "wider than 100 px"}
+    for name, rows in classes.items():
+        assert set(rows) == {"POLY4", "POLY4 corners", "AprilTag", "IPPE_SQUARE", "SQPNP", "ITERATIVE"}, rows
+        poly4 = rows["POLY4"]
+        for method, other in rows.items():
+            if method == "POLY4" or np.isnan(other[0]):
+                continue
+            for k, what in enumerate(["rotation median", "rotation p90", "translation median", "translation p90"]):
+                assert poly4[k] <= other[k], "%s: POLY4's %s %.3f > %s's %.3f" % (name, what, poly4[k], method, other[k])
+            assert poly4[4] <= other[4], "%s: POLY4 flips %d > %s's %d" % (name, poly4[4], method, other[4])
+        assert poly4[5] == 0
+
+
+def test_wide_tags_are_within_one_degree_and_one_percent(outputs):
+    with open(TRUTH) as f:
+        truth = {(im["file"], t["id"]): t for im in json.load(f)["images"] for t in im["tags"]}
+    sys.path.insert(0, os.path.dirname(PY_SAMPLE))
+    import apriltag_pose
+    good = wide = 0
+    for image in outputs["cpp"]["images"]:
+        for d in image["detections"]:
+            corners = np.array(d["corners"])
+            if apriltag_pose.tag_width_px(corners) <= 100:
+                continue
+            wide += 1
+            rot, trans, flipped = apriltag_pose.pose_error(d["rvec"], d["tvec"], truth[(image["file"], d["id"])])
+            good += rot < 1.0 and trans < 1.0 and not flipped
+    assert wide >= 10
+    assert good >= 0.98 * wide
+
+
+@pytest.fixture()
+def bad_files(tmp_path):
+    (tmp_path / "broken.png").write_bytes(b"not a png at all")
+    (tmp_path / "camera.yml").write_text("%YAML:1.0\n---\nfocal: 3\n")
+    (tmp_path / "garbled.yml").write_text("%YAML:1.0\n---\ncamera_matrix: [1, 2\n")
+    return tmp_path
+
+
+@pytest.mark.parametrize("runner", ["cpp", "py"])
+@pytest.mark.parametrize("case", ["missing input", "unreadable image", "camera without matrix", "garbled camera",
+                                  "missing camera", "negative size", "unknown family", "no camera"])
+def test_bad_input_gets_a_clear_error(runner, case, bad_files):
+    camera = ["--camera", os.path.join(DATA, "camera.yml")]
+    args = {
+        "missing input": [str(bad_files / "nothing.png"), *camera, "--tag-size", "0.16"],
+        "unreadable image": [str(bad_files / "broken.png"), *camera, "--tag-size", "0.16"],
+        "camera without matrix": [DATA, "--camera", str(bad_files / "camera.yml"), "--tag-size", "0.16"],
+        "garbled camera": [DATA, "--camera", str(bad_files / "garbled.yml"), "--tag-size", "0.16"],
+        "missing camera": [DATA, "--camera", str(bad_files / "none.yml"), "--tag-size", "0.16"],
+        "negative size": [DATA, *camera, "--tag-size", "-0.16"],
+        "unknown family": [DATA, *camera, "--tag-size", "0.16", "--family", "tag99h99"],
+        "no camera": [DATA, "--tag-size", "0.16"],
+    }[case]
+    expected = {"missing input": "no such file", "unreadable image": "image", "camera without matrix": "camera_matrix",
+                "garbled camera": "camera file", "missing camera": "camera file", "negative size": "tag-size",
+                "unknown family": "tag36h11", "no camera": "--camera"}[case]
+    r = run_cpp(*args) if runner == "cpp" else run_py(*args)
+    assert r.returncode != 0
+    assert expected in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr
+    assert expected in r.stderr.strip().splitlines()[-1], r.stderr  # the message last, after any usage line

@@ -1,0 +1,130 @@
+// refineSquareTagPose: a rendered tag's pose from a perturbed start, its errors and its refusals.
+#include "test_precomp.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace opencv_test { namespace {
+
+// A 36h11-like tag (10 x 10 cells: a light margin, the dark border, random bits) of side `size`
+// (the border's outer edge) under the pose (rvec, tvec), rendered 4x supersampled through the
+// plane's homography, then area-averaged, blurred and given sensor noise.
+Mat renderTag(double size, const Matx33d& K, const Vec3d& rvec, const Vec3d& tvec, RNG& rng, double noise)
+{
+    const int cellPx = 40, cells = 10;
+    Mat bitmap(cells * cellPx, cells * cellPx, CV_8U, Scalar(235));
+    bitmap(Rect(cellPx, cellPx, 8 * cellPx, 8 * cellPx)).setTo(25);
+    for (int r = 2; r < 8; r++)
+        for (int c = 2; c < 8; c++)
+            if (rng.uniform(0, 2))
+                bitmap(Rect(c * cellPx, r * cellPx, cellPx, cellPx)).setTo(235);
+    // bitmap pixel (u, v) -> tag point ((u + 0.5) / cellPx - 5) * size / 8, likewise y; then K [r1 r2 t]
+    const double s = size / 8 / cellPx, o = -5 * size / 8 + 0.5 * s;
+    const Matx33d A(s, 0, o, 0, s, o, 0, 0, 1);
+    Matx33d R;
+    Rodrigues(rvec, R);
+    const Matx33d Rt(R(0, 0), R(0, 1), tvec[0], R(1, 0), R(1, 1), tvec[1], R(2, 0), R(2, 1), tvec[2]);
+    const int ss = 4, width = 640, height = 480;
+    const Matx33d S(ss, 0, (ss - 1) / 2.0, 0, ss, (ss - 1) / 2.0, 0, 0, 1);  // pixel centres of the 4x image
+    Mat big;
+    warpPerspective(bitmap, big, Mat(S * K * Rt * A), Size(width * ss, height * ss), INTER_LINEAR, BORDER_CONSTANT,
+                    Scalar(128));
+    Mat image;
+    resize(big, image, Size(width, height), 0, 0, INTER_AREA);
+    GaussianBlur(image, image, Size(0, 0), 0.7);
+    Mat n(image.size(), CV_32F);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    image.convertTo(image, CV_32F);
+    image += n;
+    image.convertTo(image, CV_8U);
+    return image;
+}
+
+double angleDeg(const Vec3d& a, const Vec3d& b)
+{
+    Matx33d Ra, Rb;
+    Rodrigues(a, Ra);
+    Rodrigues(b, Rb);
+    Vec3d d;
+    Rodrigues(Ra.t() * Rb, d);
+    return norm(d) * 180 / CV_PI;
+}
+
+TEST(Poly4_SquareTag, refines_a_rendered_tag_from_a_perturbed_pose)
+{
+    RNG rng(20261218);
+    const Matx33d K(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
+    const double size = 0.16;
+    int refined = 0;
+    for (int trial = 0; trial < 20; trial++)
+    {
+        const Vec3d rvec(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-3.0, 3.0));
+        const Vec3d tvec(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(0.5, 0.9));
+        const Mat image = renderTag(size, K, rvec, tvec, rng, 2.0);
+        // a start 0.5 degrees and 0.5 % off, about what the corners give
+        Vec3d r = rvec + Vec3d(0.005, -0.006, 0.004), t = tvec * 1.005;
+        ASSERT_TRUE(poly4::refineSquareTagPose(image, size, 8, K, noArray(), r, t)) << "trial " << trial;
+        refined++;
+        EXPECT_LT(angleDeg(r, rvec), 0.1) << "trial " << trial;
+        EXPECT_LT(norm(t - tvec) / norm(tvec), 5e-4) << "trial " << trial;
+    }
+    EXPECT_EQ(refined, 20);
+}
+
+TEST(Poly4_SquareTag, keeps_the_callers_layout_and_depth)
+{
+    RNG rng(7);
+    const Matx33d K(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
+    const Vec3d rvec(0.3, -0.2, 0.5), tvec(0.02, -0.01, 0.7);
+    const Mat image = renderTag(0.16, K, rvec, tvec, rng, 1.0);
+    Mat r(1, 3, CV_32F), t(1, 3, CV_32F);
+    Mat(Vec3d(rvec + Vec3d(0.004, 0, 0))).reshape(1, 1).convertTo(r, CV_32F);
+    Mat(Vec3d(tvec)).reshape(1, 1).convertTo(t, CV_32F);
+    const float* rData = r.ptr<float>();
+    ASSERT_TRUE(poly4::refineSquareTagPose(image, 0.16, 8, K, noArray(), r, t));
+    EXPECT_EQ(r.ptr<float>(), rData);
+    EXPECT_EQ(r.type(), CV_32F);
+    EXPECT_EQ(r.size(), Size(3, 1));
+    EXPECT_LT(angleDeg(Vec3d(r.at<float>(0), r.at<float>(1), r.at<float>(2)), rvec), 0.1);
+}
+
+TEST(Poly4_SquareTag, returns_false_and_keeps_the_pose_without_a_border_in_view)
+{
+    RNG rng(3);
+    const Matx33d K(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
+    const Mat image = renderTag(0.16, K, Vec3d(0.1, 0.2, 0.3), Vec3d(0, 0, 0.8), rng, 1.0);
+    // the pose puts the tag outside the image, then behind the camera, then 2 px wide
+    for (const Vec3d& start : {Vec3d(5, 0, 1), Vec3d(0, 0, -1), Vec3d(0, 0, 50)})
+    {
+        Vec3d r(0.1, 0.2, 0.3), t = start;
+        EXPECT_FALSE(poly4::refineSquareTagPose(image, 0.16, 8, K, noArray(), r, t)) << start;
+        EXPECT_EQ(r, Vec3d(0.1, 0.2, 0.3));
+        EXPECT_EQ(t, start);
+    }
+    // a blank image: no step anywhere
+    Vec3d r(0.1, 0.2, 0.3), t(0, 0, 0.8);
+    EXPECT_FALSE(poly4::refineSquareTagPose(Mat(480, 640, CV_8U, Scalar(128)), 0.16, 8, K, noArray(), r, t));
+    EXPECT_EQ(t, Vec3d(0, 0, 0.8));
+}
+
+TEST(Poly4_SquareTag, bad_input_names_what_is_wrong)
+{
+    const Matx33d K(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
+    const Mat gray(480, 640, CV_8U, Scalar(128));
+    Vec3d r(0.1, 0.2, 0.3), t(0, 0, 0.8);
+    const auto refine = [&](InputArray image, double size, int cells, InputArray cam, InputArray dist, InputOutputArray rv,
+                            InputOutputArray tv) { poly4::refineSquareTagPose(image, size, cells, cam, dist, rv, tv); };
+    expectCvError([&] { refine(Mat(), 0.16, 8, K, noArray(), r, t); }, "image must be");
+    expectCvError([&] { refine(Mat(480, 640, CV_32F), 0.16, 8, K, noArray(), r, t); }, "8-bit grayscale");
+    expectCvError([&] { refine(Mat(480, 640, CV_8UC3), 0.16, 8, K, noArray(), r, t); }, "8-bit grayscale");
+    expectCvError([&] { refine(gray, -0.16, 8, K, noArray(), r, t); }, "tagSize");
+    expectCvError([&] { refine(gray, NAN, 8, K, noArray(), r, t); }, "tagSize");
+    expectCvError([&] { refine(gray, 0.16, 2, K, noArray(), r, t); }, "borderCells");
+    expectCvError([&] { refine(gray, 0.16, 8, Matx22d(), noArray(), r, t); }, "cameraMatrix");
+    expectCvError([&] { refine(gray, 0.16, 8, K, Matx13d(), r, t); }, "distCoeffs");
+    Vec3d bad(NAN, 0, 0);
+    expectCvError([&] { refine(gray, 0.16, 8, K, noArray(), bad, t); }, "rvec");
+    Mat two(2, 1, CV_64F, Scalar(0));
+    expectCvError([&] { refine(gray, 0.16, 8, K, noArray(), r, two); }, "tvec");
+}
+
+}}  // namespace opencv_test
