@@ -39,6 +39,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_objects.cmake)
 endif()
 
+add_subdirectory(fuzz)
+
 # the AprilTag sample's core (samples/cpp/apriltag), where the samples are built
 if(TARGET poly4_apriltag_sample)
   add_executable(poly4_apriltag_sample_test test_apriltag_sample.cpp test_main.cpp)

@@ -252,6 +252,25 @@ TEST(Poly4_RefineCeres, negative_criteria_parts_raise)
     }
 }
 
+// Regression: a robust-loss refinement whose start puts a point at the camera centre (a non-finite
+// residual) made Ceres log the residual block to stderr through glog, 31 lines per call.
+TEST(Poly4_RefineCeres, writes_nothing_to_stderr_on_non_finite_residuals)
+{
+    const vector<Point3d> obj = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5}, {0.3, 0.2, 0.1}};
+    const vector<Point2d> img = {{320, 240}, {400, 240}, {320, 300}, {390, 310}, {340, 250}};
+    const Matx33d K(500, 0, 320, 0, 500, 240, 0, 0, 1);
+    for (int loss : {int(poly4::REFINE_LOSS_HUBER), int(poly4::REFINE_LOSS_CAUCHY)})
+    {
+        Vec3d r(0, 0, 0), t(0, 0, 0);  // the first point at the camera centre
+        testing::internal::CaptureStderr();
+        poly4::solvePnPRefineCeres(obj, img, K, noArray(), r, t, TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 20, 1e-9),
+                                   loss, 1.0);
+        const std::string written = testing::internal::GetCapturedStderr();
+        EXPECT_EQ(written, "") << "loss " << loss;
+        EXPECT_TRUE(checkRange(r) && checkRange(t));
+    }
+}
+
 TEST(Poly4_SolvePnP, float_outputs_that_overflow_raise)
 {
     const vector<double> noDist;

@@ -33,10 +33,10 @@ def outputs(tmp_path_factory):
     cpp = run_cpp(*BASE_ARGS, "--json", str(d / "cpp.json"), "--out-dir", str(d / "cpp"),
                   "--ground-truth", TRUTH, "--compare", "--plot", str(d / "compare.png"))
     assert cpp.returncode == 0, cpp.stderr
-    py = run_py(*BASE_ARGS, "--json", str(d / "py.json"), "--out-dir", str(d / "py"))
+    py = run_py(*BASE_ARGS, "--json", str(d / "py.json"), "--out-dir", str(d / "py"), "--ground-truth", TRUTH, "--compare")
     assert py.returncode == 0, py.stderr
     with open(d / "cpp.json") as f, open(d / "py.json") as g:
-        return {"dir": d, "cpp": json.load(f), "py": json.load(g), "table": cpp.stdout}
+        return {"dir": d, "cpp": json.load(f), "py": json.load(g), "table": cpp.stdout, "py_table": py.stdout}
 
 
 def test_cpp_and_python_samples_agree(outputs):
@@ -98,6 +98,15 @@ def test_poly4_is_at_least_as_accurate_as_every_compared_method(outputs):
         assert poly4[5] == 0
 
 
+def test_python_comparison_matches_the_cpp_one(outputs):
+    cpp, py = comparison_rows(outputs["table"]), comparison_rows(outputs["py_table"])
+    assert set(py) == set(cpp)
+    for name in cpp:
+        assert set(py[name]) == set(cpp[name]) - {"AprilTag"}
+        for method in py[name]:  # the same poses: the same errors, flips and failures (times aside)
+            assert py[name][method] == cpp[name][method], (name, method)
+
+
 def test_wide_tags_are_within_one_degree_and_one_percent(outputs):
     with open(TRUTH) as f:
         truth = {(im["file"], t["id"]): t for im in json.load(f)["images"] for t in im["tags"]}
@@ -147,3 +156,53 @@ def test_bad_input_gets_a_clear_error(runner, case, bad_files):
     assert expected in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
     assert expected in r.stderr.strip().splitlines()[-1], r.stderr  # the message last, after any usage line
+
+
+@pytest.fixture(scope="module")
+def video(tmp_path_factory):
+    """A 24-frame MJPG video of one tag turning slowly near fronto-parallel, and its true poses."""
+    import cv2
+    sys.path.insert(0, os.path.join(HERE, "..", "data"))
+    import render_apriltags as render
+    rng = np.random.default_rng(5)
+    bitmap, width_at_border, total_width, _ = render.tag_bitmaps()
+    rays = render.subpixel_rays()
+    path = str(tmp_path_factory.mktemp("video") / "turning.avi")
+    writer = cv2.VideoWriter(path, cv2.VideoWriter_fourcc(*"MJPG"), 10, (render.WIDTH, render.HEIGHT), False)
+    assert writer.isOpened()
+    truth = []
+    for k in range(24):
+        angle = np.radians(4.0) * np.sin(k / 4.0)  # within 4 degrees of facing the camera
+        R, _ = cv2.Rodrigues(np.array([angle, 0.5 * angle, 0.3 + 0.02 * k]))
+        t = np.array([0.05, -0.03, 1.6])
+        image, _, _ = render.render(rng, rays, [(7, R, t)], bitmap, width_at_border, total_width)
+        writer.write(image)
+        truth.append({"rvec": cv2.Rodrigues(R)[0].ravel().tolist(), "tvec": t.tolist()})
+    writer.release()
+    return path, truth
+
+
+@pytest.mark.parametrize("runner", ["cpp", "py"])
+def test_a_video_is_solved_frame_by_frame(runner, video, tmp_path):
+    path, truth = video
+    sys.path.insert(0, os.path.dirname(PY_SAMPLE))
+    import apriltag_pose
+    out = tmp_path / "video.json"
+    args = [path, "--camera", os.path.join(DATA, "camera.yml"), "--tag-size", "0.16", "--json", str(out),
+            "--out-dir", str(tmp_path / "frames")]
+    r = run_cpp(*args) if runner == "cpp" else run_py(*args)
+    assert r.returncode == 0, r.stderr
+    with open(out) as f:
+        frames = json.load(f)["images"]
+    assert [f["file"] for f in frames] == ["turning.avi:%d" % k for k in range(24)]
+    assert len(os.listdir(tmp_path / "frames")) == 24
+    detected = 0
+    for frame, t in zip(frames, truth):
+        for d in frame["detections"]:
+            detected += 1
+            rot, trans, _ = apriltag_pose.pose_error(d["rvec"], d["tvec"], t)
+            # a 60 px tag within 4 degrees of fronto-parallel, through MJPG: its tilt is the poorly
+            # determined part (measured: at most 2.1 degrees, 0.07 %); "flipped" means nothing when
+            # the two planar normals are that close, so it is not asserted here
+            assert rot < 3.0 and trans < 0.2, (frame["file"], rot, trans)
+    assert detected >= 22

@@ -113,7 +113,7 @@ struct CV_EXPORTS_W_SIMPLE RansacParams
     CV_WRAP RansacParams() {}
     CV_PROP_RW double threshold = 8.0;          //!< inlier threshold, pixels (reprojection error)
     CV_PROP_RW double confidence = 0.99;        //!< in (0, 1): adaptive termination
-    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seeds, or seed families)
+    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seeds, or seed families); at most 10^6 run
     CV_PROP_RW int randomSeed = 0x506f6c34;     //!< the result is a function of the input and this seed
     CV_PROP_RW int seedsPerFamily = 1;          //!< fourth correspondences per random triple (1..16; 1: independent seeds)
     CV_PROP_RW double seedRejection = 3.0;      //!< see above; <= 0: no rejection by the residual of (4)
@@ -172,7 +172,8 @@ OpenCV's distortion model; the counterpart of cv::solvePnPRefineLM.
 
 @param objectPoints, imagePoints, cameraMatrix, distCoeffs as for solvePnP (N >= 3).
 @param rvec, tvec the initial pose, refined in place: 3x1 or 1x3, CV_32F or CV_64F (kept).
-@param criteria maxCount iterations (COUNT) and epsilon, the relative step size that ends the run (EPS).
+@param criteria maxCount iterations (COUNT; at most 10000 are run) and epsilon, the relative step size
+that ends the run (EPS).
 @param loss a RefineLoss. REFINE_LOSS_TRIVIAL runs ceres::TinySolver (about 3 us for 4 points);
 Huber and Cauchy run ceres::Solve with that loss on each point (about 20 us and more).
 @param lossScale the scale of the robust loss, in pixels.

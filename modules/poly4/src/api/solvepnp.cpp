@@ -91,7 +91,11 @@ void solvePnPRefineCeres(InputArray objectPoints, InputArray imagePoints, InputA
         CV_Error_(Error::StsBadArg, ("%s: criteria.epsilon must be a non-negative number with EPS (got %g)", func,
                                      criteria.epsilon));
     detail::RefineSettings settings;
-    settings.maxIterations = (criteria.type & TermCriteria::COUNT) ? criteria.maxCount : 100;
+    // at most kMaxRefineIterations: a pose converges in tens of iterations, and a count of 10^9 with
+    // no tolerance (allowed by TermCriteria) would otherwise run for minutes on a drifting pose
+    const int kMaxRefineIterations = 10000;
+    settings.maxIterations =
+        (criteria.type & TermCriteria::COUNT) ? std::min(criteria.maxCount, kMaxRefineIterations) : 100;
     settings.parameterTolerance = (criteria.type & TermCriteria::EPS) ? criteria.epsilon : 0.0;
     settings.loss = loss;
     settings.lossScale = lossScale;

@@ -51,8 +51,13 @@ bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray camer
     double guess[6];
     if (useExtrinsicGuess)
         detail::readPose(kFunc, rvec, tvec, guess);
+    // at most 10^6 hypotheses: enough for 0.999 confidence at 95% outliers (1.1 10^6 for 4-point
+    // samples), and a bound on the time of a call that finds no consensus (a count of 10^9 would run
+    // for minutes; the count, not a clock, keeps the result a function of the input and the seed)
+    RansacParams bounded = params;
+    bounded.maxIterations = std::min(params.maxIterations, 1000000);
     detail::RansacOutcome outcome;
-    detail::ransacPoly4(input, params, useExtrinsicGuess ? guess : nullptr, outcome);
+    detail::ransacPoly4(input, bounded, useExtrinsicGuess ? guess : nullptr, outcome);
     if (stats)
         *stats = outcome.stats;
     if (!outcome.found)

@@ -25,17 +25,30 @@ void pointResidual(const CameraModel& cam, const Vec3d& P, const Vec2d& p, const
     r[1] = uv[1] - p[1];
 }
 
+inline bool finite(double v)
+{
+    return std::isfinite(v);
+}
+template <int N>
+inline bool finite(const ceres::Jet<double, N>& j)
+{
+    return ceres::isfinite(j);
+}
+
 // One point, for ceres::Problem with a robust loss.
 struct PointResidual
 {
     Vec3d P;
     Vec2d p;
     const CameraModel* cam;
+    // a non-finite residual (a point at or behind the camera centre, an overflow) is reported as a
+    // failed evaluation: Ceres then rejects the step silently, where a non-finite value makes it log
+    // the whole residual block to stderr through glog
     template <typename T>
     bool operator()(const T* params, T* residuals) const
     {
         pointResidual(*cam, P, p, params, residuals);
-        return true;
+        return finite(residuals[0]) && finite(residuals[1]);
     }
 };
 
@@ -44,6 +57,15 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
 {
     double x[6];
     std::copy(params, params + 6, x);
+    // a start where some residual is not finite is left as it is: Ceres would log its failed first
+    // evaluation to stderr (whatever the logging_type), and has nothing to descend from
+    for (int i = 0; i < n; i++)
+    {
+        double r[2];
+        pointResidual(cam, P[i], p[i], x, r);
+        if (!finite(r[0]) || !finite(r[1]))
+            return 0;
+    }
     ceres::Problem problem;
     for (int i = 0; i < n; i++)
     {

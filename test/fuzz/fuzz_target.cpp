@@ -1,0 +1,361 @@
+// The fuzz target: one input byte string drives one public entry point (solvePnP, solvePnPGeneric,
+// solvePnPRefineCeres and solvePnPRansac with every flag, solveP4PBatch, p4pBatchPoses,
+// refineSquareTagPose) with arrays of any count, type, layout and content. The oracle: only
+// cv::Exception escapes; a true POLY4 result is a finite pose with every point in front of the camera;
+// Generic's errors are finite, sorted and the returned poses' own; solvePnP and Generic agree on
+// whether a pose exists; RANSAC's inliers are valid indices; every call returns within a time bound.
+// A violation prints what failed and aborts (a finding for libFuzzer and for the random driver).
+#include "fuzz_target.hpp"
+#include "fuzz_input.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4.hpp>
+#include <opencv2/poly4/batch.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+namespace poly4_fuzz {
+
+namespace {
+
+const double kSecondsPerCall = 20.0;  // generous: sanitizers slow a call down ten times
+
+[[noreturn]] void violation(const char* what)
+{
+    std::fprintf(stderr, "poly4 fuzz: oracle violated: %s\n", what);
+    std::abort();
+}
+
+void require(bool ok, const char* what)
+{
+    if (!ok)
+        violation(what);
+}
+
+struct Problem
+{
+    cv::Mat object, image, K, dist;
+    std::vector<double> objectValues, imageValues;
+    cv::Matx33d Kvalues;
+    int count = 0;
+};
+
+Problem problem(FuzzInput& in)
+{
+    Problem p;
+    p.count = in.pick(8) == 0 ? 4 * in.pick(64) : 3 + in.pick(12);
+    sceneValues(in, p.count, p.objectValues, p.imageValues, p.Kvalues);
+    p.object = pointArray(in, p.objectValues, p.count, 3);
+    p.image = pointArray(in, p.imageValues, in.pick(16) == 0 ? p.count / 2 : p.count, 2);
+    p.K = cameraMatrix(in, p.Kvalues);
+    p.dist = distortion(in);
+    return p;
+}
+
+int flagOf(FuzzInput& in)
+{
+    static const int flags[] = {cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4,
+                                cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4,
+                                cv::SOLVEPNP_ITERATIVE, cv::SOLVEPNP_EPNP, cv::SOLVEPNP_P3P, cv::SOLVEPNP_AP3P,
+                                cv::SOLVEPNP_SQPNP, cv::SOLVEPNP_IPPE, cv::SOLVEPNP_IPPE_SQUARE, 77, -1};
+    return flags[in.pick(sizeof(flags) / sizeof(flags[0]))];
+}
+
+bool finite(const cv::Mat& m)
+{
+    return !m.empty() && cv::checkRange(m);
+}
+
+// the pose puts every point in front of the camera (the object points read back as doubles)
+bool inFront(const Problem& p, const cv::Mat& rvec, const cv::Mat& tvec)
+{
+    cv::Matx33d R;
+    cv::Mat r64, t64;
+    rvec.convertTo(r64, CV_64F);
+    tvec.convertTo(t64, CV_64F);
+    cv::Rodrigues(r64.reshape(1, 3), R);
+    const cv::Vec3d t(t64.ptr<double>());
+    for (int i = 0; i < p.count; i++)
+    {
+        const cv::Vec3d X = R * cv::Vec3d(&p.objectValues[3 * i]) + t;
+        if (!(X[2] > 0))
+            return false;
+    }
+    return true;
+}
+
+// the RMS reprojection error of a pose, as cv::solvePnPGeneric defines it
+double rmsOf(const Problem& p, const cv::Mat& rvec, const cv::Mat& tvec)
+{
+    cv::Mat obj, img, proj;
+    p.object.reshape(1, p.count).convertTo(obj, CV_64F);
+    p.image.reshape(1, p.count).convertTo(img, CV_64F);
+    cv::projectPoints(obj.reshape(3), rvec, tvec, p.K, p.dist, proj);
+    return cv::norm(proj.reshape(1, p.count), img, cv::NORM_L2) / std::sqrt(2.0 * p.count);  // OpenCV: over 2N coordinates
+}
+
+// a 3-vector in one of the layouts a pose output may have: 3x1, 1x3, 1x1 three-channel, CV_64F or CV_32F
+cv::Mat poseVector(int layout, const cv::Vec3d& v)
+{
+    cv::Mat m(v);
+    if (layout % 3 == 1)
+        m = m.t();
+    else if (layout % 3 == 2)
+        m = m.reshape(3, 1);
+    cv::Mat out;
+    m.convertTo(out, layout >= 3 ? CV_32F : CV_64F);
+    return out;
+}
+
+cv::Vec3d valuesOf(const cv::Mat& m)
+{
+    cv::Mat d;
+    m.reshape(1, 3).convertTo(d, CV_64F);
+    return cv::Vec3d(d.ptr<double>());
+}
+
+void fuzzSolvePnP(FuzzInput& in, const Problem& p)
+{
+    const int flag = flagOf(in);
+    const bool guess = in.pick(4) == 0;
+    const int layout = in.pick(6);
+    cv::Mat rvec = poseVector(layout, in.vec3());
+    cv::Mat tvec = poseVector(layout, in.vec3() + cv::Vec3d(0, 0, 1));
+    const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, guess, flag);
+    if (ok && flag == cv::poly4::SOLVEPNP_POLY4)
+    {
+        require(finite(rvec) && finite(tvec), "solvePnP(POLY4) returned true with a non-finite pose");
+        if (!guess)
+            require(inFront(p, rvec, tvec), "solvePnP(POLY4) returned a pose with a point behind the camera");
+    }
+}
+
+// the largest magnitude among the image points and the camera matrix
+double pixelScale(const Problem& p)
+{
+    double a, b;
+    cv::minMaxIdx(cv::abs(p.image.reshape(1, 1)), nullptr, &a);
+    cv::minMaxIdx(cv::abs(p.K.reshape(1, 1)), nullptr, &b);
+    return std::max(a, b);
+}
+
+void fuzzGeneric(FuzzInput& in, const Problem& p)
+{
+    const int flag = flagOf(in);
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::Mat errors;
+    const int n = cv::poly4::solvePnPGeneric(p.object, p.image, p.K, p.dist, rvecs, tvecs, false, flag, cv::noArray(),
+                                            cv::noArray(), errors);
+    if (flag != cv::poly4::SOLVEPNP_POLY4)
+        return;
+    require(n >= 0 && n <= 4 && (int)rvecs.size() == n && (int)tvecs.size() == n, "Generic's count");
+    std::vector<double> e;
+    if (n > 0)
+        errors.reshape(1, 1).convertTo(e, CV_64F);
+    require((int)e.size() == n, "Generic's reprojectionError has one value per solution");
+    for (int i = 0; i < n; i++)
+    {
+        require(finite(rvecs[i]) && finite(tvecs[i]), "Generic returned a non-finite pose");
+        require(std::isfinite(e[i]) && e[i] >= 0, "Generic returned a non-finite error");
+        require(i == 0 || e[i] >= e[i - 1], "Generic's errors are not sorted");
+        const double rms = rmsOf(p, rvecs[i], tvecs[i]);
+        // (rounding: relative to the error, and to the scale of the pixel coordinates themselves)
+        if (!(std::abs(rms - e[i]) <= 1e-6 * (1 + rms) + 1e-12 * pixelScale(p)))
+        {
+            char what[256];
+            std::snprintf(what, sizeof(what),
+                          "Generic's reported error is not the returned pose's (solution %d of %d: reported %.9g, pose's %.9g; "
+                          "%d points, object type %d, image type %d, %d distortion coefficients)",
+                          i, n, e[i], rms, p.count, p.object.type(), p.image.type(), (int)p.dist.total());
+            if (std::getenv("POLY4_FUZZ_WHY"))
+            {
+                cv::FileStorage fs("poly4-fuzz-problem.yml", cv::FileStorage::WRITE);
+                fs << "object" << p.object << "image" << p.image << "K" << p.K << "dist" << p.dist << "rvec" << rvecs[i]
+                   << "tvec" << tvecs[i] << "reported" << e[i];
+            }
+            violation(what);
+        }
+    }
+    cv::Mat rvec, tvec;
+    const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, false, cv::poly4::SOLVEPNP_POLY4);
+    require(ok == (n > 0), "solvePnP and solvePnPGeneric disagree on whether a pose exists");
+}
+
+// the refinement in the caller's layout must give what the 3x1 double layout gives
+void fuzzRefine(FuzzInput& in, const Problem& p)
+{
+    const cv::Vec3d r0 = in.vec3(), t0 = in.vec3() + cv::Vec3d(0, 0, 3);
+    const int type = in.pick(4), maxCount = in.pick(8) == 0 ? in.int32() : in.pick(40);
+    const double eps = in.pick(2) ? in.number() : 1e-9;
+    const int lossChoice = in.pick(5);
+    const int loss = lossChoice - (in.pick(8) == 0);  // -1 .. 4: two invalid values
+    const double scale = in.pick(3) == 0 ? in.number() : 1.0;
+    const int layout = in.pick(3);  // double layouts: the results must agree exactly
+    cv::Mat rvec = poseVector(0, r0), tvec = poseVector(0, t0);
+    cv::Mat rOther = poseVector(layout, r0), tOther = poseVector(layout, t0);
+    const cv::TermCriteria criteria(type, maxCount, eps);
+    if (std::getenv("POLY4_FUZZ_WHY"))
+        std::printf("solvePnPRefineCeres: criteria (%d, %d, %g), loss %d, scale %g, start r %g %g %g t %g %g %g\n", type,
+                    maxCount, eps, loss, scale, r0[0], r0[1], r0[2], t0[0], t0[1], t0[2]);
+    std::fflush(stdout);
+    cv::poly4::solvePnPRefineCeres(p.object, p.image, p.K, p.dist, rvec, tvec, criteria, loss, scale);
+    require(finite(rvec) && finite(tvec), "solvePnPRefineCeres left a non-finite pose");
+    cv::poly4::solvePnPRefineCeres(p.object, p.image, p.K, p.dist, rOther, tOther, criteria, loss, scale);
+    require(valuesOf(rOther) == valuesOf(rvec) && valuesOf(tOther) == valuesOf(tvec),
+            "solvePnPRefineCeres gives another pose in another output layout");
+}
+
+void checkInliers(const cv::Mat& inliers, int count)
+{
+    if (inliers.empty())
+        return;
+    require(inliers.type() == CV_32S && inliers.cols == 1, "RANSAC's inliers are not N x 1 CV_32S");
+    for (int i = 0; i < inliers.rows; i++)
+    {
+        const int k = inliers.at<int>(i);
+        require(k >= 0 && k < count && (i == 0 || k > inliers.at<int>(i - 1)), "RANSAC's inliers are not sorted indices");
+    }
+}
+
+void fuzzRansac(FuzzInput& in, const Problem& p)
+{
+    cv::Mat rvec, tvec, inliers;
+    bool ok;
+    if (in.pick(2))
+    {
+        const int flag = flagOf(in);
+        const int iterations = in.pick(300);
+        const float threshold = in.pick(8) == 7 ? (float)in.number() : 1.0f + in.pick(8);
+        const double confidence = in.pick(8) == 7 ? in.number() : 0.99;
+        ok = cv::poly4::solvePnPRansac(p.object, p.image, p.K, p.dist, rvec, tvec, false, iterations, threshold, confidence,
+                                       inliers, flag);
+        if (flag != cv::poly4::SOLVEPNP_POLY4)
+            return;
+    }
+    else
+    {
+        cv::poly4::RansacParams params;
+        params.threshold = in.pick(8) == 7 ? in.number() : 3.0;  // (each a statement: read in order)
+        params.confidence = in.pick(8) == 7 ? in.number() : 0.99;
+        params.maxIterations = in.pick(4) == 0 ? in.int32() : in.pick(300);
+        params.seedsPerFamily = in.pick(20) - 1;
+        params.seedRejection = in.pick(2) ? in.number() : 3.0;
+        params.unitingTolerance = in.pick(2) ? in.number() : 3.0;
+        params.localOptimization = in.pick(2);
+        params.finalLoss = in.pick(4);
+        params.finalLoss -= in.pick(8) == 0;
+        cv::poly4::RansacStats stats;
+        ok = cv::poly4::solvePnPRansac(p.object, p.image, p.K, p.dist, rvec, tvec, inliers, params, &stats);
+    }
+    if (ok)
+    {
+        require(finite(rvec) && finite(tvec), "solvePnPRansac(POLY4) returned true with a non-finite pose");
+        require(inliers.rows >= 4, "solvePnPRansac(POLY4) returned true with fewer than 4 inliers");
+        checkInliers(inliers, p.count);
+    }
+}
+
+void fuzzBatch(FuzzInput& in, const Problem& p)
+{
+    const int tuples = p.count / 4;
+    cv::Mat P = p.object.isContinuous() ? p.object.reshape(1, 1) : p.object;
+    cv::Mat L = p.image.isContinuous() ? p.image.reshape(1, 1) : p.image;
+    if (in.pick(2) && tuples > 0)
+    {
+        cv::Mat obj, img;
+        p.object.reshape(1, p.count).convertTo(obj, CV_64F);
+        p.image.reshape(1, p.count).convertTo(img, CV_64F);
+        cv::Mat rays(p.count, 3, CV_64F, cv::Scalar(1));
+        img.copyTo(rays.colRange(0, 2));
+        P = obj.rowRange(0, 4 * tuples).reshape(1, tuples);
+        L = rays.rowRange(0, 4 * tuples).reshape(1, tuples);
+    }
+    cv::Mat X, E, valid, poses, posesValid;
+    const int solutions = in.pick(8) == 0 ? in.pick(20) - 1 : 1 + in.pick(4);
+    int polish = in.pick(6);
+    polish -= in.pick(8) == 0;
+    const double minCosine = in.pick(8) == 7 ? in.number() : 1e-3;
+    const int found = cv::poly4::solveP4PBatch(P, L, X, E, valid, solutions, polish, minCosine);
+    require(found >= 0 && found <= X.rows * std::max(1, solutions), "solveP4PBatch's count");
+    for (int r = 0; r < valid.rows; r++)
+        for (int s = 0; s < valid.cols; s++)
+            if (valid.at<uchar>(r, s))
+                require(cv::checkRange(X.row(r).colRange(12 * s, 12 * s + 12)), "a valid batch solution is not finite");
+    if (found > 0)
+    {
+        const int posesFound = cv::poly4::p4pBatchPoses(P, X, poses, posesValid);
+        require(posesFound >= 0 && posesFound <= found, "p4pBatchPoses' count");
+    }
+}
+
+void fuzzSquareTag(FuzzInput& in)
+{
+    const int w = 8 + in.pick(120);
+    const int h = 8 + in.pick(120);
+    const int stripe = 1 + in.pick(16);
+    cv::Mat image(h, w, CV_8U);
+    for (int y = 0; y < h; y++)  // a checkerboard of stripe x 8 cells: steps everywhere
+        for (int x = 0; x < w; x++)
+            image.at<uchar>(y, x) = (uchar)((x / stripe + y / 8) % 2 ? 230 : 20);
+    const int fx = 100 + in.pick(500), fy = 100 + in.pick(500);
+    const cv::Matx33d K(fx, 0, w / 2.0, 0, fy, h / 2.0, 0, 0, 1);
+    cv::Vec3d r = in.vec3(), t = in.vec3() + cv::Vec3d(0, 0, 0.5);
+    const cv::Vec3d r0 = r, t0 = t;
+    const double size = in.pick(8) == 7 ? in.number() : 0.16;
+    const int cells = in.pick(12);
+    const cv::Mat dist = distortion(in);
+    const bool ok = cv::poly4::refineSquareTagPose(image, size, cells, K, dist, r, t);
+    if (ok)
+        require(cv::checkRange(r) && cv::checkRange(t) && t[2] > 0, "refineSquareTagPose returned a bad pose");
+    else
+        require(r == r0 && t == t0, "refineSquareTagPose changed the pose it refused");
+}
+
+}  // namespace
+
+FuzzStats& fuzzStats()
+{
+    static FuzzStats stats;
+    return stats;
+}
+
+int fuzzOneInput(const uint8_t* data, size_t size)
+{
+    FuzzInput in(data, size);
+    const int entry = in.pick(8);
+    const auto start = std::chrono::steady_clock::now();
+    try
+    {
+        if (entry == 7)
+            fuzzSquareTag(in);
+        else
+        {
+            const Problem p = problem(in);
+            switch (entry)
+            {
+            case 0: fuzzSolvePnP(in, p); break;
+            case 1:
+            case 2: fuzzGeneric(in, p); break;
+            case 3: fuzzRefine(in, p); break;
+            case 4:
+            case 5: fuzzRansac(in, p); break;
+            default: fuzzBatch(in, p); break;
+            }
+        }
+    }
+    catch (const cv::Exception& e)
+    {
+        fuzzStats().refused++;  // the documented way to refuse input
+        static const bool why = std::getenv("POLY4_FUZZ_WHY") != nullptr;  // tuning the input's reading
+        if (why)
+            std::printf("entry %d refused: %s\n", entry, e.err.c_str());
+    }
+    fuzzStats().calls[entry]++;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    require(seconds < kSecondsPerCall, "a call took longer than the time bound");
+    return 0;
+}
+
+}  // namespace poly4_fuzz
