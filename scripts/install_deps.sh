@@ -3,7 +3,7 @@
 # Extra package names on the command line are installed too (scripts/perf.sh adds matplotlib).
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev libceres-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev python3-apriltag pybind11-dev
+          libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev python3-apriltag python3-hypothesis pybind11-dev
           python3-dev python3-numpy python3-opencv python3-pytest python3-venv python3-pip "$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -13,3 +13,5 @@ else
   echo "(sympy not installed: skipped the check that the generated coefficients are up to date)"
 fi
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+# the GoogleTest suite (every batch path this CPU runs) and the fuzz target under ASan and UBSan
+bash scripts/sanitize.sh

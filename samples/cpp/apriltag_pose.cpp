@@ -21,7 +21,10 @@
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <sstream>

@@ -17,3 +17,6 @@ endif()
 add_test(NAME fuzz_regressions
   COMMAND poly4_fuzz_driver --quiet ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME fuzz_smoke COMMAND poly4_fuzz_driver --quiet --seed 20261218 --runs 120000)
+# the library writes nothing to stderr: Ceres' glog messages in the output fail these tests
+set_tests_properties(fuzz_regressions fuzz_smoke PROPERTIES
+  FAIL_REGULAR_EXPRESSION "Logging before InitGoogleLogging;trust_region_minimizer;residual_block")

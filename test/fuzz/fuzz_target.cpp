@@ -20,7 +20,15 @@ namespace poly4_fuzz {
 
 namespace {
 
-const double kSecondsPerCall = 20.0;  // generous: sanitizers slow a call down ten times
+// the time bound of one call: 20 s, or POLY4_FUZZ_SECONDS_PER_CALL (sanitized builds run 10-30x slower)
+double secondsPerCall()
+{
+    static const double seconds = [] {
+        const char* v = std::getenv("POLY4_FUZZ_SECONDS_PER_CALL");
+        return v ? std::atof(v) : 20.0;
+    }();
+    return seconds;
+}
 
 [[noreturn]] void violation(const char* what)
 {
@@ -354,7 +362,7 @@ int fuzzOneInput(const uint8_t* data, size_t size)
     }
     fuzzStats().calls[entry]++;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    require(seconds < kSecondsPerCall, "a call took longer than the time bound");
+    require(seconds < secondsPerCall(), "a call took longer than the time bound");
     return 0;
 }
 

@@ -112,9 +112,12 @@ int main(int argc, char** argv)
             replayed++;
         }
     std::signal(SIGABRT, saveCrashInput);
-    // a hang is a finding too: an input still running after a minute is saved and aborts the driver
+    // a hang is a finding too: an input still running after a minute (or POLY4_FUZZ_WATCHDOG seconds)
+    // is saved and aborts the driver
+    const char* watchdogEnv = std::getenv("POLY4_FUZZ_WATCHDOG");
+    const unsigned watchdog = watchdogEnv ? (unsigned)std::atoi(watchdogEnv) : 60u;
     std::signal(SIGALRM, [](int) {
-        std::fprintf(stderr, "poly4 fuzz: oracle violated: an input ran for more than 60 s\n");
+        std::fprintf(stderr, "poly4 fuzz: oracle violated: an input ran past the watchdog\n");
         std::abort();
     });
     std::mt19937_64 rng(seed);
@@ -135,7 +138,7 @@ int main(int argc, char** argv)
         }
         std::snprintf(crashFile, sizeof(crashFile), "poly4-fuzz-crash-%llu-%lld", seed, done);
         currentInput = &bytes;
-        alarm(60);
+        alarm(watchdog);
         const long long refusedBefore = poly4_fuzz::fuzzStats().refused;
         poly4_fuzz::fuzzOneInput(bytes.data(), bytes.size());
         alarm(0);

@@ -32,7 +32,7 @@ inline bool finite(double v)
 template <int N>
 inline bool finite(const ceres::Jet<double, N>& j)
 {
-    return ceres::isfinite(j);
+    return std::isfinite(j.a) && j.v.allFinite();  // the value and every derivative
 }
 
 // One point, for ceres::Problem with a robust loss.
@@ -57,12 +57,16 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
 {
     double x[6];
     std::copy(params, params + 6, x);
-    // a start where some residual is not finite is left as it is: Ceres would log its failed first
-    // evaluation to stderr (whatever the logging_type), and has nothing to descend from
+    // a start where some residual or derivative is not finite is left as it is: Ceres would log its
+    // failed first evaluation to stderr (whatever the logging_type), and has nothing to descend from
+    typedef ceres::Jet<double, 6> Jet6;
+    Jet6 start[6];
+    for (int k = 0; k < 6; k++)
+        start[k] = Jet6(x[k], k);
     for (int i = 0; i < n; i++)
     {
-        double r[2];
-        pointResidual(cam, P[i], p[i], x, r);
+        Jet6 r[2];
+        pointResidual(cam, P[i], p[i], start, r);
         if (!finite(r[0]) || !finite(r[1]))
             return 0;
     }
@@ -85,6 +89,10 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
     options.gradient_tolerance = 1e-16;
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
+    // Ceres logs "Number of consecutive invalid steps ..." to stderr when it gives up after this many
+    // trial points without a finite cost; the trust region shrinks at each one instead, until the step
+    // or iteration limit ends the run as usual
+    options.max_num_consecutive_invalid_steps = 1000;
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     if (std::all_of(x, x + 6, [](double v) { return std::isfinite(v); }))
