@@ -15,7 +15,7 @@ Conventions written to ground_truth.json:
     (-s/2, s/2, 0), (s/2, s/2, 0), (s/2, -s/2, 0), (-s/2, -s/2, 0), the order of
     cv::SOLVEPNP_IPPE_SQUARE; with R = I the tag faces the camera upright, x right and y down.
 
-Usage: render_apriltags.py [--out DIR] [--images N] [--seed S]
+Usage: render_apriltags.py [--out DIR] [--images N] [--seed S] [--distortion k1,k2,p1,p2,k3]
 The committed set under samples/data/apriltag is `render_apriltags.py` with the defaults.
 """
 import argparse
@@ -171,12 +171,16 @@ def write_camera(path):
 
 
 def main():
+    global DISTORTION
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     here = os.path.dirname(os.path.abspath(__file__))
     ap.add_argument("--out", default=os.path.join(here, "apriltag"))
     ap.add_argument("--images", type=int, default=20)
     ap.add_argument("--seed", type=int, default=20261217)
+    ap.add_argument("--distortion", help="the lens's k1,k2,p1,p2,k3 (default %s)" % ",".join(map(str, DISTORTION)))
     args = ap.parse_args()
+    if args.distortion:
+        DISTORTION = np.array([float(v) for v in args.distortion.split(",")])
     os.makedirs(args.out, exist_ok=True)
     bitmap, width_at_border, total_width, ncodes = tag_bitmaps()
     rays = subpixel_rays()

@@ -206,3 +206,22 @@ def test_a_video_is_solved_frame_by_frame(runner, video, tmp_path):
             # the two planar normals are that close, so it is not asserted here
             assert rot < 3.0 and trans < 0.2, (frame["file"], rot, trans)
     assert detected >= 22
+
+
+def test_a_strongly_distorted_lens_is_handled(tmp_path):
+    """Renders through a stronger barrel lens than the bundled set's (k1 = -0.32): the corners' lines
+    bend, and POLY4 (refined on the border, through the distortion model) stays the most accurate."""
+    out = tmp_path / "distorted"
+    r = subprocess.run([sys.executable, os.path.join(HERE, "..", "data", "render_apriltags.py"), "--out", str(out),
+                        "--images", "8", "--seed", "11", "--distortion=-0.32,0.1,0.001,-0.001,0"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    cpp = run_cpp(str(out), "--camera", str(out / "camera.yml"), "--tag-size", "0.16",
+                  "--ground-truth", str(out / "ground_truth.json"), "--compare")
+    assert cpp.returncode == 0, cpp.stderr
+    rows = comparison_rows(cpp.stdout)["all tags"]
+    poly4 = rows.pop("POLY4")
+    for method, other in rows.items():
+        for k in range(4):
+            assert poly4[k] <= other[k], (method, k, poly4, other)
+    assert poly4[1] < 1.0 and poly4[3] < 1.0  # p90 within 1 degree and 1 %
