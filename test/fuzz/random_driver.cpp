@@ -64,13 +64,15 @@ std::vector<std::string> filesOf(const std::string& path)
     return files;
 }
 
-void replay(const std::string& file)
+void replay(const std::string& file, bool quiet)
 {
     std::ifstream in(file, std::ios::binary);
     const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::fprintf(stderr, "%s", "");  // a crash report follows the line below
-    std::printf("replay %s (%zu bytes)\n", file.c_str(), bytes.size());
-    std::fflush(stdout);
+    if (!quiet)  // (a crash report follows this line)
+    {
+        std::printf("replay %s (%zu bytes)\n", file.c_str(), bytes.size());
+        std::fflush(stdout);
+    }
     poly4_fuzz::fuzzOneInput(bytes.data(), bytes.size());
 }
 
@@ -101,14 +103,7 @@ int main(int argc, char** argv)
     for (const std::string& path : inputs)
         for (const std::string& f : filesOf(path))
         {
-            if (!quiet)
-                replay(f);
-            else
-            {
-                std::ifstream in(f, std::ios::binary);
-                const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-                poly4_fuzz::fuzzOneInput(bytes.data(), bytes.size());
-            }
+            replay(f, quiet);
             replayed++;
         }
     std::signal(SIGABRT, saveCrashInput);
