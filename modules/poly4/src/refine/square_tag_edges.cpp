@@ -41,8 +41,10 @@ struct EdgeSample
     Point2d normal, measured;
 };
 
-// The step's position along the normal through `p`: the strongest light-to-dark derivative in
-// [-window, window], to a fraction of a pixel by a parabola through its neighbours.
+// The step's position along the normal through `p`: near the strongest light-to-dark derivative in
+// [-window, window], where the profile crosses the mid level of its light end and its dark end
+// (linear interpolation between samples); false without a clear step (low contrast, or the
+// strongest derivative at the window's edge).
 bool locateEdge(const Mat& gray, const Point2d& p, const Point2d& n, double window, double& offset)
 {
     const double step = 0.25;
