@@ -6,9 +6,10 @@ bash scripts/install_deps.sh
 bash scripts/build.sh
 # the Python package into /usr/bin/python3's site directory: import poly4 works from anywhere
 cmake --install build --component python
-# the generated coefficient header must match its generator (needs sympy, a development-time tool)
+# the generated headers must match their generators (needs sympy, a development-time tool)
 if python3 -c "import sympy" 2>/dev/null; then
   python3 tools/gen_quadric_coeffs.py --check
+  python3 tools/gen_gao_tang_subresultant.py --check
 else
   echo "(sympy not installed: skipped the check that the generated coefficients are up to date)"
 fi

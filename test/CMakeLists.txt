@@ -14,6 +14,7 @@ add_executable(opencv_poly4_test
   test_solvepnp_ransac.cpp
   test_noise_comparison.cpp
   test_square_tag.cpp
+  test_gao_tang.cpp
   noise_study.cpp
 )
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)

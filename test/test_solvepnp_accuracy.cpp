@@ -73,16 +73,17 @@ ProtocolResult runProtocol(int kind, bool distortion, int flag, int cases, doubl
     return res;
 }
 
-// (kind, distortion, image points stored as float as in OpenCV's file)
-typedef testing::TestWithParam<std::tuple<int, bool, bool>> Poly4_SolvePnP_Accuracy;
+// (kind, distortion, image points stored as float as in OpenCV's file, the module's flag)
+typedef testing::TestWithParam<std::tuple<int, bool, bool, int>> Poly4_SolvePnP_Accuracy;
 
 TEST_P(Poly4_SolvePnP_Accuracy, opencv_protocol)
 {
     const int kind = std::get<0>(GetParam());
     const bool distortion = std::get<1>(GetParam()), floatPoints = std::get<2>(GetParam());
-    const ProtocolResult poly4 = runProtocol(kind, distortion, poly4::SOLVEPNP_POLY4, 1000, 1e-6, floatPoints);
+    const int flag = std::get<3>(GetParam());
+    const ProtocolResult poly4 = runProtocol(kind, distortion, flag, 1000, 1e-6, floatPoints);
     const ProtocolResult iterative = runProtocol(kind, distortion, SOLVEPNP_ITERATIVE, 1000, 1e-6, floatPoints);
-    std::cout << "POLY4 " << 100.0 * poly4.passed / poly4.cases << "% of " << poly4.cases << " (median rvec err "
+    std::cout << (flag == poly4::SOLVEPNP_POLY4 ? "POLY4 " : "GAO_TANG ") << 100.0 * poly4.passed / poly4.cases << "% of " << poly4.cases << " (median rvec err "
               << poly4.medianRot << ", tvec err " << poly4.medianTrans << ", " << poly4.failedToSolve
               << " returned false); ITERATIVE " << 100.0 * iterative.passed / iterative.cases << "%; "
               << poly4.behindCamera << " cases with points behind the camera, " << poly4.behindAccepted
@@ -103,6 +104,7 @@ TEST_P(Poly4_SolvePnP_Accuracy, opencv_protocol)
 
 INSTANTIATE_TEST_CASE_P(Poly4, Poly4_SolvePnP_Accuracy,
                         testing::Combine(testing::Values(int(NONPLANAR), int(PLANAR), int(PLANAR_TAG)),
-                                         testing::Bool(), testing::Bool()));
+                                         testing::Bool(), testing::Bool(),
+                                         testing::Values(int(poly4::SOLVEPNP_POLY4), int(poly4::SOLVEPNP_GAO_TANG))));
 
 }}  // namespace opencv_test

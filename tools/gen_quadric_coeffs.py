@@ -30,6 +30,8 @@ from fractions import Fraction
 
 import sympy as sp
 
+from generated_output import write_or_check
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 APPENDIX = os.path.join(HERE, "lehavi_osserman_appendix_a.txt")
@@ -349,17 +351,7 @@ def main():
         print(f"Example 3.8: {name} vanishes at {root}")
     text, cost = generate(polys)
     print(f"{cost} arithmetic operations for the twelve coefficients")
-    if args.check:
-        current = open(OUTPUT).read() if os.path.exists(OUTPUT) else ""
-        if current != text:
-            print(f"{OUTPUT} is stale: rerun tools/gen_quadric_coeffs.py", file=sys.stderr)
-            return 1
-        print("generated header is up to date")
-        return 0
-    with open(OUTPUT, "w") as f:
-        f.write(text)
-    print(f"wrote {OUTPUT}")
-    return 0
+    return write_or_check(OUTPUT, text, args.check, "tools/gen_quadric_coeffs.py")
 
 
 if __name__ == "__main__":

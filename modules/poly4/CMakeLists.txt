@@ -15,9 +15,13 @@ set(POLY4_SOURCES
   src/estimator/seed_families.cpp
   src/estimator/msac_score.cpp
   src/estimator/ransac.cpp
+  src/estimator/solver_family.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp
+  src/solvers/gao_tang/parameters.cpp
+  src/solvers/gao_tang/subresultant.cpp
+  src/solvers/gao_tang/tuples.cpp
   src/batch/dispatch.cpp
   src/batch/kernels_scalar.cpp
   src/geometry/camera_model.cpp

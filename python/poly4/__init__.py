@@ -14,6 +14,9 @@ from . import _poly4
 # the constants are declared once, in the extension (kConstants in python/src/poly4_module.cpp)
 globals().update(_poly4.CONSTANTS)
 
+# the flags solved here; every other flag goes to cv2
+_MODULE_FLAGS = (_poly4.SOLVEPNP_POLY4, _poly4.SOLVEPNP_GAO_TANG)
+
 __all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRansacStats", "RansacParams", "RansacStats",
     "solvePnPRefineCeres", "refineSquareTagPose", "solveP4PBatch",
@@ -88,17 +91,18 @@ def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tve
 .   @param rvec Output rotation vector (Rodrigues), (3, 1); the initial guess with useExtrinsicGuess.
 .   @param tvec Output translation vector, (3, 1).
 .   @param useExtrinsicGuess Refine from the given rvec, tvec instead of solving.
-.   @param flags poly4.SOLVEPNP_POLY4 or any cv2.SOLVEPNP_* method.
+.   @param flags poly4.SOLVEPNP_POLY4, poly4.SOLVEPNP_GAO_TANG (Gao and Tang's rational formula in place
+.   of Lehavi-Osserman's, the same search and refinement) or any cv2.SOLVEPNP_* method.
 .   @return retval False for degenerate data (collinear or coincident points, no pose in front of the camera).
     """
-    if flags != SOLVEPNP_POLY4:
+    if flags not in _MODULE_FLAGS:
         return _CV2["solvePnP"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                 useExtrinsicGuess, flags)
     if rvec is None and tvec is None:  # (the common call: the C++ tuple as it is)
         return _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, None, None,
-                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"))
+                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"), int(flags))
     ok, r, t = _poly4.solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"))
+                               _flag(useExtrinsicGuess, "poly4.solvePnP", "useExtrinsicGuess"), int(flags))
     if not ok:
         return False, rvec, tvec
     return True, _into(rvec, r, "poly4.solvePnP", "rvec"), _into(tvec, t, "poly4.solvePnP", "tvec")
@@ -117,11 +121,11 @@ def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=N
 .   @return retval the number of solutions; rvecs, tvecs tuples of (3, 1) float64 arrays;
 .   reprojectionError (K, 1) float64 RMS errors in pixels.
     """
-    if flags != SOLVEPNP_POLY4:
+    if flags not in _MODULE_FLAGS:
         return _CV2["solvePnPGeneric"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs,
                                        useExtrinsicGuess, flags, rvec, tvec, reprojectionError)
     return _poly4.solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
-                                  _flag(useExtrinsicGuess, "poly4.solvePnPGeneric", "useExtrinsicGuess"))
+                                  _flag(useExtrinsicGuess, "poly4.solvePnPGeneric", "useExtrinsicGuess"), int(flags))
 
 
 RansacParams = _poly4.RansacParams
@@ -132,9 +136,10 @@ def _is_usac(args, kwargs):
     return any(isinstance(a, cv2.UsacParams) for a in args) or isinstance(kwargs.get("params"), cv2.UsacParams)
 
 
-def _ransac_params(iterationsCount, reprojectionError, confidence):
+def _ransac_params(iterationsCount, reprojectionError, confidence, flags):
     func = "poly4.solvePnPRansac"
     p = RansacParams()
+    p.solver = int(flags)
     p.maxIterations = _number(iterationsCount, int, func, "iterationsCount")
     p.threshold = _number(reprojectionError, float, func, "reprojectionError")
     p.confidence = _number(confidence, float, func, "confidence")
@@ -162,12 +167,12 @@ def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=Non
     if isinstance(iterationsCount, cv2.UsacParams):  # cv2's overload, positionally: (..., inliers, params)
         return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                       useExtrinsicGuess, iterationsCount)
-    if params is None and flags != SOLVEPNP_POLY4:
+    if params is None and flags not in _MODULE_FLAGS:
         return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                       useExtrinsicGuess, iterationsCount, reprojectionError, confidence,
                                       inliers, flags)
     if params is None:
-        params = _ransac_params(iterationsCount, reprojectionError, confidence)
+        params = _ransac_params(iterationsCount, reprojectionError, confidence, flags)
     elif not isinstance(params, RansacParams):
         raise _error("poly4.solvePnPRansac", "params must be a poly4.RansacParams or a cv2.UsacParams")
     ok, r, t, idx, _ = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
@@ -280,7 +285,8 @@ def _dispatching(name, ours):
 
 def patch_cv2():
     """patch_cv2() -> None
-.   @brief Makes cv2.solvePnP, cv2.solvePnPGeneric and cv2.solvePnPRansac accept cv2.SOLVEPNP_POLY4.
+.   @brief Makes cv2.solvePnP, cv2.solvePnPGeneric and cv2.solvePnPRansac accept cv2.SOLVEPNP_POLY4 and
+.   cv2.SOLVEPNP_GAO_TANG.
 .
 .   Calls with any other flag reach the original cv2 functions untouched. Calling it twice is harmless;
 .   unpatch_cv2() restores cv2 exactly.
@@ -290,6 +296,7 @@ def patch_cv2():
         if _patched:
             return
         cv2.SOLVEPNP_POLY4 = SOLVEPNP_POLY4
+        cv2.SOLVEPNP_GAO_TANG = SOLVEPNP_GAO_TANG
         cv2.solvePnP = _dispatching("solvePnP", solvePnP)
         cv2.solvePnPGeneric = _dispatching("solvePnPGeneric", solvePnPGeneric)
         cv2.solvePnPRansac = _dispatching("solvePnPRansac", solvePnPRansac)
@@ -298,7 +305,8 @@ def patch_cv2():
 
 def unpatch_cv2():
     """unpatch_cv2() -> None
-.   @brief Restores the cv2 functions patch_cv2() replaced and removes cv2.SOLVEPNP_POLY4.
+.   @brief Restores the cv2 functions patch_cv2() replaced and removes cv2.SOLVEPNP_POLY4 and
+.   cv2.SOLVEPNP_GAO_TANG.
     """
     global _patched
     with _patch_lock:
@@ -306,6 +314,7 @@ def unpatch_cv2():
             return
         for name, f in _CV2.items():
             setattr(cv2, name, f)
-        if hasattr(cv2, "SOLVEPNP_POLY4"):
-            del cv2.SOLVEPNP_POLY4
+        for name in ("SOLVEPNP_POLY4", "SOLVEPNP_GAO_TANG"):
+            if hasattr(cv2, name):
+                delattr(cv2, name)
         _patched = False

@@ -7,6 +7,7 @@ import numpy.typing as npt
 MatLike = Union[npt.NDArray[np.floating], Sequence[Sequence[float]]]
 
 SOLVEPNP_POLY4: int
+SOLVEPNP_GAO_TANG: int
 REFINE_LOSS_TRIVIAL: int
 REFINE_LOSS_HUBER: int
 REFINE_LOSS_CAUCHY: int
@@ -37,6 +38,7 @@ class RansacParams:
     useExtrinsicGuess: bool
     finalLoss: int
     finalLossScale: float
+    solver: int
     def __init__(self) -> None: ...
 
 class RansacStats:

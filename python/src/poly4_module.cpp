@@ -190,6 +190,7 @@ const struct
     int value;
 } kConstants[] = {
     {"SOLVEPNP_POLY4", cv::poly4::SOLVEPNP_POLY4},
+    {"SOLVEPNP_GAO_TANG", cv::poly4::SOLVEPNP_GAO_TANG},
     {"REFINE_LOSS_TRIVIAL", cv::poly4::REFINE_LOSS_TRIVIAL},
     {"REFINE_LOSS_HUBER", cv::poly4::REFINE_LOSS_HUBER},
     {"REFINE_LOSS_CAUCHY", cv::poly4::REFINE_LOSS_CAUCHY},
@@ -229,12 +230,12 @@ void registerErrors()
     });
 }
 
-// solvePnP and solvePnPGeneric with SOLVEPNP_POLY4 (poly4/__init__.py routes the other flags to cv2)
+// solvePnP and solvePnPGeneric with the module's flags (poly4/__init__.py routes the others to cv2)
 void registerPnP(py::module_& m)
 {
     m.def(
         "solvePnP",
-        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess, int flags) {
             PnPArgs a("poly4.solvePnP", o, i, k, d, r, t, guess);
             // the results are written straight into the (3, 1) float64 arrays returned
             py::array_t<double> rout = newColumn3(), tout = newColumn3();
@@ -245,24 +246,24 @@ void registerPnP(py::module_& m)
                 a.tvec.reshape(1, 3).convertTo(T, CV_64F);
             }
             const bool ok = withoutGil([&] {
-                return cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, R, T, guess, cv::poly4::SOLVEPNP_POLY4);
+                return cv::poly4::solvePnP(a.obj, a.img, a.K, a.dist, R, T, guess, flags);
             });
             if (!ok)
                 return py::make_tuple(false, py::none(), py::none());
             return py::make_tuple(true, rout, tout);
         },
         py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
-        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
+        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"), py::arg("flags"));
 
     m.def(
         "solvePnPGeneric",
-        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess) {
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess, int flags) {
             PnPArgs a("poly4.solvePnPGeneric", o, i, k, d, r, t, guess);
             std::vector<cv::Mat> rvecs, tvecs;
             cv::Mat err;
             const int n = withoutGil([&] {
                 return cv::poly4::solvePnPGeneric(a.obj, a.img, a.K, a.dist, rvecs, tvecs, guess,
-                                                  cv::poly4::SOLVEPNP_POLY4, a.rvec, a.tvec, err);
+                                                  flags, a.rvec, a.tvec, err);
             });
             py::list rs, ts;
             for (int s = 0; s < n; s++)
@@ -273,7 +274,7 @@ void registerPnP(py::module_& m)
             return py::make_tuple(n, py::tuple(rs), py::tuple(ts), matToArray(err.reshape(1, n)));
         },
         py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"),
-        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"));
+        py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"), py::arg("flags"));
 }
 
 // the POLY4 RANSAC: its parameter and statistics structs, and the call (cv2's flag and overload
@@ -294,7 +295,8 @@ void registerRansac(py::module_& m)
         .def_readwrite("localOptimization", &RansacParams::localOptimization)
         .def_readwrite("useExtrinsicGuess", &RansacParams::useExtrinsicGuess)
         .def_readwrite("finalLoss", &RansacParams::finalLoss)
-        .def_readwrite("finalLossScale", &RansacParams::finalLossScale);
+        .def_readwrite("finalLossScale", &RansacParams::finalLossScale)
+        .def_readwrite("solver", &RansacParams::solver);
     py::class_<RansacStats>(m, "RansacStats", "What one SOLVEPNP_POLY4 RANSAC call did")
         .def(py::init<>())
         .def_readonly("iterations", &RansacStats::iterations)

@@ -5,6 +5,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "opencv2/poly4/lehavi_osserman.hpp"
+#include "opencv2/poly4/gao_tang.hpp"
 #include "opencv2/poly4/batch.hpp"
 
 /**
@@ -47,7 +48,11 @@ enum
 {
     /** The Lehavi-Osserman solver. 100 is used by no cv::SolvePnPMethod or USAC flag of OpenCV 4.x
     (0-8 and 32-38) or 5.x (0-6). */
-    SOLVEPNP_POLY4 = 100
+    SOLVEPNP_POLY4 = 100,
+    /** The rational P4P formula of Gao and Tang @cite GaoTang2006 (gao_tang.hpp) in place of the
+    Lehavi-Osserman batch core, with the same seed search, ranking and refinement. 101 clashes with
+    nothing either. */
+    SOLVEPNP_GAO_TANG = 101
 };
 
 //! Loss applied to each point's reprojection error in solvePnPRefineCeres.
@@ -122,6 +127,7 @@ struct CV_EXPORTS_W_SIMPLE RansacParams
     CV_PROP_RW bool useExtrinsicGuess = false;  //!< score the pose given in rvec, tvec as the first hypothesis
     CV_PROP_RW int finalLoss = 0;               //!< a RefineLoss for the final refinement on the inliers
     CV_PROP_RW double finalLossScale = 1.0;     //!< its scale, pixels (Huber, Cauchy)
+    CV_PROP_RW int solver = SOLVEPNP_POLY4;     //!< the seeds' solver: SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG
 };
 
 //! What one SOLVEPNP_POLY4 RANSAC call did (solvePnPRansac with RansacParams).

@@ -1,6 +1,8 @@
-// The public solvePnP family: flag dispatch to SOLVEPNP_POLY4 or to OpenCV, input reading, outputs.
+// The public solvePnP family: flag dispatch to the module's solvers (SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG) or
+// to OpenCV, input reading, outputs.
 #include "precomp.hpp"
 #include "api/input_checks.hpp"
+#include "api/module_flags.hpp"
 #include "api/output_arrays.hpp"
 #include "estimator/seed_search.hpp"
 #include "refine/refine.hpp"
@@ -12,7 +14,7 @@ namespace {
 // (the points of a small problem and the solutions on a stack arena of the caller's, past it on the heap)
 const size_t kCallArenaBytes = 4096;
 
-detail::Poly4Solutions runPoly4(const char* func, InputArray objectPoints, InputArray imagePoints,
+detail::Poly4Solutions runSeedSearch(const char* func, int flags, InputArray objectPoints, InputArray imagePoints,
                                 InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
                                 InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena)
 {
@@ -21,7 +23,8 @@ detail::Poly4Solutions runPoly4(const char* func, InputArray objectPoints, Input
     double guess[6];
     if (useExtrinsicGuess)
         detail::readPose(func, rvec, tvec, guess);
-    return detail::solvePoly4(input, maxSolutions, useExtrinsicGuess ? guess : nullptr, arena);
+    return detail::solveSeedSearch(input, detail::solverFamilyOf(flags), maxSolutions,
+                                   useExtrinsicGuess ? guess : nullptr, arena);
 }
 
 }  // namespace
@@ -29,12 +32,12 @@ detail::Poly4Solutions runPoly4(const char* func, InputArray objectPoints, Input
 bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
               OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, int flags)
 {
-    if (flags != SOLVEPNP_POLY4)
+    if (!detail::isModuleFlag(flags))
         return cv::solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, flags);
     alignas(64) unsigned char arenaBytes[kCallArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
-    const detail::Poly4Solutions solutions = runPoly4(
-        "poly4::solvePnP", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena);
+    const detail::Poly4Solutions solutions = runSeedSearch(
+        "poly4::solvePnP", flags, objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena);
     if (solutions.empty())
         return false;
     detail::writeVector3(rvec, solutions[0].params);
@@ -46,13 +49,13 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
                     OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs, bool useExtrinsicGuess, int flags,
                     InputArray rvec, InputArray tvec, OutputArray reprojectionError)
 {
-    if (flags != SOLVEPNP_POLY4)
+    if (!detail::isModuleFlag(flags))
         return cv::solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs, useExtrinsicGuess,
                                    static_cast<SolvePnPMethod>(flags), rvec, tvec, reprojectionError);
     alignas(64) unsigned char arenaBytes[kCallArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     const detail::Poly4Solutions solutions =
-        runPoly4("poly4::solvePnPGeneric", objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
+        runSeedSearch("poly4::solvePnPGeneric", flags, objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
                  tvec, detail::kMaxGenericSolutions, &arena);
     std::vector<Vec3d> r, t;
     std::vector<double> rms;

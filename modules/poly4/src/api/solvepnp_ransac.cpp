@@ -1,7 +1,8 @@
-// solvePnPRansac: the flag dispatch (SOLVEPNP_POLY4 here, every other flag and the USAC overload to
-// OpenCV), the checks of the RANSAC parameters, and cv::solvePnPRansac's output conventions.
+// solvePnPRansac: the flag dispatch (SOLVEPNP_POLY4 and SOLVEPNP_GAO_TANG here, every other flag and
+// the USAC overload to OpenCV), the checks of the RANSAC parameters, and cv::solvePnPRansac's output conventions.
 #include "precomp.hpp"
 #include "api/input_checks.hpp"
+#include "api/module_flags.hpp"
 #include "api/output_arrays.hpp"
 #include "estimator/ransac.hpp"
 #include "geometry/rotation.hpp"
@@ -14,6 +15,8 @@ const char* const kFunc = "poly4::solvePnPRansac";
 
 void checkParams(const RansacParams& p)
 {
+    if (!detail::isModuleFlag(p.solver))
+        CV_Error_(Error::StsBadArg, ("%s: solver must be SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG (got %d)", kFunc, p.solver));
     if (!(p.threshold > 0) || !std::isfinite(p.threshold))
         CV_Error_(Error::StsOutOfRange, ("%s: reprojectionError (threshold) must be a positive number of pixels (got %g)",
                                          kFunc, p.threshold));
@@ -57,7 +60,8 @@ bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray camer
     RansacParams bounded = params;
     bounded.maxIterations = std::min(params.maxIterations, 1000000);
     detail::RansacOutcome outcome;
-    detail::ransacPoly4(input, bounded, useExtrinsicGuess ? guess : nullptr, outcome);
+    detail::runRansac(input, detail::solverFamilyOf(params.solver), bounded, useExtrinsicGuess ? guess : nullptr,
+                      outcome);
     if (stats)
         *stats = outcome.stats;
     if (!outcome.found)
@@ -81,13 +85,14 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
                     OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, int iterationsCount,
                     float reprojectionError, double confidence, OutputArray inliers, int flags)
 {
-    if (flags != SOLVEPNP_POLY4)
+    if (!detail::isModuleFlag(flags))
         return cv::solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess,
                                   iterationsCount, reprojectionError, confidence, inliers, flags);
     RansacParams params;
     params.threshold = reprojectionError;
     params.confidence = confidence;
     params.maxIterations = iterationsCount;
+    params.solver = flags;
     return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, inliers,
                      params, nullptr);
 }

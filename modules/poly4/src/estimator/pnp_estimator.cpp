@@ -12,8 +12,8 @@ double sqNorm(const Vec3d& v)
 
 }  // namespace
 
-PnPEstimator::PnPEstimator(const PnPInput& in, std::pmr::memory_resource* arena)
-    : P_(in.objectPoints.data()), p_(in.imagePoints.data()), n_(static_cast<int>(in.objectPoints.size())),
+PnPEstimator::PnPEstimator(const PnPInput& in, SolverFamily family, std::pmr::memory_resource* arena)
+    : family_(family), P_(in.objectPoints.data()), p_(in.imagePoints.data()), n_(static_cast<int>(in.objectPoints.size())),
       shape_(objectShape(P_, n_)), xy_(arena), reliable_(arena)
 {
     cam_.set(in.cameraMatrix, in.distCoeffs);
@@ -54,7 +54,7 @@ void PnPEstimator::computeRays()
 
 SeedBatch PnPEstimator::generate(const Scratch<Vec4i>& subsets, int S, int polish) const
 {
-    return SeedBatch(P_, xy_.data(), subsets, S, polish, xy_.get_allocator().resource());
+    return SeedBatch(family_, P_, xy_.data(), subsets, S, polish, xy_.get_allocator().resource());
 }
 
 void PnPEstimator::scoreSeeds(const SeedBatch& batch, int begin, int end, int rankingPoints,

@@ -29,8 +29,10 @@ struct ScoredPose
 class PnPEstimator
 {
 public:
-    //! The problem of the checked input; the working vectors draw from `arena`.
-    PnPEstimator(const PnPInput& input, std::pmr::memory_resource* arena);
+    //! The problem of the checked input, seeded by `family`; the working vectors draw from `arena`.
+    PnPEstimator(const PnPInput& input, SolverFamily family, std::pmr::memory_resource* arena);
+
+    SolverFamily family() const { return family_; }
 
     int size() const { return n_; }
     const Vec3d* objectPoints() const { return P_; }
@@ -50,7 +52,7 @@ public:
     const Scratch<Vec2d>& rays() const { return xy_; }
     const Scratch<int>& reliable() const { return reliable_; }
 
-    //! generate: the batch core on these 4-subsets (indices of the points), S solutions per tuple
+    //! generate: the family's kernel on these 4-subsets (indices of the points), S solutions per tuple
     SeedBatch generate(const Scratch<Vec4i>& subsets, int S, int polish) const;
 
     /** score, for ranking seeds: appends the poses of the depth solutions ranked [begin, end) with
@@ -76,6 +78,7 @@ public:
                bool* stopped = nullptr) const;
 
 private:
+    SolverFamily family_;
     const Vec3d* P_;
     const Vec2d* p_;
     int n_;

@@ -316,7 +316,8 @@ void RansacDriver::admitFarOffAxis(const Matx33d& R, const Vec3d& t, const std::
 // four points: the solutions of the seed search, the one with the most inliers
 bool fourPoints(const PnPInput& input, const PnPEstimator& problem, double thr2, RansacOutcome& out)
 {
-    const Poly4Solutions solutions = solvePoly4(input, 4, nullptr, std::pmr::get_default_resource());
+    const Poly4Solutions solutions =
+        solveSeedSearch(input, problem.family(), 4, nullptr, std::pmr::get_default_resource());
     std::vector<int> inliers;
     for (const Poly4Solution& s : solutions)
     {
@@ -334,9 +335,10 @@ bool fourPoints(const PnPInput& input, const PnPEstimator& problem, double thr2,
 
 }  // namespace
 
-void ransacPoly4(const PnPInput& input, const RansacParams& params, const double* guess, RansacOutcome& out)
+void runRansac(const PnPInput& input, SolverFamily family, const RansacParams& params, const double* guess,
+               RansacOutcome& out)
 {
-    PnPEstimator problem(input, std::pmr::get_default_resource());
+    PnPEstimator problem(input, family, std::pmr::get_default_resource());
     out = RansacOutcome();
     if (problem.degenerate())  // collinear object points: no unique pose, as for solvePnP
         return;

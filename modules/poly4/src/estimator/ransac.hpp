@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "api/input_checks.hpp"
+#include "estimator/solver_family.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -20,8 +21,9 @@ struct RansacOutcome
 };
 
 /** Runs the RANSAC on the checked input with checked parameters; `guess` (rvec, tvec), if given, is
-the first hypothesis. */
-void ransacPoly4(const PnPInput& input, const RansacParams& params, const double* guess, RansacOutcome& out);
+the first hypothesis. The seeds come from `family`. */
+void runRansac(const PnPInput& input, SolverFamily family, const RansacParams& params, const double* guess,
+               RansacOutcome& out);
 
 }}}  // namespace cv::poly4::detail
 

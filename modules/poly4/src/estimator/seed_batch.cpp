@@ -5,8 +5,8 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-SeedBatch::SeedBatch(const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subsets, int S, int polish,
-                     std::pmr::memory_resource* arena)
+SeedBatch::SeedBatch(SolverFamily family, const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subsets, int S,
+                     int polish, std::pmr::memory_resource* arena)
     : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_), order_(arena)
 {
     fillTuples(P, xy, subsets);
@@ -23,7 +23,7 @@ SeedBatch::SeedBatch(const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subs
     args.cameraPoints = X;
     args.residuals = X + 12 * S * tuples_;
     args.valid = valid.data();
-    runP4PBatch(args);
+    runSeedKernel(family, args);
     rankValid(valid.data());
 }
 

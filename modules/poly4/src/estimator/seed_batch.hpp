@@ -1,5 +1,5 @@
 // Internal: "generate" of the estimator. Minimal samples (4-subsets of the correspondences) go
-// through the Lehavi-Osserman batch core in one call, each subset with each of its correspondences
+// through the solver family's kernel (the Lehavi-Osserman batch core, or the Gao-Tang formula) in one call, each subset with each of its correspondences
 // as L_3; the depth solutions are ranked by their residual of equations (4) before any pose is
 // computed (§4), and Horn's absolute orientation turns a range of that ranking into poses.
 #ifndef OPENCV_POLY4_ESTIMATOR_SEED_BATCH_HPP
@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "estimator/scratch.hpp"
+#include "estimator/solver_family.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -24,10 +25,11 @@ const int kStackPoses = 32;
 class SeedBatch
 {
 public:
-    /** Runs the batch core on the 4 x subsets.size() tuples of object points P and normalized rays
-    xy (x, y, 1), with S solutions per tuple and `polish` Gauss-Newton steps each, and ranks the valid
-    depth solutions by their residual of (4) (stable: equal residuals keep the batch's order). */
-    SeedBatch(const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subsets, int S, int polish,
+    /** Runs the family's kernel (the batch core for Lehavi-Osserman) on the 4 x subsets.size() tuples
+    of object points P and normalized rays xy (x, y, 1), with S solutions per tuple and `polish`
+    Gauss-Newton steps each, and ranks the valid depth solutions by their residual (of (4), or of
+    (1) for Gao-Tang; stable: equal residuals keep the batch's order). */
+    SeedBatch(SolverFamily family, const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subsets, int S, int polish,
               std::pmr::memory_resource* arena);
 
     //! the number of valid depth solutions

@@ -101,7 +101,7 @@ void SeedFamilies::solveSeeds(RNG& rng, int families)
     args.cameraPoints = cameraPoints_.data();
     args.residuals = residuals_.data();
     args.valid = valid_.data();
-    runP4PBatch(args);
+    runSeedKernel(problem_.family(), args);
 }
 
 // the residual of (4) against what the threshold allows at this seed's depth over size

@@ -224,7 +224,8 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         problem_.scoreSeeds(first, firstPoses, all, kRankingPoints, candidates);  // the rest of stage 1's
         refineBest(candidates, kRefinedCandidates - wanted);
     }
-    if (retry && !(bestSigma() <= kDeepRetrySigma))
+    // (the Gao-Tang formula has no other root combinations to try)
+    if (retry && !(bestSigma() <= kDeepRetrySigma) && maxSolutionsPerTuple(problem_.family()) >= kSecondPassSolutions)
     {
         const SeedBatch second = problem_.generate(subsets, kSecondPassSolutions, kPolish);
         candidates.clear();
@@ -262,13 +263,14 @@ bool searchSubsets(const PnPEstimator& problem, std::pmr::memory_resource* arena
 
 }  // namespace
 
-Poly4Solutions solvePoly4(const PnPInput& in, int maxSolutions, const double* guess, std::pmr::memory_resource* memory)
+Poly4Solutions solveSeedSearch(const PnPInput& in, SolverFamily family, int maxSolutions, const double* guess,
+                               std::pmr::memory_resource* memory)
 {
     alignas(64) unsigned char arenaBytes[kArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     Poly4Solutions solutions(memory);
     solutions.reserve(2 * kRefinedCandidates + 2);
-    PnPEstimator problem(in, &arena);
+    PnPEstimator problem(in, family, &arena);
     if (problem.degenerate())
         return solutions;
     SeedSearch search(problem, maxSolutions, solutions, &arena);
