@@ -1,4 +1,4 @@
-// The batch core (solveP4PBatch, p4pBatchPoses) per 4-tuple, per instruction-set path (perf_pnp.cpp style: one benchmark per
+// The batch core (solveP4PBatch, p4pBatchPoses) and the Gao-Tang formula per 4-tuple, per instruction-set path (perf_pnp.cpp style: one benchmark per
 // function, parameters for the path and the batch size N). Counter ns_per_tuple is the figure.
 #include "perf_precomp.hpp"
 
@@ -41,6 +41,29 @@ void P4PBatch_p4pBatchPoses(benchmark::State& state, int path, int n)
         benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The Gao-Tang formula per 4-tuple (scalar: gao_tang::solveDistances, the parameters, the quartics,
+// the pivoted subresultant and (8)), and with the paper's expanded i5, u5, on the batch core's tuples;
+// beside it the batch core's rows above
+void P4PBatch_gaoTang(benchmark::State& state, int evaluation, int n)
+{
+    Mat P, L;
+    makeQuads(n, 20261213, P, L);
+    std::vector<double> distances(4 * n);
+    for (auto _ : state)
+    {
+        int solved = 0;
+        for (int t = 0; t < n; t++)
+        {
+            const Vec3d* o = P.ptr<Vec3d>(t);
+            const Vec3d* r = L.ptr<Vec3d>(t);
+            solved += poly4::gao_tang::solveDistances(o, r, &distances[4 * t], evaluation) ? 1 : 0;
+        }
+        benchmark::DoNotOptimize(solved);
+    }
+    state.counters["ns_per_tuple"] =
+        benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 const int registered = [] {
     for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
                      poly4::P4P_BATCH_AVX512_256, poly4::P4P_BATCH_AUTO})
@@ -61,6 +84,12 @@ const int registered = [] {
             const std::string name = std::string("P4PBatch/p4pBatchPoses/path:") + poly4::p4pBatchPathName(path) + "/N:1024";
             asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_p4pBatchPoses, path, 1024))->Unit(benchmark::kMicrosecond);
         }
+    for (int evaluation : {poly4::gao_tang::SUBRESULTANT_PIVOTED, poly4::gao_tang::SUBRESULTANT_EXPANDED})
+    {
+        const std::string name = std::string("P4PBatch/gaoTangDistances/") +
+                                 (evaluation == poly4::gao_tang::SUBRESULTANT_PIVOTED ? "pivoted" : "expanded") + "/N:1024";
+        asMedian(benchmark::RegisterBenchmark(name.c_str(), P4PBatch_gaoTang, evaluation, 1024))->Unit(benchmark::kMicrosecond);
+    }
     // the cost of the polish: the dispatched path with 0, 1 and 2 Gauss-Newton steps instead of 4
     for (int polish : {0, 1, 2})
     {

@@ -13,8 +13,14 @@ struct Method
     bool planarOnly;
 };
 
+bool isModuleFlag(int flag)
+{
+    return flag == poly4::SOLVEPNP_POLY4 || flag == poly4::SOLVEPNP_GAO_TANG;
+}
+
 const Method kMethods[] = {
-    {"POLY4", poly4::SOLVEPNP_POLY4, 4, false}, {"P3P", SOLVEPNP_P3P, 4, false},
+    {"POLY4", poly4::SOLVEPNP_POLY4, 4, false}, {"GAO_TANG", poly4::SOLVEPNP_GAO_TANG, 4, false},
+    {"P3P", SOLVEPNP_P3P, 4, false},
     {"AP3P", SOLVEPNP_AP3P, 4, false},         {"EPNP", SOLVEPNP_EPNP, 4, false},
     {"SQPNP", SOLVEPNP_SQPNP, 3, false},        {"ITERATIVE", SOLVEPNP_ITERATIVE, 6, false},
     {"IPPE", SOLVEPNP_IPPE, 4, true},           {"IPPE_SQUARE", SOLVEPNP_IPPE_SQUARE, 4, true},
@@ -25,7 +31,7 @@ const Method kMethods[] = {
 void PointsNum_Algo_solvePnP(benchmark::State& state, Method m, int n, bool planar)
 {
     const PnPData d = makePnPData(n, planar, 0.5, 1000 + n);
-    auto solve = m.flag == poly4::SOLVEPNP_POLY4 ? &poly4::solvePnP : &cv::solvePnP;
+    auto solve = isModuleFlag(m.flag) ? &poly4::solvePnP : &cv::solvePnP;
     Mat rvec, tvec;
     for (auto _ : state)
     {
@@ -62,8 +68,8 @@ void TagCorners_solvePnP(benchmark::State& state, Method m)
     Mat rvec, tvec;
     for (auto _ : state)
     {
-        const bool ok = m.flag == poly4::SOLVEPNP_POLY4 ? poly4::solvePnP(obj, img, K, noArray(), rvec, tvec, false, m.flag)
-                                                        : cv::solvePnP(obj, img, K, noArray(), rvec, tvec, false, m.flag);
+        const bool ok = isModuleFlag(m.flag) ? poly4::solvePnP(obj, img, K, noArray(), rvec, tvec, false, m.flag)
+                                             : cv::solvePnP(obj, img, K, noArray(), rvec, tvec, false, m.flag);
         benchmark::DoNotOptimize(ok);
     }
 }
@@ -89,7 +95,7 @@ void PointsNum_Algo_solvePnP_cases(benchmark::State& state, Method m, int n, boo
     std::vector<PnPData> cases;
     for (int c = 0; c < kCases; c++)
         cases.push_back(makePnPData(n, planar, noise, 5000 + 97 * c + n));
-    auto solve = m.flag == poly4::SOLVEPNP_POLY4 ? &poly4::solvePnP : &cv::solvePnP;
+    auto solve = isModuleFlag(m.flag) ? &poly4::solvePnP : &cv::solvePnP;
     Mat rvec, tvec;
     int c = 0;
     for (auto _ : state)
@@ -115,6 +121,44 @@ const int registeredCases = [] {
                                              "/algo:" + m.name;
                     asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_solvePnP_cases, m, n, planar, noise));
                 }
+    return 0;
+}();
+
+// solvePnPGeneric per call, the mean over kCases random problems: the search for every plausible pose
+// (for the module's flags: the staged seeds, then the P3P solutions of each subset's triangles)
+void PointsNum_Algo_solvePnPGeneric_cases(benchmark::State& state, Method m, int n, bool planar, double noise)
+{
+    std::vector<PnPData> cases;
+    for (int c = 0; c < kCases; c++)
+        cases.push_back(makePnPData(n, planar, noise, 7000 + 97 * c + n));
+    std::vector<Mat> rvecs, tvecs;
+    int c = 0;
+    for (auto _ : state)
+    {
+        const PnPData& d = cases[c];
+        c = (c + 1) % kCases;
+        const int found =
+            isModuleFlag(m.flag)
+                ? poly4::solvePnPGeneric(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvecs, tvecs, false, m.flag)
+                : cv::solvePnPGeneric(d.objectPoints, d.imagePoints, d.cameraMatrix, d.distCoeffs, rvecs, tvecs, false,
+                                      static_cast<SolvePnPMethod>(m.flag));
+        benchmark::DoNotOptimize(found);
+    }
+}
+
+const int registeredGeneric = [] {
+    for (bool planar : {false, true})
+        for (int n : {4, 6, 10})
+            for (const Method& m : kMethods)
+            {
+                if ((m.planarOnly && !planar) || m.flag == SOLVEPNP_IPPE_SQUARE || m.flag == SOLVEPNP_P3P ||
+                    ((m.flag == SOLVEPNP_AP3P) && n != 4) || n < m.minPoints)
+                    continue;
+                const std::string name = std::string("PointsNum_Algo/solvePnPGeneric_cases/") +
+                                         (planar ? "planar" : "nonplanar") + "/n:" + std::to_string(n) +
+                                         "/noise:0.5/algo:" + m.name;
+                asMedian(benchmark::RegisterBenchmark(name.c_str(), PointsNum_Algo_solvePnPGeneric_cases, m, n, planar, 0.5));
+            }
     return 0;
 }();
 

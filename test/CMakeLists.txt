@@ -15,6 +15,7 @@ add_executable(opencv_poly4_test
   test_noise_comparison.cpp
   test_square_tag.cpp
   test_gao_tang.cpp
+  test_multiple_poses.cpp
   noise_study.cpp
 )
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)

@@ -6,9 +6,13 @@
 //    |PD| = 7/6, and three with one of |PA|, |PB|, |PC| equal to 1/(2 sqrt(3)), the others 2/sqrt(3),
 //    and |PD| = 5/6. (The fifth, |PD| = 5/6 with all three 2/sqrt(3), is the mirror image of the true
 //    pose: it sees A, B, C in the opposite cyclic order.)
+//  - two-pose configurations: a triangle ABC seen from a random pose, a second P3P solution of ABC
+//    for the same image, and D where the two cameras' rays of one image direction meet (a direction
+//    on the conic d^T E d = 0 of their essential matrix), off the plane ABC and in front of both.
 #ifndef OPENCV_POLY4_TEST_P4P_CONFIGURATIONS_HPP
 #define OPENCV_POLY4_TEST_P4P_CONFIGURATIONS_HPP
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
 #include <cmath>
@@ -55,6 +59,93 @@ inline Table1 table1()
     t.poseDistances = {cv::Vec4d(onAxis, onAxis, onAxis, 7.0 / 6), cv::Vec4d(near, onAxis, onAxis, 5.0 / 6),
                        cv::Vec4d(onAxis, near, onAxis, 5.0 / 6), cv::Vec4d(onAxis, onAxis, near, 5.0 / 6)};
     return t;
+}
+
+struct TwoPoses
+{
+    std::vector<cv::Point3d> object;  //!< A, B, C, D
+    std::vector<cv::Point2d> image;   //!< pixels, camera matrix K
+    cv::Matx33d R[2];
+    cv::Vec3d t[2];
+};
+
+/** Draws a configuration with two exact poses (the image of A, B, C, D is the same from both), with
+every point in front of both cameras, D at least `minHeight` (relative to the triangle's size) off the
+plane ABC and every image point within the image of K (640 x 480). False when this draw has none
+(no second P3P solution far enough from the first, or no usable direction on the conic). */
+inline bool twoPoseConfiguration(cv::RNG& rng, const cv::Matx33d& K, TwoPoses& out, double minHeight = 0.05)
+{
+    using namespace cv;
+    std::vector<Point3d> tri(3);
+    for (Point3d& p : tri)
+        p = Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    Matx33d R1;
+    Rodrigues(Vec3d(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)), R1);
+    const Vec3d t1(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(3.0, 6.0));
+    std::vector<Point2d> triImage;
+    projectPoints(tri, Mat(R1), Mat(t1), K, noArray(), triImage);
+    std::vector<Mat> rvecs, tvecs;
+    const int n = solveP3P(tri, triImage, K, noArray(), rvecs, tvecs, SOLVEPNP_P3P);
+    const double size = norm(tri[1] - tri[0]) + norm(tri[2] - tri[1]) + norm(tri[0] - tri[2]);
+    const Vec3d normal = normalize(Vec3d(tri[1] - tri[0]).cross(Vec3d(tri[2] - tri[0])));
+    for (int s = 0; s < n; s++)
+    {
+        // cv::solveP3P's solutions are good to about 1e-6: Newton (Levenberg-Marquardt on the three
+        // points, six equations in six unknowns) makes the second pose exact, or the draw is dropped
+        Mat r2 = rvecs[s].clone(), t2m = tvecs[s].clone();
+        solvePnPRefineLM(tri, triImage, K, noArray(), r2, t2m, TermCriteria(TermCriteria::COUNT, 50, 0));
+        std::vector<Point2d> reprojected;
+        projectPoints(tri, r2, t2m, K, noArray(), reprojected);
+        if (!(norm(reprojected, triImage, NORM_INF) < 1e-10))
+            continue;
+        Matx33d R2;
+        Rodrigues(r2, R2);
+        const Vec3d t2(t2m);
+        if (norm(R2 - R1) < 1e-3)
+            continue;  // the first pose itself
+        // camera 2 from camera 1: X2 = R X1 + t; the rays of one direction d meet where d^T [t]x R d = 0
+        const Matx33d R = R2 * R1.t();
+        const Vec3d t = t2 - R * t1;
+        const Matx33d tx(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0);
+        const Matx33d E = tx * R, S = 0.5 * (E + E.t());
+        for (int attempt = 0; attempt < 20; attempt++)
+        {
+            const double x = (rng.uniform(40.0, 600.0) - K(0, 2)) / K(0, 0);
+            const double qa = S(1, 1), qb = 2 * (S(0, 1) * x + S(1, 2)), qc = S(0, 0) * x * x + 2 * S(0, 2) * x + S(2, 2);
+            const double disc = qb * qb - 4 * qa * qc;
+            if (!(disc >= 0) || std::abs(qa) < 1e-12)
+                continue;
+            const double y = (-qb + (rng.uniform(0, 2) ? 1 : -1) * std::sqrt(disc)) / (2 * qa);
+            const Vec3d d(x, y, 1);
+            // lambda d and mu d are the same point: mu d - lambda R d = t (least squares on 3 equations)
+            const Matx32d A(d[0], -(R * d)[0], d[1], -(R * d)[1], d[2], -(R * d)[2]);
+            Vec2d mu_lambda;
+            solve(Mat(A), Mat(t), mu_lambda, DECOMP_SVD);
+            const double mu = mu_lambda[0], lambda = mu_lambda[1];
+            if (!(lambda > 0.5 && mu > 0.5))
+                continue;
+            const Vec3d D = R1.t() * (lambda * d - t1);
+            if (std::abs((D - Vec3d(tri[0])).dot(normal)) < minHeight * size || norm(D - Vec3d(tri[0])) > 3 * size)
+                continue;
+            out.object = tri;
+            out.object.push_back(Point3d(D));
+            projectPoints(out.object, Mat(R1), Mat(t1), K, noArray(), out.image);
+            bool inside = true;
+            for (const Point2d& p : out.image)
+                inside = inside && p.x > 0 && p.x < 640 && p.y > 0 && p.y < 480;
+            bool inFront = true;
+            for (const Point3d& p : out.object)
+                inFront = inFront && (R1 * Vec3d(p) + t1)[2] > 0 && (R2 * Vec3d(p) + t2)[2] > 0;
+            if (!inside || !inFront)
+                continue;
+            out.R[0] = R1;
+            out.t[0] = t1;
+            out.R[1] = R2;
+            out.t[1] = t2;
+            return true;
+        }
+    }
+    return false;
 }
 
 }  // namespace p4p_configurations

@@ -16,12 +16,15 @@ set(POLY4_SOURCES
   src/estimator/msac_score.cpp
   src/estimator/ransac.cpp
   src/estimator/solver_family.cpp
+  src/estimator/p3p_seeds.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp
   src/solvers/gao_tang/parameters.cpp
   src/solvers/gao_tang/subresultant.cpp
   src/solvers/gao_tang/tuples.cpp
+  src/solvers/gao_tang/p3p.cpp
+  src/solvers/polynomial_roots.cpp
   src/batch/dispatch.cpp
   src/batch/kernels_scalar.cpp
   src/geometry/camera_model.cpp

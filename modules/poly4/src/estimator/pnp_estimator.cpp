@@ -60,9 +60,14 @@ SeedBatch PnPEstimator::generate(const Scratch<Vec4i>& subsets, int S, int polis
 void PnPEstimator::scoreSeeds(const SeedBatch& batch, int begin, int end, int rankingPoints,
                               Scratch<ScoredPose>& out) const
 {
+    scorePoses(batch.poses(begin, end), rankingPoints, out);
+}
+
+void PnPEstimator::scorePoses(const Scratch<PoseCandidate>& poses, int rankingPoints, Scratch<ScoredPose>& out) const
+{
     const int nr = static_cast<int>(reliable_.size());
     const int step = (nr + rankingPoints - 1) / rankingPoints;
-    for (const PoseCandidate& c : batch.poses(begin, end))
+    for (const PoseCandidate& c : poses)
     {
         double cost = 0;
         int behind = 0;

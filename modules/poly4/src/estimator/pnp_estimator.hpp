@@ -59,6 +59,8 @@ public:
     their squared reprojection error in undistorted pixels over at most `rankingPoints` evenly spaced
     reliable points; a pose that puts a point behind the camera ranks after every pose that does not. */
     void scoreSeeds(const SeedBatch& batch, int begin, int end, int rankingPoints, Scratch<ScoredPose>& out) const;
+    //! the same score for poses from elsewhere
+    void scorePoses(const Scratch<PoseCandidate>& poses, int rankingPoints, Scratch<ScoredPose>& out) const;
 
     /** The indices of the points in front of the camera whose squared reprojection error (pixels, the
     full camera model, as cv::solvePnPRansac measures it) is below threshold2, and those errors; with

@@ -8,11 +8,14 @@
 //  - stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
 //    4-point problem) are polished and their best seeds refined.
 // Stages 2 and 3 run for n <= kRetryMaxPoints. Seeds close to a minimum already found are skipped.
+// solvePnPGeneric on 4 points then refines the plausible P3P solutions of two triangles: where P4P has
+// several exact poses the quadrics hold one of them, and every one is a P3P solution of each triangle.
 // For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
 #include "precomp.hpp"
 
 #include <climits>
 
+#include "estimator/p3p_seeds.hpp"
 #include "estimator/seed_search.hpp"
 #include "estimator/seed_subsets.hpp"
 #include "geometry/rotation.hpp"
@@ -41,6 +44,16 @@ const double kStraddleDepth = 1e-2;
 const int kStraddleMinPoints = 6;
 const int kRefinedCandidates = 4;  // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
 const size_t kArenaBytes = 6144;
+// solvePnPGeneric's P3P seeds come from this many triangles of the subset (one holds every exact pose;
+// a second covers the poses the first's quartic loses to rounding, as on Table 1 of Gao & Tang)
+const int kP3PTriangles = 2;
+// Two exact poses can lie closer than kSeedTolerance (near where they coalesce): a P3P seed that fits
+// every point to kExactSeedPixels (RMS) is skipped only when it is kP3PSeedTolerance close to a start
+// or a minimum
+const double kExactSeedPixels = 1e-6;
+const double kP3PSeedTolerance = 1e-4;
+// P3P seeds are refined when their RMS error is within this factor of solvePnPGeneric's plausibility bound
+const double kP3PSeedSlack = 1.5;
 
 RefineSettings searchRefineSettings()
 {
@@ -69,10 +82,11 @@ public:
     void staged(const Scratch<Vec4i>& subsets);
 
 private:
+    void p3pPass(const Scratch<Vec4i>& subsets);
     void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr);
-    void refineBest(Scratch<ScoredPose>& candidates, int toRefine);
+    void refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance = kSeedTolerance);
     void refineMirrors(size_t firstNew);
-    bool seen(const ScoredPose& c) const;
+    bool seen(const ScoredPose& c, double seedTolerance) const;
     //! the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
     double bestSigma() const;
 
@@ -118,18 +132,18 @@ void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* r
 }
 
 // a seed close to one refined before, or to a minimum found, leads to that minimum again
-bool SeedSearch::seen(const ScoredPose& c) const
+bool SeedSearch::seen(const ScoredPose& c, double seedTolerance) const
 {
     bool close = false;
     for (const ScoredPose& s : started_)
-        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), kSeedTolerance);
+        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), seedTolerance);
     for (const Poly4Solution& s : solutions_)
-        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), kSeedTolerance);
+        close = close || samePose(s.R, s.t, c.R, c.t, problem_.objectScale(), seedTolerance);
     return close;
 }
 
 // refine the best distinct candidates not refined yet, then (planar) the mirror of every new minimum
-void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine)
+void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance)
 {
     std::sort(candidates.begin(), candidates.end(), [](const ScoredPose& a, const ScoredPose& b) { return a.cost < b.cost; });
     int refined = 0;
@@ -138,7 +152,7 @@ void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine)
     {
         if (refined >= toRefine)
             break;
-        if (seen(c))
+        if (seen(c, seedTolerance))
             continue;
         started_.push_back(c);
         refined++;
@@ -232,6 +246,42 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         problem_.scoreSeeds(second, 0, maxSolutions_ > 1 ? all : kSecondPassPoses, kRankingPoints, candidates);
         refineBest(candidates, std::max(kRefinedCandidates, wanted));
     }
+    if (n == 4 && !planar && maxSolutions_ > 1)
+        p3pPass(subsets);
+}
+
+// solvePnPGeneric: the P3P solutions of the subsets' triangles, which hold every exact pose of a
+// configuration with several (the quadrics hold one). They complete the minima the solver family's
+// seeds found; where those found none (degenerate data for the family) they add none either.
+void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets)
+{
+    if (solutions_.empty())
+        return;
+    Scratch<PoseCandidate> poses(arena_);
+    for (const Vec4i& s : subsets)
+        p3pSeeds(problem_, s, kP3PTriangles, poses);
+    Scratch<ScoredPose> candidates(arena_);
+    problem_.scorePoses(poses, kRankingPoints, candidates);
+    // only seeds that could refine to a plausible minimum (keepPlausible's bound on the RMS error,
+    // with room for the refinement's gain) are worth a refinement
+    double best = HUGE_VAL;
+    for (const Poly4Solution& s : solutions_)
+        best = std::min(best, s.rms);
+    const CameraModel& cam = problem_.camera();
+    const double plausible = kP3PSeedSlack * (2 * best + 1e-3 * 0.5 * (cam.fx + cam.fy));
+    const double bound = plausible * plausible * 2 * problem_.size();
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [bound](const ScoredPose& c) { return !(c.cost <= bound); }),
+                     candidates.end());
+    // the seeds that fit the image to kExactSeedPixels first, each unless within kP3PSeedTolerance of a
+    // start or a minimum; then the others, each unless within kSeedTolerance
+    const double exact = kExactSeedPixels * kExactSeedPixels * 2 * problem_.size();
+    Scratch<ScoredPose> exactSeeds(arena_);
+    for (const ScoredPose& c : candidates)
+        if (c.cost <= exact)
+            exactSeeds.push_back(c);
+    refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kP3PSeedTolerance);
+    refineBest(candidates, static_cast<int>(candidates.size()));
 }
 
 // the seed subsets of the reliable points (indices into all points), without coincident points
