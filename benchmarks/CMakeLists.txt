@@ -9,3 +9,7 @@ target_link_libraries(poly4_accuracy_table PRIVATE opencv_poly4)
 add_executable(poly4_ransac_study ransac_study.cpp)
 target_include_directories(poly4_ransac_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_link_libraries(poly4_ransac_study PRIVATE opencv_poly4)
+
+# the experiments of Gao & Tang (§3.2: experiment 1, Table 2) for both P4P solvers
+add_executable(poly4_gao_tang_experiments gao_tang_experiments.cpp)
+target_link_libraries(poly4_gao_tang_experiments PRIVATE opencv_poly4)

@@ -52,6 +52,7 @@ double percentile(std::vector<double> v, double q)
 std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, unsigned long long seed)
 {
     std::vector<MethodStats> methods = {{"POLY4", poly4::SOLVEPNP_POLY4, {}, {}, 0},
+                                        {"GAO_TANG", poly4::SOLVEPNP_GAO_TANG, {}, {}, 0},
                                         {"AP3P", SOLVEPNP_AP3P, {}, {}, 0},
                                         {"SQPNP", SOLVEPNP_SQPNP, {}, {}, 0},
                                         {"EPNP", SOLVEPNP_EPNP, {}, {}, 0}};

@@ -26,7 +26,7 @@ struct MethodStats
 
 /** Runs `cases` random cases: f = 800 px, cx = 320, cy = 240, a uniformly random rotation, the object
 centre at depth 4-8 (15-40 for the far tag) and inside the field of view, Gaussian pixel noise of
-`noisePx`. Methods: POLY4, AP3P, SQPNP, EPNP and, for planar scenes, IPPE (and IPPE_SQUARE for the
+`noisePx`. Methods: POLY4, GAO_TANG, AP3P, SQPNP, EPNP and, for planar scenes, IPPE (and IPPE_SQUARE for the
 tags). The same cases for every
 method (one RNG seeded by `seed`). */
 std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, unsigned long long seed);

@@ -23,6 +23,8 @@ TEST_P(Poly4_NoiseComparison, no_worse_than_the_best_peer)
     double bestMed = DBL_MAX, bestP90 = DBL_MAX, bestRot = DBL_MAX;
     for (size_t m = 1; m < stats.size(); m++)
     {
+        if (stats[m].flag == poly4::SOLVEPNP_GAO_TANG)
+            continue;  // the module's second solver, not a peer (poly4_accuracy_table prints it)
         bestMed = std::min(bestMed, percentile(stats[m].rms, 0.5));
         bestP90 = std::min(bestP90, percentile(stats[m].rms, 0.9));
         bestRot = std::min(bestRot, percentile(stats[m].rotation, 0.5));

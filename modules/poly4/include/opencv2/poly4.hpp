@@ -34,6 +34,10 @@ How a pose is computed for SOLVEPNP_POLY4:
 With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
 step 4, ranked on up to 64 of the points and refined on all of them.
 
+SOLVEPNP_GAO_TANG replaces steps 2 and 3's formula by Gao and Tang's (gao_tang.hpp): for each choice
+of the normalizing point C, the rational formula's distances, ranked by the residual of system (1);
+the rest is the same (stage 5 has no other root combinations to try: the formula has one solution).
+
 cv::solvePnP cannot be given a new flag from outside (its dispatcher rejects unknown flags), so this
 module has its own functions with the same signatures: SOLVEPNP_POLY4 is solved here and every other
 flag is passed to OpenCV unchanged (results and errors are then OpenCV's own).
@@ -72,7 +76,7 @@ enum RefineLoss
 @param rvec output rotation vector (Rodrigues); 3x1 CV_64F unless a float output was preallocated.
 @param tvec output translation vector, the same conventions.
 @param useExtrinsicGuess for SOLVEPNP_POLY4: refine from the given rvec, tvec instead of solving.
-@param flags SOLVEPNP_POLY4, or any cv::SolvePnPMethod (forwarded to cv::solvePnP).
+@param flags SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG, or any cv::SolvePnPMethod (forwarded to cv::solvePnP).
 
 For SOLVEPNP_POLY4 it needs N >= 4 and returns false, leaving rvec and tvec unchanged, for degenerate
 data: collinear or (N = 4) coincident object points, rays nearly orthogonal to every choice of L_3, or
@@ -87,10 +91,14 @@ CV_EXPORTS_W bool solvePnP(InputArray objectPoints, InputArray imagePoints, Inpu
 
 /** @brief All plausible poses; a drop-in for cv::solvePnPGeneric.
 
-For SOLVEPNP_POLY4 it returns the distinct refined solutions whose RMS reprojection error is at most
-twice the best plus 0.1% of the mean focal length (in pixels) - for instance both poses of a planar
-square seen nearly head-on - sorted by ascending RMS reprojection error; 0 for degenerate data (see
-solvePnP). It returns 0 exactly where solvePnP returns false (where one search finds no pose, the
+For SOLVEPNP_POLY4 and SOLVEPNP_GAO_TANG it returns the distinct refined solutions whose RMS
+reprojection error is at most twice the best plus 0.1% of the mean focal length (in pixels) - for
+instance both poses of a planar square seen nearly head-on - sorted by ascending RMS reprojection
+error; 0 for degenerate data (see solvePnP). For four non-planar points, once the seeds found a
+minimum, the P3P solutions of two of their triangles that fit within three halves of that bound are
+refined too: where P4P has several exact poses (up to four, Gao and Tang's Table 1) the quadrics of
+Lehavi-Osserman and the formula of Gao-Tang give one, and every one is a P3P solution of each
+triangle, so that all of them are returned. It returns 0 exactly where solvePnP returns false (where one search finds no pose, the
 other runs too). Outputs follow cv::solvePnPGeneric: rvecs/tvecs get one 3x1 vector per solution (CV_64F
 unless the caller fixed the type), reprojectionError one RMS value per solution.
 */
@@ -149,8 +157,9 @@ The same arguments, defaults and outputs as cv::solvePnPRansac: inliers gets the
 whose reprojection error at the returned pose is below reprojectionError, as an Nx1 CV_32S array (and
 of the points more than 63 degrees off axis whose error is within three standard deviations of their
 predicted position: there a tiny change of the pose moves the image by many pixels).
-With flags = SOLVEPNP_POLY4 the POLY4 RANSAC runs (RansacParams with the threshold, confidence and
-iterationsCount given here, which is an upper bound on the hypotheses: adaptive termination stops
+With flags = SOLVEPNP_POLY4 (or SOLVEPNP_GAO_TANG, seeds from its formula; the residual of (1) takes
+the place of that of (4), on the same scale) the POLY4 RANSAC runs (RansacParams with the threshold,
+confidence and iterationsCount given here, which is an upper bound on the hypotheses: adaptive termination stops
 earlier); any other flag calls cv::solvePnPRansac unchanged. With useExtrinsicGuess the given pose is
 scored as the first hypothesis. Returns false (outputs untouched) when no hypothesis has 4 inliers or
 more. Bad input raises cv::Exception: the solvePnP checks, iterationsCount <= 0, reprojectionError
