@@ -16,6 +16,7 @@ add_executable(opencv_poly4_test
   test_square_tag.cpp
   test_gao_tang.cpp
   test_multiple_poses.cpp
+  test_peer_accuracy.cpp
   noise_study.cpp
 )
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)

@@ -62,10 +62,15 @@ Problem problem(FuzzInput& in)
     return p;
 }
 
+bool isModuleFlag(int flag)
+{
+    return flag == cv::poly4::SOLVEPNP_POLY4 || flag == cv::poly4::SOLVEPNP_GAO_TANG;
+}
+
 int flagOf(FuzzInput& in)
 {
     static const int flags[] = {cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4,
-                                cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4,
+                                cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_GAO_TANG,
                                 cv::SOLVEPNP_ITERATIVE, cv::SOLVEPNP_EPNP, cv::SOLVEPNP_P3P, cv::SOLVEPNP_AP3P,
                                 cv::SOLVEPNP_SQPNP, cv::SOLVEPNP_IPPE, cv::SOLVEPNP_IPPE_SQUARE, 77, -1};
     return flags[in.pick(sizeof(flags) / sizeof(flags[0]))];
@@ -132,11 +137,11 @@ void fuzzSolvePnP(FuzzInput& in, const Problem& p)
     cv::Mat rvec = poseVector(layout, in.vec3());
     cv::Mat tvec = poseVector(layout, in.vec3() + cv::Vec3d(0, 0, 1));
     const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, guess, flag);
-    if (ok && flag == cv::poly4::SOLVEPNP_POLY4)
+    if (ok && isModuleFlag(flag))
     {
-        require(finite(rvec) && finite(tvec), "solvePnP(POLY4) returned true with a non-finite pose");
+        require(finite(rvec) && finite(tvec), "solvePnP (module flag) returned true with a non-finite pose");
         if (!guess)
-            require(inFront(p, rvec, tvec), "solvePnP(POLY4) returned a pose with a point behind the camera");
+            require(inFront(p, rvec, tvec), "solvePnP (module flag) returned a pose with a point behind the camera");
     }
 }
 
@@ -156,7 +161,7 @@ void fuzzGeneric(FuzzInput& in, const Problem& p)
     cv::Mat errors;
     const int n = cv::poly4::solvePnPGeneric(p.object, p.image, p.K, p.dist, rvecs, tvecs, false, flag, cv::noArray(),
                                             cv::noArray(), errors);
-    if (flag != cv::poly4::SOLVEPNP_POLY4)
+    if (!isModuleFlag(flag))
         return;
     require(n >= 0 && n <= 4 && (int)rvecs.size() == n && (int)tvecs.size() == n, "Generic's count");
     std::vector<double> e;
@@ -187,7 +192,7 @@ void fuzzGeneric(FuzzInput& in, const Problem& p)
         }
     }
     cv::Mat rvec, tvec;
-    const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, false, cv::poly4::SOLVEPNP_POLY4);
+    const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, false, flag);
     require(ok == (n > 0), "solvePnP and solvePnPGeneric disagree on whether a pose exists");
 }
 
@@ -239,7 +244,7 @@ void fuzzRansac(FuzzInput& in, const Problem& p)
         const double confidence = in.pick(8) == 7 ? in.number() : 0.99;
         ok = cv::poly4::solvePnPRansac(p.object, p.image, p.K, p.dist, rvec, tvec, false, iterations, threshold, confidence,
                                        inliers, flag);
-        if (flag != cv::poly4::SOLVEPNP_POLY4)
+        if (!isModuleFlag(flag))
             return;
     }
     else
@@ -259,8 +264,8 @@ void fuzzRansac(FuzzInput& in, const Problem& p)
     }
     if (ok)
     {
-        require(finite(rvec) && finite(tvec), "solvePnPRansac(POLY4) returned true with a non-finite pose");
-        require(inliers.rows >= 4, "solvePnPRansac(POLY4) returned true with fewer than 4 inliers");
+        require(finite(rvec) && finite(tvec), "solvePnPRansac (module flag) returned true with a non-finite pose");
+        require(inliers.rows >= 4, "solvePnPRansac (module flag) returned true with fewer than 4 inliers");
         checkInliers(inliers, p.count);
     }
 }

@@ -7,9 +7,12 @@
 //    degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined;
 //  - stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
 //    4-point problem) are polished and their best seeds refined.
+//  - stage 4, four points: the P3P solutions of two triangles of the subset, every plausible one in
+//    solvePnPGeneric (non-planar objects) and above kRetrySigma; above kP3PBetterSigma those that
+//    already fit better than the best minimum. Where P4P has several exact poses the quadrics hold
+//    one of them, and every one is a P3P solution of each triangle; under noise the P3P seeds reach
+//    minima that the seeds of the solver family miss (doc/benchmarks.md).
 // Stages 2 and 3 run for n <= kRetryMaxPoints. Seeds close to a minimum already found are skipped.
-// solvePnPGeneric on 4 points then refines the plausible P3P solutions of two triangles: where P4P has
-// several exact poses the quadrics hold one of them, and every one is a P3P solution of each triangle.
 // For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
 #include "precomp.hpp"
 
@@ -54,6 +57,13 @@ const double kExactSeedPixels = 1e-6;
 const double kP3PSeedTolerance = 1e-4;
 // P3P seeds are refined when their RMS error is within this factor of solvePnPGeneric's plausibility bound
 const double kP3PSeedSlack = 1.5;
+// solvePnP on four points also tries the P3P seeds that fit better than its best minimum when the
+// noise that minimum implies is above this (pixels); the plausible ones above kRetrySigma
+const double kP3PBetterSigma = 0.5;
+// beyond this many times its size, an object's view is nearly affine and its flipped (Necker) pose a
+// near minimum: stage 2 runs for any number of points
+const double kDistantObject = 300;
+const double kMinRelativeDepth = 1e-6;
 
 RefineSettings searchRefineSettings()
 {
@@ -63,6 +73,7 @@ RefineSettings searchRefineSettings()
     // a step that lowers the squared error by less than 1e-6 of its value before the step ends the
     // run: such a step moved the reprojections by about 1e-3 of the RMS error
     refine.relativeCostTolerance = 1e-6;
+    refine.continueShortStops = true;
     return refine;
 }
 
@@ -82,13 +93,15 @@ public:
     void staged(const Scratch<Vec4i>& subsets);
 
 private:
-    void p3pPass(const Scratch<Vec4i>& subsets);
+    void p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter);
     void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr);
     void refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance = kSeedTolerance);
     void refineMirrors(size_t firstNew);
     bool seen(const ScoredPose& c, double seedTolerance) const;
     //! the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
     double bestSigma() const;
+    //! a minimum found puts the object further than kDistantObject times its size
+    bool distant() const;
 
     const PnPEstimator& problem_;
     const int maxSolutions_;
@@ -112,14 +125,19 @@ void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* r
         err = *refinedError;
     else
         problem_.refine(sol.R, sol.t, refine_, &err);  // (its own final cost: one evaluation fewer)
-    bool inFront = true;
-    if (std::isfinite(err))
-        for (int i = 0; i < n && inFront; i++)
-            inFront = sol.R(2, 0) * P[i][0] + sol.R(2, 1) * P[i][1] + sol.R(2, 2) * P[i][2] + sol.t[2] > 0;
-    else
-        err = problem_.squaredError(sol.R, sol.t, &inFront);
+    if (!std::isfinite(err))
+        err = problem_.squaredError(sol.R, sol.t);
+    // every point in front of the camera by more than kMinRelativeDepth of the deepest one: a point on
+    // the camera plane to rounding is none (a float output could put it behind)
+    double nearest = HUGE_VAL, deepest = 0;
+    for (int i = 0; i < n; i++)
+    {
+        const double z = sol.R(2, 0) * P[i][0] + sol.R(2, 1) * P[i][1] + sol.R(2, 2) * P[i][2] + sol.t[2];
+        nearest = std::min(nearest, z);
+        deepest = std::max(deepest, z);
+    }
     sol.rms = std::sqrt(err / (2 * n));
-    if (!inFront || !std::isfinite(sol.rms))
+    if (!(nearest > kMinRelativeDepth * deepest) || !std::isfinite(sol.rms))
         return;
     for (Poly4Solution& s : solutions_)
         if (samePose(s.R, s.t, sol.R, sol.t, problem_.objectScale()))
@@ -199,6 +217,14 @@ void SeedSearch::refineMirrors(size_t firstNew)
     }
 }
 
+bool SeedSearch::distant() const
+{
+    for (const Poly4Solution& s : solutions_)
+        if (std::sqrt(s.t.dot(s.t)) > kDistantObject * problem_.objectScale())
+            return true;
+    return false;
+}
+
 double SeedSearch::bestSigma() const
 {
     double best = HUGE_VAL;
@@ -231,9 +257,12 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
     candidates.reserve(first.size());
     problem_.scoreSeeds(first, 0, firstPoses, kRankingPoints, candidates);
     refineBest(candidates, wanted);
-    // more points pin the pose down: the retries are for the few-point ambiguities
+    // more points pin the pose down: the retries are for the few-point ambiguities; and, whatever the
+    // fit, for nearly collinear points (their minima crowd along the near-line) and for distant
+    // objects of any size (the flipped, Necker, minimum of a nearly affine view)
     const bool retry = n <= kRetryMaxPoints;
-    if (retry && !(bestSigma() <= kRetrySigma) && wanted < kRefinedCandidates)
+    const bool crowded = problem_.shape().nearlyCollinear;
+    if (((retry && (!(bestSigma() <= kRetrySigma) || crowded)) || distant()) && wanted < kRefinedCandidates)
     {
         problem_.scoreSeeds(first, firstPoses, all, kRankingPoints, candidates);  // the rest of stage 1's
         refineBest(candidates, kRefinedCandidates - wanted);
@@ -246,14 +275,23 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         problem_.scoreSeeds(second, 0, maxSolutions_ > 1 ? all : kSecondPassPoses, kRankingPoints, candidates);
         refineBest(candidates, std::max(kRefinedCandidates, wanted));
     }
-    if (n == 4 && !planar && maxSolutions_ > 1)
-        p3pPass(subsets);
+    // four points: the P3P seeds of p3pPass, every plausible one in solvePnPGeneric (non-planar: the
+    // exact poses of a configuration with several), where the fit is poor and for nearly collinear
+    // points (minima crowd along the near-line); where the fit is fair, the ones that fit better than
+    // the best minimum already (they can only descend to a lower one)
+    if (n != 4)
+        return;
+    if ((maxSolutions_ > 1 && !planar) || !(bestSigma() <= kRetrySigma) || crowded)
+        p3pPass(subsets, false);
+    else if (!(bestSigma() <= kP3PBetterSigma))
+        p3pPass(subsets, true);
 }
 
-// solvePnPGeneric: the P3P solutions of the subsets' triangles, which hold every exact pose of a
-// configuration with several (the quadrics hold one). They complete the minima the solver family's
-// seeds found; where those found none (degenerate data for the family) they add none either.
-void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets)
+// Stage 4: the P3P solutions of the subsets' triangles, which hold every exact pose of a configuration
+// with several (the quadrics hold one), refined when plausible or (onlyBetter) when they fit better
+// than the best minimum found. They complete the minima the solver family's seeds found; where those
+// found none (degenerate data for the family) they add none either.
+void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
 {
     if (solutions_.empty())
         return;
@@ -269,16 +307,17 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets)
         best = std::min(best, s.rms);
     const CameraModel& cam = problem_.camera();
     const double plausible = kP3PSeedSlack * (2 * best + 1e-3 * 0.5 * (cam.fx + cam.fy));
-    const double bound = plausible * plausible * 2 * problem_.size();
+    const double bound = onlyBetter ? best * best * 2 * problem_.size() : plausible * plausible * 2 * problem_.size();
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                     [bound](const ScoredPose& c) { return !(c.cost <= bound); }),
                      candidates.end());
-    // the seeds that fit the image to kExactSeedPixels first, each unless within kP3PSeedTolerance of a
-    // start or a minimum; then the others, each unless within kSeedTolerance
-    const double exact = kExactSeedPixels * kExactSeedPixels * 2 * problem_.size();
+    // the seeds that fit the image to kExactSeedPixels, or better than the best minimum (LM only
+    // descends: from there it cannot reach a known minimum), first, each unless within
+    // kP3PSeedTolerance of a start or a minimum; then the others, each unless within kSeedTolerance
+    const double exact = std::max(kExactSeedPixels * kExactSeedPixels, best * best) * 2 * problem_.size();
     Scratch<ScoredPose> exactSeeds(arena_);
     for (const ScoredPose& c : candidates)
-        if (c.cost <= exact)
+        if (c.cost < exact)
             exactSeeds.push_back(c);
     refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kP3PSeedTolerance);
     refineBest(candidates, static_cast<int>(candidates.size()));

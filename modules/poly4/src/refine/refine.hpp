@@ -15,6 +15,10 @@ struct RefineSettings
     //! also stop when a step changes the squared error by less than this fraction of its value before
     //! the step (ceres::Solver::Options::function_tolerance's meaning; 0: off)
     double relativeCostTolerance = 0;
+    //! trivial loss: where relativeCostTolerance or maxIterations ended the run but a Gauss-Newton
+    //! step would still lower the squared error by more than 1e-3 of it (a crawl along a narrow
+    //! valley, as for nearly collinear points), go on without the cost stop for up to 100 iterations
+    bool continueShortStops = false;
     int loss = 0;                       //!< a cv::poly4::RefineLoss
     double lossScale = 1.0;             //!< pixels
     //! if set (trivial loss only): the refinement stops as soon as it is at a pose (R, t), of this sum

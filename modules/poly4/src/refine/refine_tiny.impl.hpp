@@ -397,6 +397,26 @@ using PoseSolver = ceres::TinySolver<PoseReprojection<NR>, NormalEquationsSchur>
 // Beyond that, a solver per call.
 const int kPooledSolverPoints = 16384;
 
+// RefineSettings::continueShortStops: the gain that marks a stop as short, and the iterations after it
+const double kShortStop = 1e-3;
+const int kContinuationIterations = 100;
+
+// The decrease of the squared error that a Gauss-Newton step from x predicts: g^T (J^T J)^-1 g with
+// g = J^T r (0 where J^T J is singular)
+template <int NR>
+double gaussNewtonDecrement(const PoseReprojection<NR>& f, const Eigen::Matrix<double, 6, 1>& x)
+{
+    Eigen::Matrix<double, NR, 1> r(f.NumResiduals());
+    Eigen::Matrix<double, NR, 6> J(f.NumResiduals(), 6);
+    f(x.data(), r.data(), J.data());
+    const Eigen::Matrix<double, 6, 6> N = J.transpose() * J;
+    const Eigen::Matrix<double, 6, 1> g = J.transpose() * r;
+    NormalEquationsSchur solver;
+    solver.compute(N);
+    const double d = g.dot(solver.solve(g));
+    return std::isfinite(d) ? d : 0.0;
+}
+
 template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s,
                double* squaredError, bool* stopped)
@@ -434,18 +454,33 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
         f.stopped = &stoppedAt;
     }
     solver.Solve(f, &x);
+    int iterations = solver.summary.iterations;
+    // a stop by the relative cost change or the iteration count where a Gauss-Newton step would still
+    // gain more than kShortStop of the cost: the run crawled along a narrow valley (nearly collinear
+    // points); it goes on without the cost stop (TinySolver starts again with a fresh trust region)
+    const bool shortStop = solver.summary.status == PoseSolver<NR>::COST_CHANGE_TOO_SMALL ||
+                           solver.summary.status == PoseSolver<NR>::HIT_MAX_ITERATIONS;
+    if (s.continueShortStops && !stoppedAt && shortStop && x.allFinite() &&
+        gaussNewtonDecrement(f, x) > kShortStop * 2 * solver.summary.final_cost)
+    {
+        f.relativeCostTolerance = 0;
+        solver.options.function_tolerance = 0;
+        solver.options.max_num_iterations = kContinuationIterations + 1;
+        solver.Solve(f, &x);
+        iterations += solver.summary.iterations;
+    }
     if (stopped)
         *stopped = stoppedAt;
     if (squaredError)  // TinySolver's cost is half the squared residual norm, at the x it returns
         *squaredError = x.allFinite() ? 2 * solver.summary.final_cost : std::numeric_limits<double>::quiet_NaN();
     if (!x.allFinite())
-        return solver.summary.iterations;
+        return iterations;
     double C[3][3];
     PoseReprojection<NR>::cayley(x.data(), C);
     const Matx33d E(&C[0][0]);
     R = E * f.R0;
     t = Vec3d(x[3], x[4], x[5]);
-    return solver.summary.iterations;
+    return iterations;
 }
 
 }  // namespace
