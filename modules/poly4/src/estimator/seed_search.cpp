@@ -268,7 +268,8 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         refineBest(candidates, kRefinedCandidates - wanted);
     }
     // (the Gao-Tang formula has no other root combinations to try)
-    if (retry && !(bestSigma() <= kDeepRetrySigma) && maxSolutionsPerTuple(problem_.family()) >= kSecondPassSolutions)
+    if (((retry && !(bestSigma() <= kDeepRetrySigma)) || distant()) &&
+        maxSolutionsPerTuple(problem_.family()) >= kSecondPassSolutions)
     {
         const SeedBatch second = problem_.generate(subsets, kSecondPassSolutions, kPolish);
         candidates.clear();
@@ -297,7 +298,7 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
         return;
     Scratch<PoseCandidate> poses(arena_);
     for (const Vec4i& s : subsets)
-        p3pSeeds(problem_, s, kP3PTriangles, poses);
+        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : kP3PTriangles, poses);
     Scratch<ScoredPose> candidates(arena_);
     problem_.scorePoses(poses, kRankingPoints, candidates);
     // only seeds that could refine to a plausible minimum (keepPlausible's bound on the RMS error,
@@ -362,7 +363,10 @@ Poly4Solutions solveSeedSearch(const PnPInput& in, SolverFamily family, int maxS
     PnPEstimator problem(in, family, &arena);
     if (problem.degenerate())
         return solutions;
-    SeedSearch search(problem, maxSolutions, solutions, &arena);
+    // four nearly collinear points: the search of solvePnPGeneric (every seed of stage 1) for solvePnP
+    // too, whose minima crowd along the near-line; the best is returned
+    const bool crowded = problem.size() == 4 && problem.shape().nearlyCollinear;
+    SeedSearch search(problem, crowded ? std::max(maxSolutions, kMaxGenericSolutions) : maxSolutions, solutions, &arena);
     if (guess)
         search.fromGuess(guess);
     else

@@ -11,7 +11,7 @@ namespace cv { namespace poly4 { namespace detail {
 namespace {
 
 // the squared ratio of the spreads below which a set counts as nearly collinear
-const double kNearlyCollinear = 1e-4;
+const double kNearlyCollinear = 1e-3;
 
 }  // namespace
 
@@ -39,7 +39,7 @@ ObjectShape objectShape(const Vec3d* P, int n)
     const double tr = sxx + syy + szz;
     const double m2 = sxx * syy - sxy * sxy + sxx * szz - sxz * sxz + syy * szz - syz * syz;  // principal 2x2 minors
     const double det = sxx * (syy * szz - syz * syz) - sxy * (sxy * szz - syz * sxz) + sxz * (sxy * syz - syy * sxz);
-    // w1 w2 <= m2 and w2 <= tr: w1 / w2 < 1e-4 when m2 < 1e-4 tr^2 (w0 <= w1 adds to m2 at most 2 w1 tr)
+    // w1 w2 <= m2 and w2 <= tr: w1 / w2 < 1e-3 when m2 < 1e-3 tr^2 (w0 <= w1 adds to m2 at most 2 w1 tr)
     shape.nearlyCollinear = m2 < kNearlyCollinear * tr * tr;
     if (4 * det > 1e-9 * tr * tr * tr)
     {

@@ -16,7 +16,7 @@ struct ObjectShape
     Vec3d centre;
     Vec3d normal, axis1, axis2;  // the best-fitting plane's normal and an orthonormal basis of it (set only when planar)
     bool collinear, planar;
-    //! the second spread axis under 1e-2 of the first (sqrt of the scatter's eigenvalue ratio): a
+    //! the second spread axis under 3% of the first (sqrt of the scatter's eigenvalue ratio): a
     //! rotation about the near-line is weakly determined, and local minima crowd along it
     bool nearlyCollinear;
 };
