@@ -30,7 +30,12 @@ How a pose is computed for SOLVEPNP_POLY4:
     model; for a planar object each refined pose also seeds its mirror image (the two-fold ambiguity);
  5. for n <= 6, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
     degrees of freedom left) is above 1 px, the other seeds are refined; above 2 px, the best 8 root
-    combinations of every tuple are tried: the local minima of few-point problems.
+    combinations of every tuple are tried: the local minima of few-point problems. The same runs for
+    objects further than 300 times their size (whose flipped, Necker, pose is a near minimum), and
+    the first for nearly collinear points. For 4 points the P3P solutions of two triangles are seeds
+    too: above 1 px (and for nearly collinear points) every plausible one, above 0.5 px those that
+    already fit better than the best minimum. A refinement that the cost-change rule or the
+    iteration count stopped where a Gauss-Newton step would still gain goes on.
 With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
 step 4, ranked on up to 64 of the points and refined on all of them.
 

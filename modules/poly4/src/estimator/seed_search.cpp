@@ -7,12 +7,14 @@
 //    degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined;
 //  - stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
 //    4-point problem) are polished and their best seeds refined.
-//  - stage 4, four points: the P3P solutions of two triangles of the subset, every plausible one in
-//    solvePnPGeneric (non-planar objects) and above kRetrySigma; above kP3PBetterSigma those that
-//    already fit better than the best minimum. Where P4P has several exact poses the quadrics hold
+//  - stage 4, four points: the P3P solutions of two triangles of the subset (all four for nearly
+//    collinear points), every plausible one in solvePnPGeneric (non-planar objects), above
+//    kRetrySigma and for nearly collinear points; above kP3PBetterSigma those that already fit
+//    better than the best minimum. Where P4P has several exact poses the quadrics hold
 //    one of them, and every one is a P3P solution of each triangle; under noise the P3P seeds reach
 //    minima that the seeds of the solver family miss (doc/benchmarks.md).
-// Stages 2 and 3 run for n <= kRetryMaxPoints. Seeds close to a minimum already found are skipped.
+// Stages 2 and 3 run for n <= kRetryMaxPoints, and for distant objects (kDistantObject) of any size;
+// stage 2 also for nearly collinear points. Seeds close to a minimum already found are skipped.
 // For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
 #include "precomp.hpp"
 

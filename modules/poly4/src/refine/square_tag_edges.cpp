@@ -24,8 +24,11 @@ const int kStepsPerRound = 2;      // Gauss-Newton steps per round
 
 double bilinear(const Mat& gray, double x, double y)
 {
+    // outside the image (NaN and positions beyond int included) before any conversion to int
+    if (!(x >= 0 && y >= 0 && x < gray.cols - 1 && y < gray.rows - 1))
+        return NAN;
     const int x0 = (int)std::floor(x), y0 = (int)std::floor(y);
-    if (x0 < 0 || y0 < 0 || x0 + 1 >= gray.cols || y0 + 1 >= gray.rows)
+    if (x0 + 1 >= gray.cols || y0 + 1 >= gray.rows)
         return NAN;
     const double fx = x - x0, fy = y - y0;
     const uchar* r0 = gray.ptr<uchar>(y0) + x0;
