@@ -116,10 +116,9 @@ TEST_P(Poly4_SolvePnPRansac_Outliers, success_rate)
     else if (rate <= 0.7)
     {
         // N = 50 at 70% leaves about 15 inliers; 1.1% of them fall beyond the 3 px threshold at 1 px of
-        // noise, and losing one of 13 planar points moves the pose past 1 degree in some scenes: even
-        // the true inliers alone miss in 1-2% of these scenes, and the RANSAC (which cannot know the
-        // inliers beyond its threshold) in 3.5% of the planar ones, with any seeds per family.
-        EXPECT_GE(success, n <= 50 && planar ? 0.95 : 0.97);
+        // noise, and even the true inliers alone, refined from the true pose, miss the 1 degree in
+        // 1-2% of the planar scenes (a limit of the data)
+        EXPECT_GE(success, 0.97);
     }
     // 80%: the rate is stated, not asserted (N = 50 leaves about 10 inliers)
 }

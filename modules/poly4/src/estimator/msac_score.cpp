@@ -49,13 +49,15 @@ MsacKernelArgs MsacScore::args(const Matx33d& R, const Vec3d& t) const
 }
 
 void MsacScore::inliers(const Matx33d& R, const Vec3d& t, std::vector<int>& out, std::vector<double>* errors,
-                        int maxCount) const
+                        int maxCount, double thresholdScale) const
 {
     const int n = static_cast<int>(X_.size()), chunk = 256;
+    const double threshold2 = threshold2_ * thresholdScale * thresholdScale;
     out.clear();
     if (errors)
         errors->clear();
     MsacKernelArgs a = args(R, t);
+    a.threshold2 = threshold2;
     double e2[chunk];
     a.errors2 = e2;
     const MsacKernel kernel = kernelsFor(n).msac;
@@ -65,7 +67,7 @@ void MsacScore::inliers(const Matx33d& R, const Vec3d& t, std::vector<int>& out,
         a.end = std::min(n, begin + chunk);
         kernel(a);
         for (int i = begin; i < a.end && static_cast<int>(out.size()) < maxCount; i++)
-            if (e2[i - begin] < threshold2_)
+            if (e2[i - begin] < threshold2)
             {
                 out.push_back(order_[i]);
                 if (errors)

@@ -25,10 +25,11 @@ public:
     double cost(const Matx33d& R, const Vec3d& t, double bound, int* inliers = nullptr) const;
 
     /** The points (indices of the estimator) whose squared undistorted-pixel error is below
-    threshold^2, in the random order, and their errors (pixels); the first maxCount of them. For an
-    undistorted camera these are the inliers as cv::solvePnPRansac measures them. */
+    threshold^2 (scaled by `thresholdScale`), in the random order, and their errors (pixels); the first
+    maxCount of them. For an undistorted camera and a scale of 1 these are the inliers as
+    cv::solvePnPRansac measures them. */
     void inliers(const Matx33d& R, const Vec3d& t, std::vector<int>& out, std::vector<double>* errors,
-                 int maxCount) const;
+                 int maxCount, double thresholdScale = 1.0) const;
 
 private:
     MsacKernelArgs args(const Matx33d& R, const Vec3d& t) const;

@@ -1,8 +1,8 @@
 // The RANSAC loop: families of seeds are drawn in batches (one batch-core call each), their
 // hypotheses scored by the truncated (MSAC) cost with early bail-out in a fixed random order of the
 // points; each new best is refined on its inliers (LO-RANSAC); the number of families still needed
-// follows the best inlier ratio. The final pose is refined on the inliers, then the inliers are
-// taken again at that pose.
+// follows the best inlier ratio. The best is refined once more on the inliers of twice the threshold
+// (kept when that lowers its cost), then on its inliers, then the inliers are taken again at that pose.
 #include "precomp.hpp"
 #include "estimator/ransac.hpp"
 #include "estimator/msac_score.hpp"
@@ -24,6 +24,12 @@ const int kLocalIterations = 5;
 // marginally better hypothesis (another all-inlier seed) gains nothing the final refinement would not
 const double kLocalGain = 1.05;
 const int kFinalRounds = 2;         // refine, take the inliers again, refine again
+// before those, a local refinement on the inliers of twice the threshold, kept where it lowers the
+// MSAC cost (the wide first step of the shrinking threshold of LO+, Lebeda, Matas and Chum 2012): with
+// few inliers the best hypothesis can leave a true inlier just beyond the threshold, and the pose
+// refined without it stays in that basin (the narrower steps of LO+ add nothing on the scenes of
+// doc/benchmarks.md)
+const double kWidenedThresholdScale = 2.0;
 const int kFinalFirstPoints = 1024; // the first final round refines on at most this many inliers
 const int kMinInliers = 4;
 // the final refinement leaves out inliers far beyond the noise level that the inliers' median error
@@ -86,10 +92,14 @@ private:
     //! the families of K seeds needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded(int K) const;
     void localOptimize();
-    //! the inliers of (R, t) and their errors (pixels), the first maxCount in the random order: by the
-    //! score kernel for an undistorted camera, with the full camera model otherwise
+    //! a local refinement of the best on the inliers of the widened threshold, kept when it lowers the
+    //! MSAC cost
+    void widenedRefinement();
+    //! the inliers of (R, t) at the threshold times thresholdScale and their errors (pixels), the
+    //! first maxCount in the random order: by the score kernel for an undistorted camera, with the full
+    //! camera model otherwise
     void inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>& used, std::vector<double>* errors,
-                   int maxCount) const;
+                   int maxCount, double thresholdScale = 1.0) const;
     //! adds to `inliers` the `candidates` (far off axis) within kGateSigmas of their predicted position
     void admitFarOffAxis(const Matx33d& R, const Vec3d& t, const std::vector<int>& candidates,
                          std::vector<int>& inliers) const;
@@ -195,12 +205,26 @@ void RansacDriver::refineOn(const std::vector<int>& used, Matx33d& R, Vec3d& t, 
 }
 
 void RansacDriver::inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>& used, std::vector<double>* errors,
-                             int maxCount) const
+                             int maxCount, double thresholdScale) const
 {
     if (problem_.camera().distorted)
-        problem_.inliers(R, t, thr2_, used, errors, order_.data(), maxCount);
+        problem_.inliers(R, t, thr2_ * thresholdScale * thresholdScale, used, errors, order_.data(), maxCount);
     else
-        score_.inliers(R, t, used, errors, maxCount);
+        score_.inliers(R, t, used, errors, maxCount, thresholdScale);
+}
+
+void RansacDriver::widenedRefinement()
+{
+    std::vector<int> used;
+    inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints, kWidenedThresholdScale);
+    if (static_cast<int>(used.size()) < 6)
+        return;
+    Matx33d R = best_.R;
+    Vec3d t = best_.t;
+    refineOn(used, R, t, false);
+    int inliers = 0;
+    const double cost = score_.cost(R, t, best_.cost, &inliers);
+    best_.improve(R, t, cost, inliers);
 }
 
 void RansacDriver::localOptimize()
@@ -227,6 +251,7 @@ bool RansacDriver::finish(RansacOutcome& out)
 {
     if (best_.cost == HUGE_VAL)
         return false;
+    widenedRefinement();
     Matx33d R = best_.R;
     Vec3d t = best_.t;
     std::vector<int> used;
