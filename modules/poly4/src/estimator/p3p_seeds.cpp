@@ -40,7 +40,7 @@ void p3pSeeds(const PnPEstimator& problem, const Vec4i& subset, int triangles, S
         {
             const Vec3d X[3] = {distances[s][0] * unit[0], distances[s][1] * unit[1], distances[s][2] * unit[2]};
             PoseCandidate c;
-            if (absoluteOrientationHorn(object, X, 3, c.R, c.t))
+            if (absoluteOrientationTriad(object, X, c.R, c.t))
                 out.push_back(c);
         }
     }

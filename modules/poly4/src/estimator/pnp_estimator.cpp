@@ -76,7 +76,8 @@ void PnPEstimator::scorePoses(const Scratch<PoseCandidate>& poses, int rankingPo
             const int i = reliable_[k];
             const Vec3d X = c.R * P_[i] + c.t;
             behind += X[2] > 0 ? 0 : 1;
-            const double dx = cam_.fx * (X[0] / X[2] - xy_[i][0]), dy = cam_.fy * (X[1] / X[2] - xy_[i][1]);
+            const double iz = 1.0 / X[2];
+            const double dx = cam_.fx * (X[0] * iz - xy_[i][0]), dy = cam_.fy * (X[1] * iz - xy_[i][1]);
             cost += dx * dx + dy * dy;
         }
         if (!std::isfinite(cost))

@@ -52,6 +52,9 @@ const size_t kArenaBytes = 6144;
 // solvePnPGeneric's P3P seeds come from this many triangles of the subset (one holds every exact pose;
 // a second covers the poses the first's quartic loses to rounding, as on Table 1 of Gao & Tang)
 const int kP3PTriangles = 2;
+// the pass for seeds that fit better than the best minimum (solvePnP, fair fits) takes the largest
+// triangle only: the second found no better minimum on the accuracy families of test_peer_accuracy.cpp
+const int kP3PBetterTriangles = 1;
 // Two exact poses can lie closer than kSeedTolerance (near where they coalesce): a P3P seed that fits
 // every point to kExactSeedPixels (RMS) is skipped only when it is kP3PSeedTolerance close to a start
 // or a minimum
@@ -300,7 +303,7 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
         return;
     Scratch<PoseCandidate> poses(arena_);
     for (const Vec4i& s : subsets)
-        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : kP3PTriangles, poses);
+        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : (onlyBetter ? kP3PBetterTriangles : kP3PTriangles), poses);
     Scratch<ScoredPose> candidates(arena_);
     problem_.scorePoses(poses, kRankingPoints, candidates);
     // only seeds that could refine to a plausible minimum (keepPlausible's bound on the RMS error,

@@ -68,7 +68,44 @@ bool nullVector(const double A[4][4], double q[4])
     return true;
 }
 
+// the columns of F: the unit edge a, the unit normal of (a, b), and their cross product; false when
+// (a, b) spans no plane
+bool triangleFrame(const Vec3d& a, const Vec3d& b, Matx33d& F)
+{
+    const Vec3d n = a.cross(b);
+    const double la = std::sqrt(a.dot(a)), ln = std::sqrt(n.dot(n));
+    if (!(ln > 1e-12 * la * std::sqrt(b.dot(b))) || !std::isfinite(ln))
+        return false;
+    const Vec3d e1 = a * (1.0 / la), e3 = n * (1.0 / ln), e2 = e3.cross(e1);
+    F = Matx33d(e1[0], e2[0], e3[0], e1[1], e2[1], e3[1], e1[2], e2[2], e3[2]);
+    return true;
+}
+
 }  // namespace
+
+bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Vec3d& t)
+{
+    // the longest edge of P first: the best conditioned frame
+    int k = 0;
+    double longest = -1;
+    for (int i = 0; i < 3; i++)
+    {
+        const Vec3d e = P[(i + 1) % 3] - P[i];
+        if (e.dot(e) > longest)
+        {
+            longest = e.dot(e);
+            k = i;
+        }
+    }
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    Matx33d Fp, Fx;
+    if (!triangleFrame(P[j] - P[k], P[l] - P[k], Fp) || !triangleFrame(X[j] - X[k], X[l] - X[k], Fx))
+        return false;
+    R = Fx * Fp.t();
+    const Vec3d pc = (P[0] + P[1] + P[2]) * (1.0 / 3), xc = (X[0] + X[1] + X[2]) * (1.0 / 3);
+    t = xc - R * pc;
+    return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
+}
 
 bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, Vec3d& t)
 {

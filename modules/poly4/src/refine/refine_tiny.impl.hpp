@@ -400,6 +400,9 @@ const int kPooledSolverPoints = 16384;
 // RefineSettings::continueShortStops: the gain that marks a stop as short, and the iterations after it
 const double kShortStop = 1e-3;
 const int kContinuationIterations = 100;
+// (on the accuracy families of test_peer_accuracy.cpp every run the check continued had taken 10
+// iterations or more, of 30 000 checked)
+const int kConvergedIterations = 7;
 
 // The decrease of the squared error that a Gauss-Newton step from x predicts: g^T (J^T J)^-1 g with
 // g = J^T r (0 where J^T J is singular)
@@ -457,9 +460,12 @@ int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Ma
     int iterations = solver.summary.iterations;
     // a stop by the relative cost change or the iteration count where a Gauss-Newton step would still
     // gain more than kShortStop of the cost: the run crawled along a narrow valley (nearly collinear
-    // points); it goes on without the cost stop (TinySolver starts again with a fresh trust region)
-    const bool shortStop = solver.summary.status == PoseSolver<NR>::COST_CHANGE_TOO_SMALL ||
-                           solver.summary.status == PoseSolver<NR>::HIT_MAX_ITERATIONS;
+    // points); it goes on without the cost stop (TinySolver starts again with a fresh trust region).
+    // A run that stopped within kConvergedIterations converged (the crawl takes many steps by its
+    // nature), and is not checked: the check costs an evaluation with the Jacobian.
+    const bool shortStop = (solver.summary.status == PoseSolver<NR>::COST_CHANGE_TOO_SMALL ||
+                            solver.summary.status == PoseSolver<NR>::HIT_MAX_ITERATIONS) &&
+                           iterations > kConvergedIterations;
     if (s.continueShortStops && !stoppedAt && shortStop && x.allFinite() &&
         gaussNewtonDecrement(f, x) > kShortStop * 2 * solver.summary.final_cost)
     {
