@@ -118,7 +118,7 @@ work without tuning; threshold, confidence and maxIterations mean what they mean
 
 The sampling follows §4 of Lehavi-Osserman: random 4-point seeds, 64 at a time through the batch core.
 A seed whose residual of equations (4) exceeds seedRejection * (threshold / f) * (depth / size) is
-dropped before any pose is computed (f the mean focal length in pixels, depth the seed's mean camera
+dropped before any pose is computed (f the mean focal length in pixels, depth the seed's RMS camera
 distance, size the RMS distance between its object points: the residual is dimensionless and scales
 with the angular error times depth over size). With seedsPerFamily > 1 each hypothesis comes from a
 *family* of seeds, a random triple of correspondences with that many random fourth ones; surviving

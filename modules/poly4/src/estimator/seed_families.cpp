@@ -9,8 +9,9 @@ namespace {
 
 const int kPolish = 2;  // Gauss-Newton steps of a seed's depths: the pose is refined later anyway
 
-// the RMS distance between four object points (the unit the residual of (4) is relative to)
-double rmsDistance(const double* q)
+// the mean squared distance between four object points (the square of the unit the residual of (4)
+// is relative to)
+double meanSquaredSpread(const double* q)
 {
     double sum = 0;
     for (int i = 0; i < 4; i++)
@@ -19,20 +20,29 @@ double rmsDistance(const double* q)
             const double dx = q[3 * i] - q[3 * j], dy = q[3 * i + 1] - q[3 * j + 1], dz = q[3 * i + 2] - q[3 * j + 2];
             sum += dx * dx + dy * dy + dz * dz;
         }
-    return std::sqrt(sum / 6);
+    return sum / 6;
 }
 
-double meanDistance(const double* X)
+// the mean squared distance of four camera points from the camera centre
+double meanSquaredDepth(const double* X)
 {
     double sum = 0;
-    for (int i = 0; i < 4; i++)
-        sum += std::sqrt(X[3 * i] * X[3 * i] + X[3 * i + 1] * X[3 * i + 1] + X[3 * i + 2] * X[3 * i + 2]);
+    for (int i = 0; i < 12; i++)
+        sum += X[i] * X[i];
     return sum / 4;
 }
 
 double length3(const double* x)
 {
     return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+}
+
+// a uniform index in [0, m) from the generator's next 32 bits, by a multiply and a shift (Lemire
+// 2019) instead of RNG::uniform's integer division: the sampling is a tenth of a RANSAC's time at
+// high outlier rates
+inline int uniformIndex(RNG& rng, int m)
+{
+    return static_cast<int>((static_cast<uint64>(static_cast<unsigned>(rng)) * static_cast<uint64>(m)) >> 32);
 }
 
 }  // namespace
@@ -52,7 +62,7 @@ void SeedFamilies::drawFamily(RNG& rng, int family)
     int count = 0;
     while (count < 3 + K_)
     {
-        const int c = rng.uniform(0, m);
+        const int c = uniformIndex(rng, m);
         bool fresh = true;
         for (int k = 0; k < count; k++)
             fresh = fresh && chosen[k] != c;
@@ -104,15 +114,20 @@ void SeedFamilies::solveSeeds(RNG& rng, int families)
     runSeedKernel(problem_.family(), args);
 }
 
-// the residual of (4) against what the threshold allows at this seed's depth over size
+// the residual of (4) against what the threshold allows at this seed's depth over size, compared in
+// squares (no root, no division per seed); the tolerance itself (for uniting) from the same squares
 int SeedFamilies::rejectSeeds()
 {
     int rejected = 0;
+    const double limit = settings_.rejection * settings_.angularTolerance, limit2 = limit * limit;
+    const bool uniting = settings_.uniting > 0 && K_ > 1;
     for (size_t s = 0; s < residuals_.size(); s++)
     {
-        tolerance_[s] = settings_.angularTolerance * meanDistance(&cameraPoints_[12 * s]) / rmsDistance(&objectQuads_[12 * s]);
-        if (valid_[s] && settings_.rejection > 0 && !(residuals_[s] <= settings_.rejection * tolerance_[s]))
+        const double depth2 = meanSquaredDepth(&cameraPoints_[12 * s]), size2 = meanSquaredSpread(&objectQuads_[12 * s]);
+        if (valid_[s] && settings_.rejection > 0 && !(residuals_[s] * residuals_[s] * size2 <= limit2 * depth2))
             valid_[s] = 0;
+        if (valid_[s] && uniting)
+            tolerance_[s] = settings_.angularTolerance * std::sqrt(depth2 / size2);
         rejected += valid_[s] ? 0 : 1;
     }
     return rejected;
@@ -154,6 +169,21 @@ void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out
     std::vector<int> members;
     for (int f = 0; f < families; f++)
     {
+        if (!(settings_.uniting > 0))
+        {
+            // no uniting: every surviving seed is its own hypothesis
+            for (int s = f * K_; s < (f + 1) * K_; s++)
+            {
+                members.assign(1, s);
+                Hypothesis h;
+                if (valid_[s] && unitedPose(members, h))
+                {
+                    out.push_back(h);
+                    counters.poses++;
+                }
+            }
+            continue;
+        }
         largestAgreement(f, members);
         Hypothesis h;
         if (!members.empty() && unitedPose(members, h))
