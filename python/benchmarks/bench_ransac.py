@@ -152,14 +152,14 @@ def ratios(table):
                 continue
             cv = [r for r in rows if not r["method"].startswith(("POLY4", "PoseLib")) and r["success"] >= ours["success"]]
             pl = [r for r in rows if r["method"].startswith("PoseLib")]
-            line = "N=%-6d out=%.0f%%: " % (n, o * 100)
+            parts = []
             if cv:
                 best = min(cv, key=lambda r: r["ms"])
-                line += "%.1fx the fastest OpenCV (%s)" % (best["ms"] / ours["ms"], best["method"])
+                parts.append("%.1fx the fastest OpenCV (%s)" % (best["ms"] / ours["ms"], best["method"]))
             if pl:
                 best = min(pl, key=lambda r: r["ms"])
-                line += ", %.1fx PoseLib (%s)" % (best["ms"] / ours["ms"], best["method"])
-            print(line)
+                parts.append("%.1fx PoseLib (%s)" % (best["ms"] / ours["ms"], best["method"]))
+            print("N=%-6d out=%.0f%%: %s" % (n, o * 100, ", ".join(parts)))
 
 
 def plot(table, path):
