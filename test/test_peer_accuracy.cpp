@@ -190,4 +190,28 @@ TEST(Poly4_PeerAccuracy, distant_objects_exact_where_a_peer_is)
     EXPECT_LE(missed, 0.001 * peerExact);
 }
 
+// A square-ish planar object seen nearly edge-on (its image a thin strip; case 1268 at 2 px of the
+// planar family above): the quadrics' seeds find no pose there, the P3P seeds do, as the peers do.
+TEST(Poly4_PeerAccuracy, planar_object_seen_nearly_edge_on)
+{
+    const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+    PeerScene s;
+    s.object = {{0.36112067465225373, -0.34576048500354983, 0},
+                {0.79758062700332522, 0.27731877736269572, 0},
+                {-0.62349557332084038, -0.94472166086160247, 0},
+                {0.75482967510237908, 0.93167988351960029, 0}};
+    s.image = {{182.9381105496727, 165.63842072078501},
+               {177.37169012235563, 136.3928637925531},
+               {197.87722298145707, 185.727718148257},
+               {164.21744163851017, 73.424419090547076}};
+    const double peer = bestPeerRms(s, K, true);
+    ASSERT_LT(peer, 3.0);  // (2.33 px: the data's own noise, 2 px)
+    Mat rvec, tvec;
+    ASSERT_TRUE(poly4::solvePnP(s.object, s.image, K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4));
+    EXPECT_TRUE(inFront(s, rvec, tvec));
+    EXPECT_LE(rmsError(s, K, rvec, tvec), 1.01 * peer + 0.01);
+    vector<Mat> rvecs, tvecs;
+    EXPECT_GE(poly4::solvePnPGeneric(s.object, s.image, K, noArray(), rvecs, tvecs, false, poly4::SOLVEPNP_POLY4), 1);
+}
+
 }}  // namespace opencv_test

@@ -69,6 +69,9 @@ const double kP3PBetterSigma = 0.5;
 // near minimum: stage 2 runs for any number of points
 const double kDistantObject = 300;
 const double kMinRelativeDepth = 1e-6;
+// a minimum found only by the P3P seeds (the family's seeds found none) is kept when its RMS error is
+// within this fraction of the focal length (8 px at f = 800: several pixels of noise)
+const double kFallbackFit = 1e-2;
 
 RefineSettings searchRefineSettings()
 {
@@ -295,11 +298,14 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
 
 // Stage 4: the P3P solutions of the subsets' triangles, which hold every exact pose of a configuration
 // with several (the quadrics hold one), refined when plausible or (onlyBetter) when they fit better
-// than the best minimum found. They complete the minima the solver family's seeds found; where those
-// found none (degenerate data for the family) they add none either.
+// than the best minimum found. They complete the minima the solver family's seeds found. Where those
+// found none, the quadrics' seeds failed on data that is not degenerate for P4P (a planar object seen
+// nearly edge-on, whose image is nearly collinear): SOLVEPNP_POLY4 then refines every P3P seed, and
+// SOLVEPNP_GAO_TANG stays the formula (false where it fails for every subset).
 void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
 {
-    if (solutions_.empty())
+    const bool fallback = solutions_.empty();
+    if (fallback && problem_.family() != SolverFamily::LehaviOsserman)
         return;
     Scratch<PoseCandidate> poses(arena_);
     for (const Vec4i& s : subsets)
@@ -327,6 +333,11 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
             exactSeeds.push_back(c);
     refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kP3PSeedTolerance);
     refineBest(candidates, static_cast<int>(candidates.size()));
+    // with no minimum of the family's to compare with, a fallback minimum must fit on its own
+    if (fallback)
+        solutions_.erase(std::remove_if(solutions_.begin(), solutions_.end(),
+                                        [&cam](const Poly4Solution& s) { return !(s.rms <= kFallbackFit * 0.5 * (cam.fx + cam.fy)); }),
+                         solutions_.end());
 }
 
 // the seed subsets of the reliable points (indices into all points), without coincident points
