@@ -92,9 +92,9 @@ private:
     //! the families of K seeds needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded(int K) const;
     void localOptimize();
-    //! a local refinement of the best on the inliers of the widened threshold, kept when it lowers the
-    //! MSAC cost
-    void widenedRefinement();
+    //! one round of the local optimisation: the best refined on its inliers at the threshold times
+    //! thresholdScale, kept when that lowers its MSAC cost (then true)
+    bool localStep(double thresholdScale);
     //! the inliers of (R, t) at the threshold times thresholdScale and their errors (pixels), the
     //! first maxCount in the random order: by the score kernel for an undistorted camera, with the full
     //! camera model otherwise
@@ -213,45 +213,34 @@ void RansacDriver::inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>&
         score_.inliers(R, t, used, errors, maxCount, thresholdScale);
 }
 
-void RansacDriver::widenedRefinement()
+bool RansacDriver::localStep(double thresholdScale)
 {
+    // the first kLocalPoints inliers in the random order: a random sample, found without a pass over
+    // every point
     std::vector<int> used;
-    inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints, kWidenedThresholdScale);
+    inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints, thresholdScale);
     if (static_cast<int>(used.size()) < 6)
-        return;
+        return false;
     Matx33d R = best_.R;
     Vec3d t = best_.t;
     refineOn(used, R, t, false);
     int inliers = 0;
     const double cost = score_.cost(R, t, best_.cost, &inliers);
-    best_.improve(R, t, cost, inliers);
+    return best_.improve(R, t, cost, inliers);
 }
 
 void RansacDriver::localOptimize()
 {
-    std::vector<int> used;
     for (int step = 0; step < kLocalSteps; step++)
-    {
-        // the first kLocalPoints inliers in the random order: a random sample, found without a pass
-        // over every point
-        inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints);
-        if (static_cast<int>(used.size()) < 6)
+        if (!localStep(1.0))
             return;
-        Matx33d R = best_.R;
-        Vec3d t = best_.t;
-        refineOn(used, R, t, false);
-        int inliers = 0;
-        const double cost = score_.cost(R, t, best_.cost, &inliers);
-        if (!best_.improve(R, t, cost, inliers))
-            return;
-    }
 }
 
 bool RansacDriver::finish(RansacOutcome& out)
 {
     if (best_.cost == HUGE_VAL)
         return false;
-    widenedRefinement();
+    localStep(kWidenedThresholdScale);
     Matx33d R = best_.R;
     Vec3d t = best_.t;
     std::vector<int> used;
