@@ -12,8 +12,8 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
 
 /** R, t taking the triangle P to the congruent triangle X (a P3P solution): the orthonormal frames of
 both triangles (the longest edge, the normal, their cross product) matched, t through the centroids.
-Exact for congruent triangles, without Horn's eigenvalue search; where they are not congruent the fit favours
-that edge. Returns false for a degenerate (collinear or non-finite) triangle. */
+Exact for congruent triangles, without Horn's eigenvalue search; where they are not congruent the
+fit favours that edge. Returns false for a degenerate (collinear or non-finite) triangle. */
 bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Vec3d& t);
 
 }}}  // namespace cv::poly4::detail
