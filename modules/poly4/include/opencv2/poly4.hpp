@@ -33,8 +33,9 @@ How a pose is computed for SOLVEPNP_POLY4:
     combinations of every tuple are tried: the local minima of few-point problems. The same runs for
     objects further than 300 times their size (whose flipped, Necker, pose is a near minimum), and
     the first for nearly collinear points. For 4 points the P3P solutions of two triangles are seeds
-    too: above 1 px (and for nearly collinear points) every plausible one, above 0.5 px those that
-    already fit better than the best minimum. A refinement that the cost-change rule or the
+    too: above 1 px (and for nearly collinear points) every plausible one, above 0.5 px those of the
+    largest triangle that already fit better than the best minimum, and every one (kept within 1% of
+    the focal length) where the quadrics' seeds found no pose. A refinement that the cost-change rule or the
     iteration count stopped where a Gauss-Newton step would still gain goes on.
 With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
 step 4, ranked on up to 64 of the points and refined on all of them.
