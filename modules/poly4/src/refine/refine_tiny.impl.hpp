@@ -68,6 +68,66 @@ struct generic_product_impl<Transpose<Matrix<double, 8, 6>>, Matrix<double, 8, 1
     }
 };
 
+//! the sum of v * column b over rows [0, n4) of the 4-row blocks, for every pair (a, b) of `pairs`
+//! (column-major, n rows a column), and the horizontal sums into out
+template <int P>
+inline void columnPairSums(const double* J, Index n, Index n4, const int (&pairs)[P][2], double out[6][6])
+{
+    __m256d acc[P];
+    for (int p = 0; p < P; p++)
+        acc[p] = _mm256_setzero_pd();
+    for (Index i = 0; i < n4; i += 4)
+        for (int p = 0; p < P; p++)
+            acc[p] = _mm256_fmadd_pd(_mm256_loadu_pd(J + pairs[p][0] * n + i), _mm256_loadu_pd(J + pairs[p][1] * n + i), acc[p]);
+    for (int p = 0; p < P; p++)
+    {
+        alignas(32) double h[4];
+        _mm256_store_pd(h, acc[p]);
+        out[pairs[p][0]][pairs[p][1]] = (h[0] + h[1]) + (h[2] + h[3]);
+    }
+}
+
+// J^T J of the n x 6 Jacobian of TinySolver for variable sizes (the RANSAC's final refinement on
+// thousands of inliers): the 21 entries of the upper triangle in two passes over the rows, 11 and 10
+// accumulators each (within the 16 registers), where Eigen's coefficient-based product makes 36
+// passes over two columns each
+template <>
+struct generic_product_impl<Transpose<Matrix<double, Dynamic, 6>>, Matrix<double, Dynamic, 6>, DenseShape, DenseShape, GemmProduct>
+{
+    template <typename Dst>
+    static void evalTo(Dst& dst, const Transpose<Matrix<double, Dynamic, 6>>& lhs, const Matrix<double, Dynamic, 6>& rhs)
+    {
+        const double* J = rhs.data();
+        const Index n = rhs.rows(), n4 = n - n % 4;
+        if (lhs.nestedExpression().data() != J)  // A^T B of two matrices: not TinySolver's, plainly
+        {
+            const double* A = lhs.nestedExpression().data();
+            for (int a = 0; a < 6; a++)
+                for (int b = 0; b < 6; b++)
+                {
+                    double sum = 0;
+                    for (Index i = 0; i < n; i++)
+                        sum += A[a * n + i] * J[b * n + i];
+                    dst(a, b) = sum;
+                }
+            return;
+        }
+        static const int first[11][2] = {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {1, 5}};
+        static const int second[10][2] = {{2, 2}, {2, 3}, {2, 4}, {2, 5}, {3, 3}, {3, 4}, {3, 5}, {4, 4}, {4, 5}, {5, 5}};
+        double out[6][6];
+        columnPairSums(J, n, n4, first, out);
+        columnPairSums(J, n, n4, second, out);
+        for (int a = 0; a < 6; a++)
+            for (int b = a; b < 6; b++)
+            {
+                double tail = 0;
+                for (Index i = n4; i < n; i++)
+                    tail += J[a * n + i] * J[b * n + i];
+                dst(a, b) = dst(b, a) = out[a][b] + tail;
+            }
+    }
+};
+
 }}  // namespace Eigen::internal
 #endif
 
