@@ -68,8 +68,8 @@ struct generic_product_impl<Transpose<Matrix<double, 8, 6>>, Matrix<double, 8, 1
     }
 };
 
-//! the sum of v * column b over rows [0, n4) of the 4-row blocks, for every pair (a, b) of `pairs`
-//! (column-major, n rows a column), and the horizontal sums into out
+//! for every pair (a, b) of `pairs`: out[a][b] = the sum of column a times column b of the
+//! column-major J (n rows) over rows [0, n4), four rows at a time
 template <int P>
 inline void columnPairSums(const double* J, Index n, Index n4, const int (&pairs)[P][2], double out[6][6])
 {
