@@ -9,8 +9,9 @@
 //    4-point problem) are polished and their best seeds refined.
 //  - stage 4, four points: the P3P solutions of two triangles of the subset (all four for nearly
 //    collinear points), every plausible one in solvePnPGeneric (non-planar objects), above
-//    kRetrySigma and for nearly collinear points; above kP3PBetterSigma those that already fit
-//    better than the best minimum. Where P4P has several exact poses the quadrics hold
+//    kRetrySigma and for nearly collinear points; above kP3PBetterSigma those of the largest
+//    triangle that already fit better than the best minimum; every one where the quadrics' seeds
+//    found no pose (kFallbackFit). Where P4P has several exact poses the quadrics hold
 //    one of them, and every one is a P3P solution of each triangle; under noise the P3P seeds reach
 //    minima that the seeds of the solver family miss (doc/benchmarks.md).
 // Stages 2 and 3 run for n <= kRetryMaxPoints, and for distant objects (kDistantObject) of any size;
