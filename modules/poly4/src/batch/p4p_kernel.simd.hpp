@@ -59,7 +59,14 @@ namespace {
 using namespace cv::POLY4_SIMD_NAMESPACE;
 typedef v_float64 V;
 constexpr int kLanes = CV_SIMD_WIDTH / 8;
-constexpr int kBlocksInFlight = 2;
+// Blocks go through each phase together, as many as hold at most kItemsInFlight solutions and at
+// most kBlocksInFlight blocks (with one solution per tuple: 8 blocks, whose independent chains of
+// divisions, square roots and polish steps overlap one another)
+constexpr int kBlocksInFlight = 8;
+constexpr int kItemsInFlight = 16;
+// With 256 and 512 bits, a block's roots (divisions and square roots) are taken while the next
+// block's quadrics (multiplications) are computed; with 128 bits that is slower than apart.
+constexpr bool kRootsBesideQuadrics = CV_SIMD_WIDTH >= 32;
 
 inline V vset(double v) { return vx_setall_f64(v); }
 // 1 / x. AVX-512: the 14-bit estimate and two Newton steps (within 2 ulp, so the paths still agree to
@@ -161,25 +168,28 @@ LaneInvariants invariants(const V P[4][3], const V L[4][3], double minCosine)
     return v;
 }
 
-// both roots of X2 x^2 + X1 x + X0 as in depths.cpp: cancellation-free, negative discriminant
-// clamped, linear root twice when X2 vanishes against the other coefficients
-void quadraticRoots(const V X[3], V& r0, V& r1)
+// both roots of a quadric Q_i, X2 x^2 + X1 x + X0, as depths.cpp takes them (cancellation-free,
+// negative discriminant clamped, linear root twice when X2 vanishes against the other coefficients),
+// from its unscaled coefficients U: X = +-(U0, 2 U1, 4 U2) (quadric_coeffs.generated.hpp). In U the
+// discriminant, its root and q are those of X over 4, 2 and 2, and every division by q X2, X2 or
+// X1 becomes one by 2 q U2, U2 or 2 U1: powers of two, so the roots are those of X bit for bit.
+void quadricRoots(const V U[3], V& r0, V& r1)
 {
     const V zero = vx_setzero_f64();
-    const V scale = v_max(v_abs(X[0]), v_max(v_abs(X[1]), v_abs(X[2])));
-    const LaneMask quadratic = lanes_gt(v_abs(X[2]), v_mul(vset(1e-14), scale));
-    const V disc = v_max(v_sub(v_mul(X[1], X[1]), v_mul(vset(4.0), v_mul(X[2], X[0]))), zero);
+    const V a0 = v_abs(U[0]), a1 = twice(v_abs(U[1])), a2 = twice(twice(v_abs(U[2])));  // |X0|, |X1|, |X2|
+    const LaneMask quadratic = lanes_gt(a2, v_mul(vset(1e-14), v_max(a0, v_max(a1, a2))));
+    const V disc = v_max(v_sub(v_mul(U[1], U[1]), v_mul(vset(4.0), v_mul(U[2], U[0]))), zero);
     const V root = v_sqrt(disc);
-    // copysign(root, X1) as depths.cpp: root has no sign bit, X1 gives its own
-    const V q = v_mul(vset(-0.5), v_add(X[1], v_or(root, v_and(X[1], vset(-0.0)))));
-    // q / X2 and X0 / q from one division by q X2 (by X2 alone when q = 0: q0 = q^2 / X2 = 0 either
-    // way); the linear root -X0 / X1 shares it
+    // copysign(root, U1) as depths.cpp: root has no sign bit, U1 gives its own
+    const V q = v_mul(vset(-0.5), v_add(U[1], v_or(root, v_and(U[1], vset(-0.0)))));
+    // q / X2 and X0 / q from one division (by 2 q U2, or by U2 alone when q = 0: q0 = q^2 / X2 = 0
+    // either way); the linear root -X0 / X1 shares it
     const LaneMask qNonZero = lanes_ne(q, zero);
-    const V den = v_select(quadratic, v_select(qNonZero, v_mul(q, X[2]), X[2]), X[1]);
+    const V den = v_select(quadratic, v_select(qNonZero, twice(v_mul(q, U[2])), U[2]), twice(U[1]));
     const V inv = reciprocal(den);
     const V q0 = v_mul(v_mul(q, q), inv);
-    const V q1 = v_select(qNonZero, v_mul(v_mul(X[0], X[2]), inv), q0);
-    const V linear = v_select(lanes_ne(X[1], zero), v_mul(v_sub(zero, X[0]), inv), zero);
+    const V q1 = v_select(qNonZero, v_mul(v_mul(U[0], U[2]), inv), q0);
+    const V linear = v_select(lanes_ne(U[1], zero), v_mul(v_sub(zero, U[0]), inv), zero);
     r0 = v_select(quadratic, q0, linear);
     r1 = v_select(quadratic, q1, linear);
 }
@@ -259,19 +269,18 @@ struct PolishItem
     V zc[4], rc[6];
     LaneMask active;
     LaneMask ok;  // lanes where the solution exists (kept by the polish)
+    V u[4], invDen;  // the step in flight from polishSolve to polishUpdate: -invDen u / 2
+    LaneMask spd;
 };
 
 // One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
 // tiny (depths.cpp). Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from
 // them directly.
-void polishStep(PolishItem& item)
+inline __attribute__((always_inline)) void polishSolve(PolishItem& item)
 {
     const LaneInvariants& v = *item.inv;
     const V* z = item.zc;
     const V* r = item.rc;
-    V& cost = item.cost;
-    LaneMask& active = item.active;
-    const V zero = vx_setzero_f64();
     // the Jacobian halved (J = 2 J'), so N' = J'^T J' = N / 4, g' = J'^T r = g / 2 and the step is
     // N^-1 g = N'^-1 g' / 2: the factors of two are exact and cost nothing
     V A[3], B[3], C[3], D[3];  // row i: A_i at column j, B_i at k; row 3+i: C_i at i, D_i at 3
@@ -302,11 +311,19 @@ void polishStep(PolishItem& item)
     // positive definite, so that both solveSymmetric4 and depths.cpp's Cholesky take their step
     for (int m = 0; m < 4; m++)
         N[m][m] = v_mul(N[m][m], vset(1 + 1e-12));
-    V u[4], inv;
-    LaneMask spd;
-    solveSymmetric4(N, g, u, inv, spd);
+    solveSymmetric4(N, g, item.u, item.invDen, item.spd);
+}
+
+inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
+{
+    const LaneInvariants& v = *item.inv;
+    const V* z = item.zc;
+    const V* u = item.u;
+    V& cost = item.cost;
+    LaneMask& active = item.active;
+    const V zero = vx_setzero_f64();
     // the step is -h u, h = inv / 2; tiny: |step|_2 <= 1e-6 |z|_2 (kTinyStep of depths.cpp)
-    const V h = v_mul(vset(-0.5), inv);
+    const V h = v_mul(vset(-0.5), item.invDen);
     V znew[4], rnew[6];
     for (int m = 0; m < 4; m++)
         znew[m] = v_fma(h, u[m], z[m]);
@@ -314,7 +331,7 @@ void polishStep(PolishItem& item)
     const V u2 = v_add(v_fma(u[0], u[0], sq(u[1])), v_fma(u[2], u[2], sq(u[3])));
     const V z2 = v_add(v_fma(z[0], z[0], sq(z[1])), v_fma(z[2], z[2], sq(z[3])));
     const LaneMask tiny = v_and(lanes_le(v_mul(sq(h), u2), v_mul(vset(1e-12), z2)), lanes_lt(newCost, vset(HUGE_VAL)));
-    const LaneMask accept = v_and(v_and(active, spd), v_or(lanes_lt(newCost, cost), tiny));
+    const LaneMask accept = v_and(v_and(active, item.spd), v_or(lanes_lt(newCost, cost), tiny));
     for (int m = 0; m < 4; m++)
     {
         item.z[m] = v_select(accept, znew[m], item.z[m]);
@@ -332,35 +349,47 @@ struct Block
 {
     LaneInvariants v;
     V L[4][3];
-    PolishItem items[16];
+    V U[4][3];   // the quadrics' unscaled coefficients
+    V zr[4][2];  // the two roots of each quadric, as signed depths
+    PolishItem* items;  // its `solutions` polish items
 };
 
-// The formula for one block, lane-wise (P[i][k] and L[i][k] are coordinate k of object point i and of
-// ray i): the invariants, the quadrics' roots, and the `solutions` best root combinations as polish items.
-void prepareBlock(const V P[4][3], const V L[4][3], int solutions, double minCosine, Block& block)
+// The formula for one block runs in three phases, each applied to every block in flight before the
+// next: the first two end in chains of divisions and square roots, whose latency the other blocks'
+// independent work then hides.
+// Phase 1, lane-wise (P[i][k] and L[i][k] are coordinate k of object point i and of ray i): the
+// invariants and the quadrics' coefficients.
+void blockQuadrics(const V P[4][3], const V L[4][3], double minCosine, Block& block)
 {
-    LaneInvariants& v = block.v;
     for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++)
             block.L[i][k] = L[i][k];
-    const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     // a NaN or an infinity among the inputs fails v.ok by itself: every coordinate of P enters the
     // squared distances summed into scale2 (NaN or +inf then), every coordinate of L its |L_i|^2
-    v = invariants(P, L, minCosine);
+    block.v = invariants(P, L, minCosine);
+    quadricCoefficientsUnscaled(block.v.a, block.v.b, block.v.c, block.v.d, block.U);
+}
 
-    V X[4][3];
-    quadricCoefficients(v.a, v.b, v.c, v.d, X);
-
-    // z_i = sign(L_i . L_3) sqrt(root), z_3 > 0 (§4)
-    V zr[4][2];
+// Phase 2: the quadrics' roots as depths, z_i = sign(L_i . L_3) sqrt(root), z_3 > 0 (§4)
+void blockRoots(Block& block)
+{
+    const V zero = vx_setzero_f64();
     for (int i = 0; i < 4; i++)
     {
         V r0, r1;
-        quadraticRoots(X[i], r0, r1);
-        const V sign = i < 3 ? v.cosSign[i] : vset(1.0);
-        zr[i][0] = v_mul(sign, v_sqrt(v_max(r0, zero)));
-        zr[i][1] = v_mul(sign, v_sqrt(v_max(r1, zero)));
+        quadricRoots(block.U[i], r0, r1);
+        const V sign = i < 3 ? block.v.cosSign[i] : vset(1.0);
+        block.zr[i][0] = v_mul(sign, v_sqrt(v_max(r0, zero)));
+        block.zr[i][1] = v_mul(sign, v_sqrt(v_max(r1, zero)));
     }
+}
+
+// Phase 3: the `solutions` best of the 16 root combinations, as polish items
+void blockCombinations(int solutions, Block& block)
+{
+    const LaneInvariants& v = block.v;
+    const V (&zr)[4][2] = block.zr;
+    const V zero = vx_setzero_f64(), inf = vset(HUGE_VAL);
     // equation a_i involves only z_j, z_k and equation c_i only z_i, z_3: their squares for the four
     // root pairs each, from the square terms b_i z_i^2 and z_3^2 shared among them; then the cost of
     // a combination is a sum of six table entries
@@ -642,8 +671,15 @@ void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 {
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
-            for (int q = 0; q < count; q++)
-                polishStep(blocks[q].items[s]);
+        {
+            polishSolve(blocks[0].items[s]);
+            for (int q = 1; q < count; q++)
+            {
+                polishSolve(blocks[q].items[s]);
+                polishUpdate(blocks[q - 1].items[s]);
+            }
+            polishUpdate(blocks[count - 1].items[s]);
+        }
 }
 
 }  // namespace
@@ -678,21 +714,30 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
             L[k / 3][k % 3] = l[k];
         }
     };
-    // two blocks at a time, so that the polish steps of both (and of their several solutions)
-    // overlap; a block's state stays on the stack
+    // the blocks' state stays on the stack
     Block blocks[kBlocksInFlight];
+    PolishItem items[kItemsInFlight];
+    const int inFlight = std::max(1, std::min(kBlocksInFlight, kItemsInFlight / S));
+    for (int q = 0; q < inFlight; q++)
+        blocks[q].items = items + q * S;
     for (int start = 0; start < args.count;)
     {
         int begin[kBlocksInFlight], lanes[kBlocksInFlight], count = 0;
-        for (; count < kBlocksInFlight && start < args.count; count++)
+        for (; count < inFlight && start < args.count; count++)
         {
             begin[count] = start;
             lanes[count] = std::min(args.count - start, kLanes);
             V P[4][3], L[4][3];
             load(start, P, L);
-            prepareBlock(P, L, S, args.minCosine, blocks[count]);
+            blockQuadrics(P, L, args.minCosine, blocks[count]);
+            if (kRootsBesideQuadrics && count >= 1)
+                blockRoots(blocks[count - 1]);
             start += lanes[count];
         }
+        for (int q = kRootsBesideQuadrics ? count - 1 : 0; q < count; q++)
+            blockRoots(blocks[q]);
+        for (int q = 0; q < count; q++)
+            blockCombinations(S, blocks[q]);
         polishBlocks(blocks, count, S, args.polishIterations);
         for (int q = 0; q < count; q++)
             finishBlock(blocks[q], S, args, begin[q], lanes[q]);

@@ -5,9 +5,10 @@
 // sub-polynomial keeps its integer content as a factor instead of multiplying its terms by
 // constants, and sub-polynomials shared among the coefficients and among the four quadrics are
 // computed once (Q_1 and Q_2 are Q_0 under the index transpositions tau01, tau02, Definition 3.5).
-// 733 arithmetic operations for all twelve coefficients; the products by -2 are folded into
-// their fma as twice(x) = x + x (fms(a, b, twice(x)), fnma(a, twice(x), c) = c - a b): exact, and an
-// addition in place of a multiplication.
+// 720 arithmetic operations for all twelve coefficients, without their final scales by 1, 2,
+// 4 (quadricCoefficientsUnscaled); the products by -2 are folded into their fma as twice(x) = x + x
+// (fms(a, b, twice(x)), fnma(a, twice(x), c) = c - a b), and those by 2 and 4 are twice(x): exact,
+// and additions in place of multiplications.
 // The generator checked Example 3.8 and that the DAG expands exactly to the appendix polynomials.
 // T needs fma, fms, fnma(T,T,T); mul, add, sub(T,T); neg, twice(T); constant<T>(double): found by
 // overload resolution.
@@ -16,9 +17,13 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-// Q_i(x) = X[i][2] x^2 + X[i][1] x + X[i][0], x = z_i^2 (Lemma 3.3)
+// Q_i(x) = X[i][2] x^2 + X[i][1] x + X[i][0], x = z_i^2 (Lemma 3.3), with X[i][k] = kQuadricSign[i] 2^k U[i][k]:
+// Q_i(x) = kQuadricSign[i] (U[i][2] y^2 + U[i][1] y + U[i][0]) for y = 2x. The signs and the powers
+// of two change no root (beyond halving it, exactly), so the batch kernel solves the U directly.
+constexpr double kQuadricSign[4] = {1.0, 1.0, 1.0, -1.0};
+
 template <typename T>
-inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const T d[3], T X[4][3])
+inline void quadricCoefficientsUnscaled(const T a[3], const T b[3], const T c[3], const T d[3], T U[4][3])
 {
     const T& a0 = a[0]; const T& a1 = a[1]; const T& a2 = a[2]; const T& b0 = b[0]; const T& b1 = b[1]; const T& b2 = b[2];
     const T& c0 = c[0]; const T& c1 = c[1]; const T& c2 = c[2]; const T& d0 = d[0]; const T& d1 = d[1]; const T& d2 = d[2];
@@ -39,9 +44,9 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t14 = mul(a1, t13);
     const T t15 = fma(a0, fms(a0, t13, twice(t14)), mul(a1, t14));
     const T t16 = add(d2, constant<T>(-2.0));
-    const T t17 = mul(t16, constant<T>(2.0));
+    const T t17 = twice(t16);
     const T t18 = fms(d2, t2, twice(t2));
-    X[0][0] = fma(c0, fma(c0, t5, fnma(c1, twice(t5), fms(a2, fma(a2, fnma(d0, twice(t7), fms(d2, t8, t2)), mul(fma(a1, fms(d0, fma(d1, t6, mul(d0, constant<T>(2.0))), t2), mul(a0, fma(d0, t7, t2))), constant<T>(2.0))), fma(a0, fms(a0, t9, twice(t10)), mul(a1, t10))))), fma(c1, fms(c1, t5, fms(a2, fma(a1, mul(fma(d0, fma(d0, constant<T>(-2.0), t1), t2), constant<T>(2.0)), fma(a2, fnma(d0, t11, fma(d2, t2, t2)), mul(mul(a0, t12), constant<T>(2.0)))), t15)), mul(a2, fms(a2, fma(a1, fms(d0, fma(d0, t17, t1), t18), fms(a0, fma(d0, t1, t18), mul(a2, t12))), t15))));
+    U[0][0] = fma(c0, fma(c0, t5, fnma(c1, twice(t5), fms(a2, fma(a2, fnma(d0, twice(t7), fms(d2, t8, t2)), twice(fma(a1, fms(d0, fma(d1, t6, twice(d0)), t2), mul(a0, fma(d0, t7, t2))))), fma(a0, fms(a0, t9, twice(t10)), mul(a1, t10))))), fma(c1, fms(c1, t5, fms(a2, fma(a1, twice(fma(d0, fma(d0, constant<T>(-2.0), t1), t2)), fma(a2, fnma(d0, t11, fma(d2, t2, t2)), twice(mul(a0, t12)))), t15)), mul(a2, fms(a2, fma(a1, fms(d0, fma(d0, t17, t1), t18), fms(a0, fma(d0, t1, t18), mul(a2, t12))), t15))));
     const T t19 = fms(d0, b0, twice(mul(d1, d2)));
     const T t20 = mul(d2, b2);
     const T t21 = mul(b0, t2);
@@ -82,7 +87,7 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t56 = mul(d2, t55);
     const T t57 = mul(a1, t56);
     const T t58 = fma(a0, fms(a0, t56, twice(t57)), mul(a1, t57));
-    X[0][1] = mul(fma(c0, fms(c0, t24, twice(fms(c1, t24, fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t26), t27), fma(d2, fma(d2, b2, t29), t30)), t35)))), fms(c1, fms(c1, t24, twice(fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t37), t27), fma(d2, fms(d2, b2, t38), t30)), t44))), fma(a2, fms(a2, t49, twice(fma(a0, fms(d1, fma(d0, t50, t43), t51), mul(a1, fma(d0, fms(d1, t50, t52), t51))))), t58))), constant<T>(2.0));
+    U[0][1] = fma(c0, fms(c0, t24, twice(fms(c1, t24, fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t26), t27), fma(d2, fma(d2, b2, t29), t30)), t35)))), fms(c1, fms(c1, t24, twice(fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t37), t27), fma(d2, fms(d2, b2, t38), t30)), t44))), fma(a2, fms(a2, t49, twice(fma(a0, fms(d1, fma(d0, t50, t43), t51), mul(a1, fma(d0, fms(d1, t50, t52), t51))))), t58)));
     const T t59 = mul(b2, t39);
     const T t60 = fma(d2, t59, t32);
     const T t61 = mul(b0, b0);
@@ -100,43 +105,43 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t73 = mul(d0, mul(d1, t72));
     const T t74 = mul(d1, b0);
     const T t75 = twice(t74);
-    X[0][2] = mul(fms(c1, fma(d2, fma(d0, fnma(d1, twice(t40), mul(d0, mul(b0, t39))), fma(d2, t60, fms(d1, mul(d1, mul(b1, t39)), mul(b0, mul(b1, t59))))), t66), fma(c0, fms(d2, fma(d0, fnma(d1, twice(t34), t62), fma(d2, t67, t65)), t66), fma(a0, fms(d2, fma(d1, fnma(d1, t68, t47), fms(d2, t70, t71)), t73), fma(a2, fms(d0, fms(d1, fma(d2, mul(d2, b0), t72), mul(d0, fms(d2, t61, t61))), fms(d2, fma(d1, t64, fms(d2, t32, mul(b0, t48))), t65)), mul(a1, fms(d2, fma(d2, fms(d0, t74, t70), fnma(d0, t75, t71)), t73)))))), constant<T>(4.0));
+    U[0][2] = fms(c1, fma(d2, fma(d0, fnma(d1, twice(t40), mul(d0, mul(b0, t39))), fma(d2, t60, fms(d1, mul(d1, mul(b1, t39)), mul(b0, mul(b1, t59))))), t66), fma(c0, fms(d2, fma(d0, fnma(d1, twice(t34), t62), fma(d2, t67, t65)), t66), fma(a0, fms(d2, fma(d1, fnma(d1, t68, t47), fms(d2, t70, t71)), t73), fma(a2, fms(d0, fms(d1, fma(d2, mul(d2, b0), t72), mul(d0, fms(d2, t61, t61))), fms(d2, fma(d1, t64, fms(d2, t32, mul(b0, t48))), t65)), mul(a1, fms(d2, fma(d2, fms(d0, t74, t70), fnma(d0, t75, t71)), t73))))));
     const T t76 = mul(d2, t32);
     const T t77 = fms(d0, t74, t76);
     const T t78 = fma(a0, fma(d1, t19, t76), fms(a1, t77, mul(a2, t77)));
     const T t79 = mul(d1, t39);
-    const T t80 = mul(a1, t60);
-    const T t81 = fms(d0, t74, t32);
-    const T t82 = mul(a1, t67);
-    const T t83 = fma(a0, fms(a0, t67, twice(t82)), mul(a1, t82));
-    X[1][0] = fma(c1, fnma(c0, twice(t78), fma(c1, t78, fms(a2, fma(a2, fnma(d0, twice(t79), fms(d2, t59, t32)), mul(fma(a0, fms(d1, fma(d0, t39, mul(d1, constant<T>(2.0))), t32), mul(a1, fma(d0, t79, t32))), constant<T>(2.0))), fma(a0, fms(a0, t60, twice(t80)), mul(a1, t80))))), fma(c0, fms(c0, t78, fms(a2, fma(a0, mul(fma(d1, fms(d0, b0, twice(d1)), t32), constant<T>(2.0)), fma(a2, fnma(d0, t75, fma(d2, t32, t32)), mul(mul(a1, t81), constant<T>(2.0)))), t83)), mul(a2, fms(a2, fma(a0, fms(d1, fma(d1, t17, t27), t70), fms(a1, fma(d0, t74, t70), mul(a2, t81))), t83))));
-    X[1][1] = mul(fma(c0, fms(c0, t24, twice(fma(c1, t24, fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t26), t27), fma(d2, fms(d2, b2, t29), t30)), t35)))), fms(c1, fma(c1, t24, mul(fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t37), t27), fma(d2, fma(d2, b2, t38), t30)), t44), constant<T>(2.0))), fma(a2, fms(a2, t49, twice(fma(a0, fma(d1, fms(d0, t50, t43), t51), mul(a1, fms(d0, fma(d1, t50, t52), t51))))), t58))), constant<T>(2.0));
-    const T t84 = mul(b0, t6);
-    const T t85 = mul(d0, t63);
-    const T t86 = mul(d1, mul(b1, b1));
-    const T t87 = fms(d1, t86, mul(b0, mul(b1, t2)));
-    const T t88 = fma(d0, t85, t87);
-    const T t89 = twice(b1);
-    const T t90 = mul(b1, t54);
-    const T t91 = mul(b1, t45);
-    const T t92 = mul(d0, mul(d1, t91));
-    const T t93 = mul(d2, b1);
-    X[1][2] = mul(fms(c0, fma(d2, fma(d0, fnma(d1, twice(t31), mul(d0, t84)), fma(d2, t9, fms(d1, mul(d1, mul(b1, t6)), mul(b0, mul(b1, t8))))), t88), fma(c1, fms(d2, fma(d0, fnma(d1, twice(t42), t85), fma(d2, t13, t87)), t88), fma(a1, fms(d2, fma(d0, fnma(d0, t68, mul(d1, fms(d2, b1, t89))), fms(d2, t18, t90)), t92), fma(a2, fms(d0, fms(d1, fma(d2, t93, t91), mul(d0, fms(d2, t63, t63))), fms(d2, fma(d1, t86, fms(d2, t2, mul(b1, t48))), t87)), mul(a0, fms(d2, fma(d2, fms(d0, t1, t18), fnma(d0, t11, t90)), t92)))))), constant<T>(4.0));
-    const T t94 = fnma(d2, t0, t63);
-    const T t95 = mul(d1, t93);
-    const T t96 = fms(d0, t63, t95);
-    const T t97 = fma(a1, fma(d0, t94, t95), fms(a0, t96, mul(a2, t96)));
-    const T t98 = mul(d2, t6);
-    const T t99 = mul(d2, constant<T>(2.0));
-    const T t100 = fma(d0, t84, t63);
+    const T t80 = twice(d1);
+    const T t81 = mul(a1, t60);
+    const T t82 = fms(d0, t74, t32);
+    const T t83 = mul(a1, t67);
+    const T t84 = fma(a0, fms(a0, t67, twice(t83)), mul(a1, t83));
+    U[1][0] = fma(c1, fnma(c0, twice(t78), fma(c1, t78, fms(a2, fma(a2, fnma(d0, twice(t79), fms(d2, t59, t32)), twice(fma(a0, fms(d1, fma(d0, t39, t80), t32), mul(a1, fma(d0, t79, t32))))), fma(a0, fms(a0, t60, twice(t81)), mul(a1, t81))))), fma(c0, fms(c0, t78, fms(a2, fma(a0, twice(fma(d1, fms(d0, b0, t80), t32)), fma(a2, fnma(d0, t75, fma(d2, t32, t32)), twice(mul(a1, t82)))), t84)), mul(a2, fms(a2, fma(a0, fms(d1, fma(d1, t17, t27), t70), fms(a1, fma(d0, t74, t70), mul(a2, t82))), t84))));
+    U[1][1] = fma(c0, fms(c0, t24, twice(fma(c1, t24, fma(a2, fma(d0, fma(d1, fma(d2, constant<T>(-2.0), t26), t27), fma(d2, fms(d2, b2, t29), t30)), t35)))), fms(c1, fma(c1, t24, twice(fma(a2, fms(d0, fms(d1, fma(d2, constant<T>(2.0), t37), t27), fma(d2, fma(d2, b2, t38), t30)), t44))), fma(a2, fms(a2, t49, twice(fma(a0, fma(d1, fms(d0, t50, t43), t51), mul(a1, fms(d0, fma(d1, t50, t52), t51))))), t58)));
+    const T t85 = mul(b0, t6);
+    const T t86 = mul(d0, t63);
+    const T t87 = mul(d1, mul(b1, b1));
+    const T t88 = fms(d1, t87, mul(b0, mul(b1, t2)));
+    const T t89 = fma(d0, t86, t88);
+    const T t90 = twice(b1);
+    const T t91 = mul(b1, t54);
+    const T t92 = mul(b1, t45);
+    const T t93 = mul(d0, mul(d1, t92));
+    const T t94 = mul(d2, b1);
+    U[1][2] = fms(c0, fma(d2, fma(d0, fnma(d1, twice(t31), mul(d0, t85)), fma(d2, t9, fms(d1, mul(d1, mul(b1, t6)), mul(b0, mul(b1, t8))))), t89), fma(c1, fms(d2, fma(d0, fnma(d1, twice(t42), t86), fma(d2, t13, t88)), t89), fma(a1, fms(d2, fma(d0, fnma(d0, t68, mul(d1, fms(d2, b1, t90))), fms(d2, t18, t91)), t93), fma(a2, fms(d0, fms(d1, fma(d2, t94, t92), mul(d0, fms(d2, t63, t63))), fms(d2, fma(d1, t87, fms(d2, t2, mul(b1, t48))), t88)), mul(a0, fms(d2, fma(d2, fms(d0, t1, t18), fnma(d0, t11, t91)), t93))))));
+    const T t95 = fnma(d2, t0, t63);
+    const T t96 = mul(d1, t94);
+    const T t97 = fms(d0, t63, t96);
+    const T t98 = fma(a1, fma(d0, t95, t96), fms(a0, t97, mul(a2, t97)));
+    const T t99 = mul(d2, t6);
+    const T t100 = fma(d0, t85, t63);
     const T t101 = mul(a2, t100);
-    const T t102 = fms(d1, t93, t63);
+    const T t102 = fms(d1, t94, t63);
     const T t103 = fms(d0, t63, t63);
     const T t104 = mul(a2, t103);
     const T t105 = fma(a1, fms(a1, t103, twice(t104)), mul(a2, t104));
     const T t106 = add(d0, constant<T>(-2.0));
     const T t107 = twice(t63);
-    X[2][0] = fma(c2, fnma(c1, twice(t97), fma(c2, t97, fms(a0, fma(a0, fms(d0, t84, fma(d1, mul(t98, constant<T>(2.0)), t63)), mul(fma(a1, fms(d2, fma(d1, t6, t99), t63), mul(a2, fma(d1, t98, t63))), constant<T>(2.0))), fma(a1, fms(a1, t100, twice(t101)), mul(a2, t101))))), fma(c1, fms(c1, t97, fms(a0, fma(a0, fma(d0, t63, fnma(d1, twice(t93), t63)), mul(fma(a1, fma(d2, fms(d1, b1, t0), t63), mul(a2, t102)), constant<T>(2.0))), t105)), mul(a0, fms(a0, fma(a1, fms(d2, fma(d2, mul(t106, constant<T>(2.0)), t1), fms(d0, t63, t107)), fms(a2, fma(d0, t63, fms(d1, t93, t107)), mul(a0, t102))), t105))));
+    U[2][0] = fma(c2, fnma(c1, twice(t98), fma(c2, t98, fms(a0, fma(a0, fms(d0, t85, fma(d1, twice(t99), t63)), twice(fma(a1, fms(d2, fma(d1, t6, t0), t63), mul(a2, fma(d1, t99, t63))))), fma(a1, fms(a1, t100, twice(t101)), mul(a2, t101))))), fma(c1, fms(c1, t98, fms(a0, fma(a0, fma(d0, t63, fnma(d1, twice(t94), t63)), twice(fma(a1, fma(d2, fms(d1, b1, t0), t63), mul(a2, t102)))), t105)), mul(a0, fms(a0, fma(a1, fms(d2, fma(d2, twice(t106), t1), fms(d0, t63, t107)), fms(a2, fma(d0, t63, fms(d1, t94, t107)), mul(a0, t102))), t105))));
     const T t108 = mul(d0, t23);
     const T t109 = add(b2, constant<T>(-1.0));
     const T t110 = mul(b1, t109);
@@ -152,7 +157,7 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t120 = fms(d0, t21, t21);
     const T t121 = mul(d0, fms(d0, fms(d0, b0, t46), mul(b0, t117)));
     const T t122 = mul(a2, t121);
-    X[2][1] = mul(fma(c1, fms(c1, t108, twice(fma(c2, t108, fma(a0, fma(d0, fms(d0, b0, fma(d1, t99, t111)), fma(d1, fma(d2, t110, t1), t22)), fma(a1, fma(d2, fms(d2, fma(d0, t112, b2), mul(d1, t110)), t113), mul(a2, fms(d1, fms(d1, t114, mul(d2, t110)), t113))))))), fms(c2, fms(c2, t108, twice(fms(a0, fms(d0, fma(d0, b0, fnma(d1, t0, t29)), fms(d1, fms(d2, t28, t1), t22)), fms(a2, fma(d1, fms(d1, fma(d0, t6, b1), mul(d2, t28)), t115), mul(a1, fma(d2, fms(d1, t28, t116), t115)))))), fma(a0, fms(a0, fma(d1, fnma(d2, twice(t117), mul(d1, fms(d0, b1, t89))), fms(d0, fms(d2, t20, mul(b0, t118)), twice(t22))), twice(fma(a1, fma(d2, fms(d1, t119, t116), t120), mul(a2, fms(d1, fma(d2, t119, mul(d1, t114)), t120))))), fma(a1, fms(a1, t121, twice(t122)), mul(a2, t122))))), constant<T>(2.0));
+    U[2][1] = fma(c1, fms(c1, t108, twice(fma(c2, t108, fma(a0, fma(d0, fms(d0, b0, fma(d1, t0, t111)), fma(d1, fma(d2, t110, t1), t22)), fma(a1, fma(d2, fms(d2, fma(d0, t112, b2), mul(d1, t110)), t113), mul(a2, fms(d1, fms(d1, t114, mul(d2, t110)), t113))))))), fms(c2, fms(c2, t108, twice(fms(a0, fms(d0, fma(d0, b0, fnma(d1, t0, t29)), fms(d1, fms(d2, t28, t1), t22)), fms(a2, fma(d1, fms(d1, fma(d0, t6, b1), mul(d2, t28)), t115), mul(a1, fma(d2, fms(d1, t28, t116), t115)))))), fma(a0, fms(a0, fma(d1, fnma(d2, twice(t117), mul(d1, fms(d0, b1, t90))), fms(d0, fms(d2, t20, mul(b0, t118)), twice(t22))), twice(fma(a1, fma(d2, fms(d1, t119, t116), t120), mul(a2, fms(d1, fma(d2, t119, mul(d1, t114)), t120))))), fma(a1, fms(a1, t121, twice(t122)), mul(a2, t122)))));
     const T t123 = mul(b1, t112);
     const T t124 = twice(t20);
     const T t125 = mul(b2, t112);
@@ -161,33 +166,41 @@ inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const 
     const T t128 = mul(d2, t127);
     const T t129 = fms(d2, t128, mul(b0, mul(b1, t127)));
     const T t130 = fma(d1, t126, t129);
-    const T t131 = mul(t20, constant<T>(2.0));
-    const T t132 = mul(b2, t117);
-    const T t133 = mul(b0, t132);
-    const T t134 = mul(d1, mul(d2, t132));
-    X[2][2] = mul(fms(c1, fma(d0, fma(d0, fma(d0, mul(b0, t112), fnma(d1, twice(mul(d2, t112)), t32)), fma(d1, fms(d1, t123, t124), fms(d2, mul(d2, t125), mul(b0, mul(b1, t125))))), t130), fma(c2, fms(d0, fma(d0, fms(d0, t32, fma(d1, t131, t32)), fma(d1, fma(d1, t2, t131), t129)), t130), fma(a2, fms(d0, fma(d1, fnma(d1, twice(t119), mul(d2, fms(d0, b2, t53))), fms(d0, fms(d0, t32, t69), t133)), t134), fms(a0, fma(d0, fms(d0, fms(d1, t20, t32), fma(d1, t126, fms(d2, t128, mul(b0, mul(b2, t118))))), fma(d1, fma(d2, t132, t126), t129)), mul(a1, fma(d0, fms(d0, fms(d0, t32, fma(d1, t20, mul(t32, constant<T>(2.0)))), fnma(d1, t124, t133)), t134)))))), constant<T>(4.0));
-    const T t135 = fma(d2, constant<T>(-2.0), b1);
-    const T t136 = fnma(d2, t69, t21);
-    const T t137 = fms(d1, t63, t76);
-    const T t138 = fms(d1, t63, t21);
-    const T t139 = mul(a2, t138);
-    const T t140 = mul(a1, t33);
-    const T t141 = fma(d1, fnma(d1, t89, t63), t21);
-    const T t142 = fma(d2, fnma(d2, t53, t32), t21);
-    X[3][0] = neg(fms(c0, fma(c0, fms(c1, fms(d2, fma(d2, mul(fma(d1, constant<T>(-2.0), b2), constant<T>(2.0)), t32), fnma(d1, t107, t21)), fms(c2, fms(d1, fma(d1, mul(t135, constant<T>(2.0)), t63), t136), fms(c0, t137, fms(a1, fma(d1, t63, t136), mul(a2, fnma(d1, t107, fma(d2, t32, t21))))))), fms(c1, fnma(c2, twice(fms(d1, fma(d2, mul(sub(d1, d2), constant<T>(2.0)), t63), t76)), fms(c1, t138, twice(fma(a1, fma(d1, t94, t76), t139)))), fma(c2, fms(c2, t33, twice(fma(a2, fma(d1, fnma(d1, t0, t63), t76), t140))), fms(a1, fms(a1, t33, twice(mul(a2, t137))), mul(a2, t139))))), fms(c1, fma(c2, fms(c1, t141, fms(c2, t142, twice(fms(a1, t142, mul(a2, t141))))), fms(c1, mul(a1, t138), mul(a1, fma(a1, t142, mul(t139, constant<T>(2.0)))))), fma(c2, fms(c2, mul(a2, t33), mul(a2, fma(a2, t141, mul(t140, constant<T>(2.0))))), mul(a1, mul(a2, fms(a1, t33, t139)))))));
-    const T t143 = mul(b0, t109);
-    const T t144 = mul(b0, sub(b1, b2));
-    const T t145 = add(d1, t16);
-    const T t146 = fms(b0, t109, b2);
-    const T t147 = fms(d1, add(d1, constant<T>(-2.0)), t146);
-    const T t148 = sub(d2, b1);
-    const T t149 = fms(d1, fms(d1, b1, t89), mul(b1, t146));
-    const T t150 = add(d1, t112);
-    const T t151 = mul(a2, t149);
-    const T t152 = add(d2, t6);
-    const T t153 = mul(a1, t55);
-    X[3][1] = mul(fms(c0, fma(c0, fms(d1, fma(d1, t135, mul(fms(d2, d2, t26), constant<T>(2.0))), fms(d2, fms(d2, b2, twice(t143)), t144)), mul(fms(c1, fms(d2, fms(d1, t145, fma(d2, b2, t146)), t138), fma(c2, fms(d1, fms(d2, t145, fma(d1, b1, t45)), t33), fms(a1, fma(d1, t50, fms(d2, t143, t111)), mul(a2, fma(d2, t147, fms(d1, t26, t29)))))), constant<T>(2.0))), fms(c1, fnma(c2, twice(fma(d1, fms(d1, t148, fms(d2, d2, t63)), mul(d2, fms(d2, b2, t32)))), fma(c1, t149, mul(fms(a1, fms(d2, fms(d2, t150, t143), fms(d1, t63, t63)), t151), constant<T>(2.0)))), fma(c2, fma(c2, t55, mul(fms(a2, fms(d1, fms(d1, t152, t26), t67), t153), constant<T>(2.0))), fms(a1, fnma(a2, twice(fms(d1, t26, fma(d2, t143, t144))), t153), mul(a2, t151))))), constant<T>(-2.0));
-    X[3][2] = mul(fms(c0, fma(d1, fms(d1, t148, fms(d2, d2, fma(b0, t25, b1))), fms(d2, fms(d2, b2, fma(b0, t109, b2)), t144)), fms(c1, fms(d2, t147, t149), fma(c2, fms(d1, t50, t55), fms(a1, fms(d2, fms(d2, t150, twice(t150)), fma(d1, t45, fms(b0, fms(b1, t112, t112), t123))), mul(a2, fms(d1, fms(d1, t152, twice(t152)), fma(d2, t146, fms(b0, fms(b1, t109, twice(t109)), t8)))))))), constant<T>(-4.0));
+    const T t131 = mul(b2, t117);
+    const T t132 = mul(b0, t131);
+    const T t133 = mul(d1, mul(d2, t131));
+    U[2][2] = fms(c1, fma(d0, fma(d0, fma(d0, mul(b0, t112), fnma(d1, twice(mul(d2, t112)), t32)), fma(d1, fms(d1, t123, t124), fms(d2, mul(d2, t125), mul(b0, mul(b1, t125))))), t130), fma(c2, fms(d0, fma(d0, fms(d0, t32, fma(d1, t124, t32)), fma(d1, fma(d1, t2, t124), t129)), t130), fma(a2, fms(d0, fma(d1, fnma(d1, twice(t119), mul(d2, fms(d0, b2, t53))), fms(d0, fms(d0, t32, t69), t132)), t133), fms(a0, fma(d0, fms(d0, fms(d1, t20, t32), fma(d1, t126, fms(d2, t128, mul(b0, mul(b2, t118))))), fma(d1, fma(d2, t131, t126), t129)), mul(a1, fma(d0, fms(d0, fms(d0, t32, fma(d1, t20, t69)), fnma(d1, t124, t132)), t133))))));
+    const T t134 = fma(d2, constant<T>(-2.0), b1);
+    const T t135 = fnma(d2, t69, t21);
+    const T t136 = fms(d1, t63, t76);
+    const T t137 = fms(d1, t63, t21);
+    const T t138 = mul(a2, t137);
+    const T t139 = mul(a1, t33);
+    const T t140 = fma(d1, fnma(d1, t90, t63), t21);
+    const T t141 = fma(d2, fnma(d2, t53, t32), t21);
+    U[3][0] = fms(c0, fma(c0, fms(c1, fms(d2, fma(d2, twice(fma(d1, constant<T>(-2.0), b2)), t32), fnma(d1, t107, t21)), fms(c2, fms(d1, fma(d1, twice(t134), t63), t135), fms(c0, t136, fms(a1, fma(d1, t63, t135), mul(a2, fnma(d1, t107, fma(d2, t32, t21))))))), fms(c1, fnma(c2, twice(fms(d1, fma(d2, twice(sub(d1, d2)), t63), t76)), fms(c1, t137, twice(fma(a1, fma(d1, t95, t76), t138)))), fma(c2, fms(c2, t33, twice(fma(a2, fma(d1, fnma(d1, t0, t63), t76), t139))), fms(a1, fms(a1, t33, twice(mul(a2, t136))), mul(a2, t138))))), fms(c1, fma(c2, fms(c1, t140, fms(c2, t141, twice(fms(a1, t141, mul(a2, t140))))), fms(c1, mul(a1, t137), mul(a1, fma(a1, t141, twice(t138))))), fma(c2, fms(c2, mul(a2, t33), mul(a2, fma(a2, t140, twice(t139)))), mul(a1, mul(a2, fms(a1, t33, t138))))));
+    const T t142 = mul(b0, t109);
+    const T t143 = mul(b0, sub(b1, b2));
+    const T t144 = add(d1, t16);
+    const T t145 = fms(b0, t109, b2);
+    const T t146 = fms(d1, add(d1, constant<T>(-2.0)), t145);
+    const T t147 = sub(d2, b1);
+    const T t148 = fms(d1, fms(d1, b1, t90), mul(b1, t145));
+    const T t149 = add(d1, t112);
+    const T t150 = mul(a2, t148);
+    const T t151 = add(d2, t6);
+    const T t152 = mul(a1, t55);
+    U[3][1] = fms(c0, fma(c0, fms(d1, fma(d1, t134, twice(fms(d2, d2, t26))), fms(d2, fms(d2, b2, twice(t142)), t143)), twice(fms(c1, fms(d2, fms(d1, t144, fma(d2, b2, t145)), t137), fma(c2, fms(d1, fms(d2, t144, fma(d1, b1, t45)), t33), fms(a1, fma(d1, t50, fms(d2, t142, t111)), mul(a2, fma(d2, t146, fms(d1, t26, t29)))))))), fms(c1, fnma(c2, twice(fma(d1, fms(d1, t147, fms(d2, d2, t63)), mul(d2, fms(d2, b2, t32)))), fma(c1, t148, twice(fms(a1, fms(d2, fms(d2, t149, t142), fms(d1, t63, t63)), t150)))), fma(c2, fma(c2, t55, twice(fms(a2, fms(d1, fms(d1, t151, t26), t67), t152))), fms(a1, fnma(a2, twice(fms(d1, t26, fma(d2, t142, t143))), t152), mul(a2, t150)))));
+    U[3][2] = fms(c0, fma(d1, fms(d1, t147, fms(d2, d2, fma(b0, t25, b1))), fms(d2, fms(d2, b2, fma(b0, t109, b2)), t143)), fms(c1, fms(d2, t146, t148), fma(c2, fms(d1, t50, t55), fms(a1, fms(d2, fms(d2, t149, twice(t149)), fma(d1, t45, fms(b0, fms(b1, t112, t112), t123))), mul(a2, fms(d1, fms(d1, t151, twice(t151)), fma(d2, t145, fms(b0, fms(b1, t109, twice(t109)), t8))))))));
+}
+
+template <typename T>
+inline void quadricCoefficients(const T a[3], const T b[3], const T c[3], const T d[3], T X[4][3])
+{
+    quadricCoefficientsUnscaled(a, b, c, d, X);
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++)
+            X[i][k] = mul(X[i][k], constant<T>(kQuadricSign[i] * (1 << k)));
 }
 
 }}}  // namespace cv::poly4::detail
