@@ -48,8 +48,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
     string(APPEND POLY4_KERNEL_TUNING ";-fschedule-insns;-fsched-pressure;-fno-tree-vectorize")
   endif()
   set(POLY4_AVX512_FLAGS "-mavx512f;-mavx512cd;-mavx512bw;-mavx512dq;-mavx512vl;-mfma")
-  set(POLY4_NO_FALSE_ALARM "-Wno-maybe-uninitialized")  # GCC 12 warns inside its own avx2intrin.h / avx512fintrin.h
-  set_source_files_properties(src/batch/kernels_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2${POLY4_KERNEL_TUNING}")
+  # GCC 12 warns inside its own emmintrin.h / avx2intrin.h / avx512fintrin.h (their _mm*_undefined_pd)
+  set(POLY4_NO_FALSE_ALARM "-Wno-maybe-uninitialized;-Wno-uninitialized")
+  set_source_files_properties(src/batch/kernels_simd128.cpp PROPERTIES COMPILE_OPTIONS "-msse2;${POLY4_NO_FALSE_ALARM}${POLY4_KERNEL_TUNING}")
   set_source_files_properties(src/batch/kernels_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma;${POLY4_NO_FALSE_ALARM}${POLY4_KERNEL_TUNING}")
   set_source_files_properties(src/batch/kernels_avx512.cpp PROPERTIES

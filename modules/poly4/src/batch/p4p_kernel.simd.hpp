@@ -273,9 +273,10 @@ struct PolishItem
     LaneMask spd;
 };
 
-// One Gauss-Newton step on (4) for the depths; a step is kept only where it lowers the cost or is
-// tiny (depths.cpp). Each row of the 6x4 Jacobian has two non-zeros, so J^T J is assembled from
-// them directly.
+// One Gauss-Newton step on (4) for the depths, in two halves: polishSolve takes the normal equations
+// and solves them, polishUpdate takes the step where it lowers the cost or is tiny (depths.cpp).
+// polishBlocks runs another block's half between them. Each row of the 6x4 Jacobian has two
+// non-zeros, so J^T J is assembled from them directly.
 inline __attribute__((always_inline)) void polishSolve(PolishItem& item)
 {
     const LaneInvariants& v = *item.inv;
@@ -355,8 +356,9 @@ struct Block
 };
 
 // The formula for one block runs in three phases, each applied to every block in flight before the
-// next: the first two end in chains of divisions and square roots, whose latency the other blocks'
-// independent work then hides.
+// next (with kRootsBesideQuadrics, a block's roots right after the next block's quadrics): the first
+// two end in chains of divisions and square roots, whose latency the other blocks' independent work
+// then hides.
 // Phase 1, lane-wise (P[i][k] and L[i][k] are coordinate k of object point i and of ray i): the
 // invariants and the quadrics' coefficients.
 void blockQuadrics(const V P[4][3], const V L[4][3], double minCosine, Block& block)
@@ -665,8 +667,9 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
     }
 }
 
-// The polish of several solutions at once, step by step: each step is one long dependency chain
-// (through a division), so the steps of independent solutions are issued side by side to overlap.
+// The polish of several solutions at once, step by step. Each step is one long dependency chain
+// (through a division); issued as solve(q) beside update(q - 1), the chains of neighbouring blocks
+// overlap in the out-of-order window, which the whole step of one block fills alone.
 void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 {
     for (int it = 0; it < iterations; it++)
