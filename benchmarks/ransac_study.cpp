@@ -3,7 +3,7 @@
 // share a triple, united or not) with its success rate (rotation < 1 deg, translation < 1 %), median
 // rotation error, mean time per call and the work counted by RansacStats.
 //
-//   poly4_ransac_study [scenes=200] [N=1000] [outlier rates...=0.5 0.7]
+//   poly4_ransac_study [--threshold=3] [scenes=200] [N=1000] [outlier rates...=0.5 0.7]
 #include "ransac_scenes.hpp"
 
 #include <opencv2/poly4.hpp>
@@ -26,7 +26,7 @@ struct Config
     int seedsPerFamily;
 };
 
-void runConfig(const Config& c, const std::vector<RansacScene>& scenes)
+void runConfig(const Config& c, const std::vector<RansacScene>& scenes, double threshold)
 {
     int ok = 0;
     double seconds = 0;
@@ -36,7 +36,7 @@ void runConfig(const Config& c, const std::vector<RansacScene>& scenes)
     {
         const RansacScene& s = scenes[k];
         cv::poly4::RansacParams p;
-        p.threshold = 3;
+        p.threshold = threshold;
         p.confidence = 0.999;
         p.maxIterations = 100000;
         p.randomSeed = static_cast<int>(k);
@@ -72,6 +72,13 @@ void runConfig(const Config& c, const std::vector<RansacScene>& scenes)
 
 int main(int argc, char** argv)
 {
+    double threshold = 3;
+    if (argc > 1 && std::string(argv[1]).rfind("--threshold=", 0) == 0)
+    {
+        threshold = std::atof(argv[1] + 12);
+        argv++;
+        argc--;
+    }
     const int count = argc > 1 ? std::atoi(argv[1]) : 200;
     const int n = argc > 2 ? std::atoi(argv[2]) : 1000;
     std::vector<double> rates;
@@ -93,11 +100,11 @@ int main(int argc, char** argv)
             std::vector<RansacScene> scenes;
             for (int k = 0; k < count; k++)
                 scenes.push_back(makeRansacScene(rng, n, rate, 1.0, planar));
-            std::printf("\n### %s, N = %d, %.0f%% outliers, 1 px, threshold 3 px, confidence 0.999, %d scenes\n\n",
-                        planar ? "planar" : "non-planar", n, rate * 100, count);
+            std::printf("\n### %s, N = %d, %.0f%% outliers, 1 px, threshold %g px, confidence 0.999, %d scenes\n\n",
+                        planar ? "planar" : "non-planar", n, rate * 100, threshold, count);
             std::printf("| configuration | success %% | rotation median deg | ms per call | seeds | rejected | united | poses | scored in full |\n|---|---|---|---|---|---|---|---|---|\n");
             for (const Config& c : configs)
-                runConfig(c, scenes);
+                runConfig(c, scenes, threshold);
         }
     return 0;
 }
