@@ -61,8 +61,9 @@ typedef v_float64 V;
 constexpr int kLanes = CV_SIMD_WIDTH / 8;
 // Blocks go through each phase together, as many as hold at most kItemsInFlight solutions and at
 // most kBlocksInFlight blocks (with one solution per tuple: 8 blocks, whose independent chains of
-// divisions, square roots and polish steps overlap one another)
-constexpr int kBlocksInFlight = 8;
+// divisions, square roots and polish steps overlap one another). With 512 bits, 4: the same 32
+// tuples as 8 blocks of 4, and a working set (about 20 kB) within a 32 kB L1.
+constexpr int kBlocksInFlight = CV_SIMD_WIDTH == 64 ? 4 : 8;
 constexpr int kItemsInFlight = 16;
 // With 256 and 512 bits, a block's roots (divisions and square roots) are taken while the next
 // block's quadrics (multiplications) are computed; with 128 bits that is slower than apart.

@@ -42,9 +42,9 @@ ray, coincident object points), no finite root combination, or a point behind th
 @return the number of valid solutions.
 
 Memory: nothing is allocated per tuple. Besides the outputs (13S doubles and S bytes per tuple) a
-float input is converted to one double copy (24 doubles per tuple); the kernels work on up to 8
-blocks of one vector's tuples (4 with AVX2, 8 with AVX-512) and 16 solutions at a time, on the stack
-(about 51 kB with AVX-512, 27 kB with AVX2 and avx512_256). Batches of more than 4096 tuples are split over cv::parallel_for_; the result does not
+float input is converted to one double copy (24 doubles per tuple); the kernels work on up to 32
+tuples (8 blocks of 4 with AVX2, 4 of 8 with AVX-512) and 16 solutions at a time, on the stack (about
+37 kB with AVX-512, 27 kB with AVX2 and avx512_256). Batches of more than 4096 tuples are split over cv::parallel_for_; the result does not
 depend on the number of threads.
 */
 CV_EXPORTS int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray cameraPoints,
