@@ -131,7 +131,7 @@ def run(args):
                         tr.append(te)
                         ok += re < 1 and te < 0.01
                 row = {"method": name, "n": n, "outliers": outliers, "ms": float(np.median(times)),
-                       "success": ok / len(scenes),
+                       "success": ok / len(scenes), "_trans": tr if len(tr) == len(scenes) else None,
                        "rot_deg": float(np.median(rot)) if rot else float("nan"),
                        "trans_pct": float(np.median(tr)) * 100 if tr else float("nan")}
                 table.append(row)
@@ -139,6 +139,26 @@ def run(args):
                     name, n, outliers * 100, row["ms"], row["success"] * 100, row["rot_deg"], row["trans_pct"]),
                     flush=True)
     return table
+
+
+def paired(table, draws=2000):
+    """POLY4's translation errors against each PoseLib setting's on the same scenes (rows where both
+    succeeded on every scene): the ratio of the medians with a 95% bootstrap interval over the scenes,
+    how often POLY4's error is the lower one, and the ratio of the mean squared errors."""
+    rng = np.random.default_rng(0)
+    for ours in (r for r in table if r["method"] == "POLY4" and r["_trans"] is not None):
+        for other in table:
+            if not other["method"].startswith("PoseLib") or other["_trans"] is None:
+                continue
+            if (other["n"], other["outliers"]) != (ours["n"], ours["outliers"]):
+                continue
+            a, b = np.array(ours["_trans"]), np.array(other["_trans"])
+            boot = [np.median(a[i]) / np.median(b[i]) for i in (rng.integers(0, len(a), len(a)) for _ in range(draws))]
+            print("N=%-6d out=%.0f%%: translation median POLY4 / %s %.3f (95%% bootstrap %.3f-%.3f), POLY4 lower in "
+                  "%.0f%% of %d scenes, mean squares %.3f" % (
+                      ours["n"], ours["outliers"] * 100, other["method"], np.median(a) / np.median(b),
+                      np.percentile(boot, 2.5), np.percentile(boot, 97.5), 100 * np.mean(a < b), len(a),
+                      np.mean(a ** 2) / np.mean(b ** 2)))
 
 
 def ratios(table):
@@ -190,9 +210,15 @@ def main():
     ap.add_argument("--methods", nargs="+", help="only the methods whose name starts with one of these")
     ap.add_argument("--json")
     ap.add_argument("--png")
+    ap.add_argument("--paired", action="store_true",
+                    help="also compare POLY4's translation errors with PoseLib's scene by scene")
     args = ap.parse_args()
     table = run(args)
     ratios(table)
+    if args.paired:
+        paired(table)
+    for row in table:
+        row.pop("_trans")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(table, f, indent=1)
