@@ -121,6 +121,27 @@ TEST(Poly4_Batch, every_path_matches_the_scalar_reference_under_noise)
     }
 }
 
+// Noise-free, the polish ends converged: on the ill-conditioned tuples whose formula roots start
+// ~1e-3 off, four steps alone end near 1e-9 (tuple 1984 of this set), and the finishing steps of
+// polish_rules.hpp complete them. Four steps then agree with eight on every path.
+TEST(Poly4_Batch, the_polish_finishes_noise_free_tuples)
+{
+    Mat P, L;
+    randomQuads(4000, 0.0, 7, P, L);
+    std::vector<int> paths = supportedSimdPaths();
+    paths.push_back(poly4::P4P_BATCH_SCALAR);
+    for (int path : paths)
+    {
+        const BatchResult four = runBatch(path, P, L, 1, 4), eight = runBatch(path, P, L, 1, 8);
+        double worst = 0;
+        for (int t = 0; t < P.rows; t++)
+            if (four.ok.at<uchar>(t) && eight.ok.at<uchar>(t))
+                worst = std::max(worst, norm(four.X.row(t), eight.X.row(t), NORM_INF) / norm(eight.X.row(t), NORM_INF));
+        EXPECT_EQ(four.count, eight.count) << poly4::p4pBatchPathName(path);
+        EXPECT_LE(worst, 1e-12) << poly4::p4pBatchPathName(path);
+    }
+}
+
 TEST(Poly4_Batch, several_solutions_per_tuple_match_the_scalar_reference)
 {
     Mat P, L;

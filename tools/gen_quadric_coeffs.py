@@ -12,10 +12,14 @@ What it does:
  2. checks the paper's claims exactly, in rationals, on Example 3.8: Q0(1) = 0, Q3(9) = 0, and that the
     transpositions tau01 / tau02 of Definition 3.5 turn Q0 into quadrics Q1, Q2 with Q1(25/9) = 0,
     Q2(16/9) = 0; it refuses to write anything if one fails;
- 3. writes the twelve coefficients of Q_0..Q_3 as one expression DAG: multivariate Horner schemes
-    (`fma(v, P1, P0)` = v*P1 + P0) whose sub-polynomials keep their integer content as a factor, with
-    identical sub-polynomials computed once and the products by -2 folded into their fma as additions
-    (twice(x) = x + x, exact), and checks that the DAG expands exactly to the appendix.
+ 3. writes the twelve coefficients of Q_0..Q_3 as one expression DAG. Grouped by their monomials in
+    b and d, the coefficients' polynomials in a and c factor, mostly into linear forms such as
+    a2 + c0 - c1 that recur across the twelve. Those linear forms become variables of their own (L0,
+    L1, ..., each one addition from the variables or the forms before it), and the coefficients, as
+    polynomials in a, b, c, d and the L, are written as multivariate Horner schemes (`fma(v, P1, P0)` =
+    v*P1 + P0) whose sub-polynomials keep their integer content as a factor, with identical
+    sub-polynomials computed once and the products by -2 folded into their fma as additions (twice(x) =
+    x + x, exact); it checks that the DAG expands exactly to the appendix.
 
 The output is a template over the scalar type: the kernel is written in calls (fma, mul, add, neg,
 constant) so the same generated text serves the scalar path (double) and the universal-intrinsics batch
@@ -102,21 +106,25 @@ def check_example_38(polys):
     return checks
 
 
-# Letters in the order Horner factors them out (within a letter, the most frequent index first).
-# Over all 24 orders, c, a, d, b gives the fewest operations: 724 before the twelve final scalings
-# (a, b, c, d: 878; the worst, b, a, c, d: 981). The per-coefficient greedy Horner form this replaced
-# took 1576.
-LETTER_ORDER = "cadb"
+# Variable groups in the order Horner factors them out (b first, d last; within a group, the most
+# frequent variable first); L are the linear forms in a and c. Over all 120 orders, b, c, a, L, d gives
+# the fewest operations. Without the linear forms the best order (c, a, d, b) took 720 operations, and
+# the per-coefficient greedy Horner form before it 1576.
+GROUP_ORDER = "bcaLd"
 TARGETS = [("x0", None), ("x0", (0, 1)), ("x0", (0, 2)), ("x3", None)]  # Q_0, Q_1 = tau01 Q_0, Q_2 = tau02 Q_0, Q_3
 
 
 class Dag:
     """The twelve coefficients as one expression DAG: a multivariate Horner scheme per coefficient in
     which every sub-polynomial carries its integer content (a scale) instead of multiplying its terms
-    by constants, and identical sub-polynomials (within and across the four quadrics) are one node."""
+    by constants, and identical sub-polynomials (within and across the four quadrics) are one node.
+    names lists the variables of the exponent tuples."""
 
-    def __init__(self):
+    def __init__(self, names):
+        self.names = names
         self.memo = {}  # polynomial (frozen terms) -> (scale, key)
+        rank = {g: i for i, g in enumerate(reversed(GROUP_ORDER))}
+        self.rank = [rank[n[0] if n[0] in "abcd" else "L"] for n in names]
 
     @staticmethod
     def node(*key):
@@ -159,11 +167,10 @@ class Dag:
         if terms[max(terms)] < 0:
             content = -content
         terms = {e: c // content for e, c in terms.items()}
-        counts = [sum(1 for e in terms if e[v] > 0) for v in range(len(NAMES))]
+        counts = [sum(1 for e in terms if e[v] > 0) for v in range(len(self.names))]
         if max(counts) == 0:
             return content, None
-        rank = {l: i for i, l in enumerate(reversed(LETTER_ORDER))}
-        best = max(range(len(NAMES)), key=lambda v: (counts[v] > 0, rank[NAMES[v][0]], counts[v], -v))
+        best = max(range(len(self.names)), key=lambda v: (counts[v] > 0, self.rank[v], counts[v], -v))
         with_v, without_v = {}, {}
         for e, c in terms.items():
             if e[best] > 0:
@@ -172,7 +179,7 @@ class Dag:
                 with_v[tuple(e2)] = c
             else:
                 without_v[e] = c
-        var = self.node("var", NAMES[best])
+        var = self.node("var", self.names[best])
         s1, n1 = self.emit(with_v)
         # the polynomial / content = s1 var n1 + s0 n0
         if not without_v:
@@ -209,9 +216,123 @@ def target_polys(polys):
     return out
 
 
-def poly_terms(expr):
-    p = sp.Poly(expr, *[SYMS[n] for n in NAMES])
-    return {e: int(c) for e, c in p.terms()}
+AC = [SYMS[f"{l}{i}"] for l in "ac" for i in range(3)]
+BD = [SYMS[f"{l}{i}"] for l in "bd" for i in range(3)]
+
+
+def poly_terms(expr, syms):
+    return {e: int(c) for e, c in sp.Poly(expr, *syms).terms()}
+
+
+def factored_terms(coef):
+    """The coefficient as [(content, monomial in b and d, [(factor, exponent)])]: grouped by its
+    monomials in b and d, each polynomial in a and c factored over the integers."""
+    out = []
+    for mon, ac_poly in sp.Poly(coef, *BD).terms():
+        content, factors = sp.factor_list(ac_poly)
+        monomial = sp.Mul(*[v ** e for v, e in zip(BD, mon)])
+        out.append((int(content), monomial, [(sp.expand(f), e) for f, e in factors]))
+    return out
+
+
+def linear_vector(f):
+    """f's integer coefficients over a0, a1, a2, c0, c1, c2 when f is a linear form of two or more
+    terms (a factor worth a variable of its own), else None."""
+    p = sp.Poly(f, *AC)
+    if len(p.terms()) < 2 or any(sum(e) != 1 for e, _ in p.terms()):
+        return None
+    return tuple(int(p.coeff_monomial(v)) for v in AC)
+
+
+def negated(vec):
+    return tuple(-x for x in vec)
+
+
+class LinearForms:
+    """Linear forms in a and c as DAG nodes, each one operation on two nodes available before it (the
+    variables and the forms built so far): P + Q, P - Q, or P + 2Q, P - 2Q as an fma. A form that is no
+    such pair is built from its residual to the nearest available form first. pool maps a coefficient
+    vector to the node whose value it is."""
+
+    def __init__(self):
+        self.pool = {tuple(int(i == j) for j in range(len(AC))): ("var", str(v)) for i, v in enumerate(AC)}
+
+    def lookup(self, vec):
+        """(node, s) with value(node) = s * vec, or None."""
+        if vec in self.pool:
+            return self.pool[vec], 1
+        if negated(vec) in self.pool:
+            return self.pool[negated(vec)], -1
+        return None
+
+    def build(self, vec):
+        """Makes vec or -vec available."""
+        if self.lookup(vec):
+            return
+        splits = []  # vec = s P + alpha r for an available P = pool[p]
+        for p in list(self.pool):
+            for s in (1, -1):
+                for alpha in (1, -1, 2, -2):
+                    r = [x - s * y for x, y in zip(vec, p)]
+                    if any(x % alpha for x in r):
+                        continue
+                    r = tuple(x // alpha for x in r)
+                    nonzero = sum(1 for x in r if x)
+                    # the residual must be available or shorter than vec, so that the recursion ends
+                    if any(r) and (self.lookup(r) is not None or nonzero < sum(1 for x in vec if x)):
+                        splits.append((self.lookup(r) is None, nonzero, abs(alpha), p, s, alpha, r))
+        if not splits:
+            raise SystemExit(f"no split of the linear form {vec}")
+        _, _, _, p, s, alpha, r = min(splits)
+        self.build(r)
+        node_r, s_r = self.lookup(r)
+        # vec = s (P + beta R) with beta = s alpha s_r, so the node P + beta R has the value s vec
+        beta, node_p = s * alpha * s_r, self.pool[p]
+        if beta == 1:
+            node = ("add", node_p, node_r)
+        elif beta == -1:
+            node = ("sub", node_p, node_r)
+        else:
+            node = ("fma", node_r, ("const", beta), node_p)
+        self.pool[vec if s == 1 else negated(vec)] = node
+
+
+def negated_node(key):
+    """A node of value -value(key): free for a difference (by swapping its operands or fma for fnma),
+    one negation otherwise."""
+    op, args = key[0], key[1:]
+    if op == "sub":
+        return ("sub", args[1], args[0])
+    if op == "fms":
+        return ("fnma", args[0], args[1], args[2])
+    if op == "fnma":
+        return ("fms", args[0], args[1], args[2])
+    if op == "neg":
+        return args[0]
+    return ("neg", key)
+
+
+def with_scale_signs(quadric):
+    """The quadric's three (scale, key) with the scales (s, 2s, 4s) of one sign s = +-1 the kernel's
+    form needs: a coefficient whose scale has the other sign is negated."""
+    sign = 1 if quadric[2][0] > 0 else -1
+    return [(s, key) if s * sign > 0 else (-s, negated_node(key)) for s, key in quadric]
+
+
+def substitute(roots, mapping):
+    """The roots with the nodes in mapping replaced."""
+    memo = {}
+
+    def rw(key):
+        if key in mapping:
+            return mapping[key]
+        if not isinstance(key, tuple) or key[0] in ("var", "const"):
+            return key
+        if key not in memo:
+            memo[key] = (key[0],) + tuple(rw(a) for a in key[1:])
+        return memo[key]
+
+    return [[(s, rw(key) if key is not None else None) for s, key in q] for q in roots]
 
 
 def is_minus_two_times(key):
@@ -259,8 +380,33 @@ def reachable_ops(roots, scaled=True):
 def build(polys):
     """The DAG's twelve roots (scale, key), with the products by -2 folded, checked to expand exactly
     to the appendix polynomials."""
-    dag = Dag()
-    roots = fold_minus_two([[dag.emit(poly_terms(c)) for c in q] for q in target_polys(polys)])
+    factored = [[factored_terms(c) for c in q] for q in target_polys(polys)]
+    vectors = {linear_vector(f) for q in factored for c in q for _, _, fs in c for f, _ in fs}
+    vectors.discard(None)
+    forms = LinearForms()
+    for vec in sorted(vectors, key=lambda v: (sum(1 for x in v if x), v)):
+        forms.build(vec)
+    # the forms become variables L0, L1, ... (one per node, so value(Lk) is the pool vector) of the Horner
+    # schemes, and their nodes replace them afterwards
+    keys = [v for v in forms.pool if forms.lookup(v)[0][0] != "var" and (v in vectors or negated(v) in vectors)]
+    forms_vars = [sp.Symbol(f"L{k}") for k in range(len(keys))]
+    index = {v: k for k, v in enumerate(keys)}
+
+    def as_variable(f):
+        vec = linear_vector(f)
+        if vec is None:
+            return f
+        return forms_vars[index[vec]] if vec in index else -forms_vars[index[negated(vec)]]
+
+    names = NAMES + [str(v) for v in forms_vars]
+    syms = [SYMS[n] for n in NAMES] + forms_vars
+    dag = Dag(names)
+    roots = []
+    for q in factored:
+        exprs = [sum(k * m * sp.Mul(*[as_variable(f) ** e for f, e in fs]) for k, m, fs in c) for c in q]
+        roots.append([dag.emit(poly_terms(sp.expand(e), syms)) for e in exprs])
+    roots = substitute(roots, {("var", str(v)): forms.pool[key] for v, key in zip(forms_vars, keys)})
+    roots = fold_minus_two([with_scale_signs(q) for q in roots])
     value = {}
 
     def evaluate(key):
@@ -338,7 +484,10 @@ def generate(polys):
     out.append("// GENERATED by tools/gen_quadric_coeffs.py from tools/lehavi_osserman_appendix_a.txt. Do not edit.")
     out.append("//")
     out.append("// Coefficients X_ij of the quadrics Q_0..Q_3 of Lehavi & Osserman, Appendix A, as one expression")
-    out.append("// DAG: a multivariate Horner scheme (fma(v, p, q) = v*p + q, fms(v, p, q) = v*p - q) in which each")
+    out.append("// DAG. Grouped by their monomials in b and d, the coefficients' parts in a and c factor, mostly into")
+    out.append("// linear forms such as a2 + c0 - c1, shared across the twelve and computed first, each one addition")
+    out.append("// from the variables or the forms before it. In a, b, c, d and those forms the coefficients are")
+    out.append("// multivariate Horner schemes (fma(v, p, q) = v*p + q, fms(v, p, q) = v*p - q) in which each")
     out.append("// sub-polynomial keeps its integer content as a factor instead of multiplying its terms by")
     out.append("// constants, and sub-polynomials shared among the coefficients and among the four quadrics are")
     out.append("// computed once (Q_1 and Q_2 are Q_0 under the index transpositions tau01, tau02, Definition 3.5).")

@@ -4,6 +4,7 @@
 // Every per-lane decision (root choice among the 16 combinations, polish steps, validity) is a
 // mask and v_select: no branch depends on a lane. See batch/p4p_kernel.hpp for what it computes.
 #include "batch/p4p_kernel.hpp"
+#include "solvers/lehavi_osserman/polish_rules.hpp"
 #include "solvers/lehavi_osserman/scalar_ops.hpp"
 #include "batch/simd/lane_mask.hpp"
 #include <cstring>
@@ -269,6 +270,7 @@ struct PolishItem
     V z[4], cost;
     V zc[4], rc[6];
     LaneMask active;
+    LaneMask moving;  // lanes whose last accepted step was above kFinishStep (polish_rules.hpp)
     LaneMask ok;  // lanes where the solution exists (kept by the polish)
     V u[4], invDen;  // the step in flight from polishSolve to polishUpdate: -invDen u / 2
     LaneMask spd;
@@ -324,7 +326,7 @@ inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
     V& cost = item.cost;
     LaneMask& active = item.active;
     const V zero = vx_setzero_f64();
-    // the step is -h u, h = inv / 2; tiny: |step|_2 <= 1e-6 |z|_2 (kTinyStep of depths.cpp)
+    // the step is -h u, h = inv / 2; tiny: |step|_2 <= kTinyStep |z|_2 (polish_rules.hpp)
     const V h = v_mul(vset(-0.5), item.invDen);
     V znew[4], rnew[6];
     for (int m = 0; m < 4; m++)
@@ -332,8 +334,11 @@ inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
     const V newCost = equations4(v, znew, rnew);
     const V u2 = v_add(v_fma(u[0], u[0], sq(u[1])), v_fma(u[2], u[2], sq(u[3])));
     const V z2 = v_add(v_fma(z[0], z[0], sq(z[1])), v_fma(z[2], z[2], sq(z[3])));
-    const LaneMask tiny = v_and(lanes_le(v_mul(sq(h), u2), v_mul(vset(1e-12), z2)), lanes_lt(newCost, vset(HUGE_VAL)));
+    const V step2 = v_mul(sq(h), u2);
+    const LaneMask tiny = v_and(lanes_le(step2, v_mul(vset(lehavi_osserman::kTinyStep * lehavi_osserman::kTinyStep), z2)),
+                                lanes_lt(newCost, vset(HUGE_VAL)));
     const LaneMask accept = v_and(v_and(active, item.spd), v_or(lanes_lt(newCost, cost), tiny));
+    item.moving = lanes_gt(step2, v_mul(vset(lehavi_osserman::kFinishStep * lehavi_osserman::kFinishStep), z2));
     for (int m = 0; m < 4; m++)
     {
         item.z[m] = v_select(accept, znew[m], item.z[m]);
@@ -480,6 +485,7 @@ void blockCombinations(int solutions, Block& block)
         item.ok = v_and(v.ok, lanes_lt(best, inf));
         item.cost = equations4(v, item.z, item.rc);  // the table's cost, in the polish's own arithmetic
         item.active = v_and(item.ok, lanes_gt(item.cost, zero));  // a zero cost is polished already
+        item.moving = lanes_all();
     }
 }
 
@@ -686,6 +692,27 @@ void polishBlocks(Block* blocks, int count, int solutions, int iterations)
         }
 }
 
+// Up to kFinishSteps more steps for the consistent solutions still moving (polish_rules.hpp), with
+// the other lanes inactive: rare (ill-conditioned noise-free tuples), so a block that has one takes
+// its steps alone.
+void finishPolish(Block* blocks, int count, int solutions)
+{
+    const V finishCost = vset(lehavi_osserman::kFinishCost);
+    for (int q = 0; q < count; q++)
+        for (int s = 0; s < solutions; s++)
+        {
+            PolishItem& item = blocks[q].items[s];
+            for (int it = 0; it < lehavi_osserman::kFinishSteps; it++)
+            {
+                item.active = v_and(item.active, v_and(item.moving, lanes_lt(item.cost, finishCost)));
+                if (!v_check_any(item.active))
+                    break;
+                polishSolve(item);
+                polishUpdate(item);
+            }
+        }
+}
+
 }  // namespace
 
 void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
@@ -743,6 +770,8 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
         for (int q = 0; q < count; q++)
             blockCombinations(S, blocks[q]);
         polishBlocks(blocks, count, S, args.polishIterations);
+        if (args.polishIterations > 0)
+            finishPolish(blocks, count, S);
         for (int q = 0; q < count; q++)
             finishBlock(blocks[q], S, args, begin[q], lanes[q]);
     }

@@ -2,12 +2,11 @@
 // Gauss-Newton polish on equations (4) that makes the formula usable under noise.
 #include "precomp.hpp"
 #include "solvers/lehavi_osserman/equations4.hpp"
+#include "solvers/lehavi_osserman/polish_rules.hpp"
 
 namespace cv { namespace poly4 { namespace lehavi_osserman {
 
 namespace {
-
-const double kTinyStep = 1e-6;  // relative step (2-norms) always taken by the polish (batch/p4p_kernel.simd.hpp too)
 
 // Both roots of X2 x^2 + X1 x + X0 in the cancellation-free form; a negative discriminant (noise)
 // is clamped to a double root, a vanishing leading coefficient gives the linear root twice.
@@ -26,12 +25,16 @@ void quadraticRoots(const double X[3], double roots[2])
 }
 
 // Gauss-Newton on the six equations (4) for the four depths, keeping only steps that lower the cost
-// (or that are tiny).
+// (or that are tiny): `iterations` steps, and up to kFinishSteps more on a consistent solution that
+// is still moving (polish_rules.hpp).
 void polishDepths(const Invariants& inv, double z[4], int iterations)
 {
     double cost = equationsSumOfSquares(inv, z);
-    for (int it = 0; it < iterations && cost > 0; it++)
+    bool moving = true;
+    for (int it = 0; it < iterations + (iterations > 0 ? kFinishSteps : 0) && cost > 0; it++)
     {
+        if (it >= iterations && !(moving && cost < kFinishCost))
+            break;
         double r[6], J[6][4] = {};
         equationResiduals(inv, z, r);
         for (int i = 0; i < 3; i++)
@@ -67,8 +70,6 @@ void polishDepths(const Invariants& inv, double z[4], int iterations)
         for (int a = 0; a < 4; a++)
             znew[a] = z[a] - step[a];
         const double newCost = equationsSumOfSquares(inv, znew);
-        // near a minimum the cost cannot tell steps below ~1e-8 apart: take those regardless, so that
-        // the polish converges to the stationary point instead of stopping on rounding noise
         double stepNorm2 = 0, zNorm2 = 0;
         for (int a = 0; a < 4; a++)
         {
@@ -79,6 +80,7 @@ void polishDepths(const Invariants& inv, double z[4], int iterations)
             break;
         std::copy(znew, znew + 4, z);
         cost = newCost;
+        moving = stepNorm2 > kFinishStep * kFinishStep * zNorm2;
     }
 }
 
