@@ -37,7 +37,9 @@ each solution, +inf where invalid; the solutions of a tuple are sorted by it, be
 the camera; 0 for degenerate invariants (a ray within acos(minCosine) of orthogonal to L_3, a zero
 ray, coincident object points), no finite root combination, or a point behind the camera.
 @param solutionsPerTuple S, how many of the 16 root combinations are polished per tuple (1..16).
-@param polishIterations Gauss-Newton steps per solution (0: the formula as the paper states it).
+@param polishIterations Gauss-Newton steps per solution (0: the formula as the paper states it), and
+up to two more on a solution that fits (4) to a residual below 1e-6 but whose last step still moved it
+(ill-conditioned noise-free tuples; never under noise).
 @param minCosine the smallest |cos| allowed between a ray and L_3.
 @return the number of valid solutions.
 
