@@ -5,8 +5,8 @@
 //    solvePnPGeneric), and the best of those by reprojection error is refined;
 //  - stage 2, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
 //    degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined;
-//  - stage 3, above kDeepRetrySigma: the best eight combinations per tuple (more local minima of the
-//    4-point problem) are polished and their best seeds refined.
+//  - stage 3, above kDeepRetrySigma and for nearly collinear points: the best eight combinations per
+//    tuple (more local minima of the 4-point problem) are polished and their best seeds refined.
 //  - stage 4, four points: the P3P solutions of two triangles of the subset (all four for nearly
 //    collinear points), every plausible one in solvePnPGeneric (non-planar objects), above
 //    kRetrySigma and for nearly collinear points; above kP3PBetterSigma those of the largest
@@ -15,7 +15,8 @@
 //    one of them, and every one is a P3P solution of each triangle; under noise the P3P seeds reach
 //    minima that the seeds of the solver family miss (doc/benchmarks.md).
 // Stages 2 and 3 run for n <= kRetryMaxPoints, and for distant objects (kDistantObject) of any size;
-// stage 2 also for nearly collinear points. Seeds close to a minimum already found are skipped.
+// both also for nearly collinear points, whose formula seeds are far off (10-25% in the depths, noise-free)
+// and whose minima crowd along the near-line. Seeds close to a minimum already found are skipped.
 // For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
 #include "precomp.hpp"
 
@@ -276,8 +277,9 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         problem_.scoreSeeds(first, firstPoses, all, kRankingPoints, candidates);  // the rest of stage 1's
         refineBest(candidates, kRefinedCandidates - wanted);
     }
-    // (the Gao-Tang formula has no other root combinations to try)
-    if (((retry && !(bestSigma() <= kDeepRetrySigma)) || distant()) &&
+    // (the Gao-Tang formula has no other root combinations to try); nearly collinear points: whatever
+    // the fit, as stage 2
+    if (((retry && (!(bestSigma() <= kDeepRetrySigma) || crowded)) || distant()) &&
         maxSolutionsPerTuple(problem_.family()) >= kSecondPassSolutions)
     {
         const SeedBatch second = problem_.generate(subsets, kSecondPassSolutions, kPolish);
