@@ -84,15 +84,15 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         detail::runP4PBatch(a);
     };
     forEachBatchRange(n, run);
-    // the kernels mark a tuple with NaN or Inf invalid; only then look for the culprit
-    const uchar* flags = ok.ptr<uchar>();
-    int found = 0;
-    for (int t = 0; t < n; t++)
+    const int found = n > 0 ? countNonZero(ok) : 0;
+    // the kernels mark a tuple with NaN or Inf invalid: only when some solution is invalid are the
+    // tuples whose first solution is looked at for the culprit
+    if (found < n * S)
     {
-        if (!flags[t * S] && (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(L.ptr<double>(t), 12)))
-            CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
-        for (int s = 0; s < S; s++)
-            found += flags[t * S + s];
+        const uchar* flags = ok.ptr<uchar>();
+        for (int t = 0; t < n; t++)
+            if (!flags[t * S] && (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(L.ptr<double>(t), 12)))
+                CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
     }
     if (valid.needed())
         ok.copyTo(valid);
