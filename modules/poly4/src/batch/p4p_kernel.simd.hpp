@@ -318,6 +318,8 @@ inline __attribute__((always_inline)) void polishSolve(PolishItem& item)
     solveSymmetric4(N, g, item.u, item.invDen, item.spd);
 }
 
+// (kLast: the last step before finishPolish, the only one whose `moving` is read)
+template <bool kLast>
 inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
 {
     const LaneInvariants& v = *item.inv;
@@ -338,7 +340,8 @@ inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
     const LaneMask tiny = v_and(lanes_le(step2, v_mul(vset(lehavi_osserman::kTinyStep * lehavi_osserman::kTinyStep), z2)),
                                 lanes_lt(newCost, vset(HUGE_VAL)));
     const LaneMask accept = v_and(v_and(active, item.spd), v_or(lanes_lt(newCost, cost), tiny));
-    item.moving = lanes_gt(step2, v_mul(vset(lehavi_osserman::kFinishStep * lehavi_osserman::kFinishStep), z2));
+    if (kLast)
+        item.moving = lanes_gt(step2, v_mul(vset(lehavi_osserman::kFinishStep * lehavi_osserman::kFinishStep), z2));
     for (int m = 0; m < 4; m++)
     {
         item.z[m] = v_select(accept, znew[m], item.z[m]);
@@ -667,29 +670,35 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
             for (int l = 0; l < lanes; l++)
                 args.residuals[row0 + l * solutions] = r[l];
         }
-        alignas(64) double valid[kLanes];
-        v_store(valid, v_select(ok, vset(1.0), zero));
+        const unsigned okBits = laneBits(ok);
         for (int l = 0; l < lanes; l++)
-            args.valid[row0 + l * solutions] = valid[l] != 0 ? 1 : 0;
+            args.valid[row0 + l * solutions] = static_cast<uchar>((okBits >> l) & 1);
     }
 }
 
 // The polish of several solutions at once, step by step. Each step is one long dependency chain
 // (through a division); issued as solve(q) beside update(q - 1), the chains of neighbouring blocks
 // overlap in the out-of-order window, which the whole step of one block fills alone.
+template <bool kLast>
+void polishStep(Block* blocks, int count, int s)
+{
+    polishSolve(blocks[0].items[s]);
+    for (int q = 1; q < count; q++)
+    {
+        polishSolve(blocks[q].items[s]);
+        polishUpdate<kLast>(blocks[q - 1].items[s]);
+    }
+    polishUpdate<kLast>(blocks[count - 1].items[s]);
+}
+
 void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 {
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
-        {
-            polishSolve(blocks[0].items[s]);
-            for (int q = 1; q < count; q++)
-            {
-                polishSolve(blocks[q].items[s]);
-                polishUpdate(blocks[q - 1].items[s]);
-            }
-            polishUpdate(blocks[count - 1].items[s]);
-        }
+            if (it + 1 < iterations)
+                polishStep<false>(blocks, count, s);
+            else
+                polishStep<true>(blocks, count, s);
 }
 
 // Up to kFinishSteps more steps for the consistent solutions still moving (polish_rules.hpp), with
@@ -708,7 +717,7 @@ void finishPolish(Block* blocks, int count, int solutions)
                 if (!v_check_any(item.active))
                     break;
                 polishSolve(item);
-                polishUpdate(item);
+                polishUpdate<true>(item);
             }
         }
 }

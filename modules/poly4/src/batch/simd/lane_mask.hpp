@@ -35,6 +35,8 @@ inline v_float64 v_select(LaneMask m, const v_float64& a, const v_float64& b)
     return v_float64(_mm512_mask_blend_pd(m.k, b.val, a.val));
 }
 inline bool v_check_any(LaneMask m) { return m.k != 0; }
+//! bit l set where lane l is
+inline unsigned laneBits(LaneMask m) { return m.k; }
 
 #else
 
@@ -47,6 +49,8 @@ inline LaneMask lanes_ge(const v_float64& a, const v_float64& b) { return v_ge(a
 inline LaneMask lanes_eq(const v_float64& a, const v_float64& b) { return v_eq(a, b); }
 inline LaneMask lanes_ne(const v_float64& a, const v_float64& b) { return v_ne(a, b); }
 inline LaneMask lanes_all() { const v_float64 zero = vx_setzero_f64(); return v_eq(zero, zero); }
+//! bit l set where lane l is
+inline unsigned laneBits(LaneMask m) { return static_cast<unsigned>(v_signmask(m)); }
 
 #endif
 
