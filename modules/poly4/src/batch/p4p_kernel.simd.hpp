@@ -318,8 +318,6 @@ inline __attribute__((always_inline)) void polishSolve(PolishItem& item)
     solveSymmetric4(N, g, item.u, item.invDen, item.spd);
 }
 
-// (kLast: the last step before finishPolish, the only one whose `moving` is read)
-template <bool kLast>
 inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
 {
     const LaneInvariants& v = *item.inv;
@@ -340,8 +338,7 @@ inline __attribute__((always_inline)) void polishUpdate(PolishItem& item)
     const LaneMask tiny = v_and(lanes_le(step2, v_mul(vset(lehavi_osserman::kTinyStep * lehavi_osserman::kTinyStep), z2)),
                                 lanes_lt(newCost, vset(HUGE_VAL)));
     const LaneMask accept = v_and(v_and(active, item.spd), v_or(lanes_lt(newCost, cost), tiny));
-    if (kLast)
-        item.moving = lanes_gt(step2, v_mul(vset(lehavi_osserman::kFinishStep * lehavi_osserman::kFinishStep), z2));
+    item.moving = lanes_gt(step2, v_mul(vset(lehavi_osserman::kFinishStep * lehavi_osserman::kFinishStep), z2));
     for (int m = 0; m < 4; m++)
     {
         item.z[m] = v_select(accept, znew[m], item.z[m]);
@@ -679,26 +676,19 @@ void finishBlock(const Block& block, int solutions, const P4PBatchKernelArgs& ar
 // The polish of several solutions at once, step by step. Each step is one long dependency chain
 // (through a division); issued as solve(q) beside update(q - 1), the chains of neighbouring blocks
 // overlap in the out-of-order window, which the whole step of one block fills alone.
-template <bool kLast>
-void polishStep(Block* blocks, int count, int s)
-{
-    polishSolve(blocks[0].items[s]);
-    for (int q = 1; q < count; q++)
-    {
-        polishSolve(blocks[q].items[s]);
-        polishUpdate<kLast>(blocks[q - 1].items[s]);
-    }
-    polishUpdate<kLast>(blocks[count - 1].items[s]);
-}
-
 void polishBlocks(Block* blocks, int count, int solutions, int iterations)
 {
     for (int it = 0; it < iterations; it++)
         for (int s = 0; s < solutions; s++)
-            if (it + 1 < iterations)
-                polishStep<false>(blocks, count, s);
-            else
-                polishStep<true>(blocks, count, s);
+        {
+            polishSolve(blocks[0].items[s]);
+            for (int q = 1; q < count; q++)
+            {
+                polishSolve(blocks[q].items[s]);
+                polishUpdate(blocks[q - 1].items[s]);
+            }
+            polishUpdate(blocks[count - 1].items[s]);
+        }
 }
 
 // Up to kFinishSteps more steps for the consistent solutions still moving (polish_rules.hpp), with
@@ -717,7 +707,7 @@ void finishPolish(Block* blocks, int count, int solutions)
                 if (!v_check_any(item.active))
                     break;
                 polishSolve(item);
-                polishUpdate<true>(item);
+                polishUpdate(item);
             }
         }
 }
@@ -754,9 +744,16 @@ void POLY4_KERNEL_NAME(const P4PBatchKernelArgs& args)
             L[k / 3][k % 3] = l[k];
         }
     };
-    // the blocks' state stays on the stack
-    Block blocks[kBlocksInFlight];
-    PolishItem items[kItemsInFlight];
+    // the blocks' state stays on the stack, in one struct whose layout the compiler does not arrange
+    // among the other locals: the kernel is sensitive to where its state lies (on Zen 2 one build
+    // with the two arrays apart took 160-166 ns per tuple instead of 96, in the same instructions)
+    struct
+    {
+        Block blocks[kBlocksInFlight];
+        PolishItem items[kItemsInFlight];
+    } state;
+    Block* blocks = state.blocks;
+    PolishItem* items = state.items;
     const int inFlight = std::max(1, std::min(kBlocksInFlight, kItemsInFlight / S));
     for (int q = 0; q < inFlight; q++)
         blocks[q].items = items + q * S;
