@@ -6,7 +6,7 @@ image, threshold 3 px, confidence 0.999. Prints median ms, success rate (rotatio
 translation < 1 %) and the median rotation / translation errors per method, N and outlier rate.
 
 usage: /usr/bin/python3 python/benchmarks/bench_ransac.py [--scenes 20] [--n 100 1000 10000]
-       [--outliers 0.3 0.5 0.7] [--json out.json] [--png out.png]
+       [--outliers 0.3 0.5 0.7] [--rng-seed S] [--json out.json] [--png out.png]
 (PoseLib is skipped with a message when it is not installed: pip install poselib into the venv of
 the README; PYTHONPATH=build/python uses the build tree.)
 """
@@ -117,7 +117,7 @@ def run(args):
         all_methods = {k: v for k, v in all_methods.items() if k.startswith(tuple(args.methods))}
     for n in args.n:
         for outliers in args.outliers:
-            rng = np.random.default_rng(int(n * 100 + outliers * 10))
+            rng = np.random.default_rng(int(n * 100 + outliers * 10) if args.rng_seed is None else args.rng_seed)
             scenes = [make_scene(rng, n, outliers) for _ in range(args.scenes)]
             for name, f in all_methods.items():
                 times, rot, tr, ok = [], [], [], 0
@@ -208,6 +208,7 @@ def main():
     ap.add_argument("--n", type=int, nargs="+", default=[100, 1000, 10000])
     ap.add_argument("--outliers", type=float, nargs="+", default=[0.3, 0.5, 0.7])
     ap.add_argument("--methods", nargs="+", help="only the methods whose name starts with one of these")
+    ap.add_argument("--rng-seed", type=int, help="the scenes' random seed for every row (default: one per N and rate)")
     ap.add_argument("--json")
     ap.add_argument("--png")
     ap.add_argument("--paired", action="store_true",
