@@ -84,12 +84,15 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         detail::runP4PBatch(a);
     };
     forEachBatchRange(n, run);
-    const int found = n > 0 ? countNonZero(ok) : 0;
-    // the kernels mark a tuple with NaN or Inf invalid: only when some solution is invalid are the
-    // tuples whose first solution is looked at for the culprit
+    // the valid solutions (a loop of its own, which the compiler vectorizes); the kernels mark a tuple
+    // with NaN or Inf invalid: only when some solution is invalid are the tuples whose first solution
+    // is looked at for the culprit
+    const uchar* flags = ok.ptr<uchar>();
+    int found = 0;
+    for (int k = 0; k < n * S; k++)
+        found += flags[k];
     if (found < n * S)
     {
-        const uchar* flags = ok.ptr<uchar>();
         for (int t = 0; t < n; t++)
             if (!flags[t * S] && (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(L.ptr<double>(t), 12)))
                 CV_Error_(Error::StsBadArg, ("poly4::solveP4PBatch: NaN or Inf in 4-tuple %d", t));
