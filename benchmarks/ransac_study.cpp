@@ -1,7 +1,8 @@
 // Prints what the parts of the SOLVEPNP_POLY4 RANSAC earn, on fixed scenes (test/ransac_scenes.hpp):
 // each configuration (the default; no seed rejection; no local optimisation; families of seeds that
 // share a triple, united or not) with its success rate (rotation < 1 deg, translation < 1 %), median
-// rotation error, mean time per call and the work counted by RansacStats.
+// rotation error, mean time per call and the work counted by RansacStats. The configurations run
+// in turn on each scene, after an untimed call, in an order that rotates from scene to scene.
 //
 //   poly4_ransac_study [--threshold=3] [scenes=200] [N=1000] [outlier rates...=0.5 0.7]
 #include "ransac_scenes.hpp"
@@ -26,46 +27,53 @@ struct Config
     int seedsPerFamily;
 };
 
-void runConfig(const Config& c, const std::vector<RansacScene>& scenes, double threshold)
+struct Tally
 {
     int ok = 0;
     double seconds = 0;
     long poses = 0, scored = 0, rejected = 0, seeds = 0, united = 0;
     std::vector<double> rot;
-    for (size_t k = 0; k < scenes.size(); k++)
-    {
-        const RansacScene& s = scenes[k];
-        cv::poly4::RansacParams p;
-        p.threshold = threshold;
-        p.confidence = 0.999;
-        p.maxIterations = 100000;
-        p.randomSeed = static_cast<int>(k);
-        p.seedRejection = c.rejection;
-        p.unitingTolerance = c.uniting;
-        p.localOptimization = c.lo;
-        p.seedsPerFamily = c.seedsPerFamily;
-        cv::poly4::RansacStats st;
-        cv::Vec3d r, t;
-        std::vector<int> inliers;
-        const auto t0 = std::chrono::steady_clock::now();
-        const bool found = cv::poly4::solvePnPRansac(s.objectPoints, s.imagePoints, s.K, cv::noArray(), r, t, inliers, p, &st);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        double re = 180, te = 1;
-        if (found)
-            ransacPoseErrors(s, r, t, re, te);
-        ok += re < 1 && te < 0.01;
-        rot.push_back(re);
-        poses += st.poses;
-        scored += st.posesScored;
-        rejected += st.seedsRejected;
-        seeds += st.seedsDrawn;
-        united += st.seedsUnited;
-    }
+};
+
+// one call of configuration c on scene k, added to its tally
+void runOnce(const Config& c, const RansacScene& s, int k, double threshold, Tally& tally)
+{
+    cv::poly4::RansacParams p;
+    p.threshold = threshold;
+    p.confidence = 0.999;
+    p.maxIterations = 100000;
+    p.randomSeed = k;
+    p.seedRejection = c.rejection;
+    p.unitingTolerance = c.uniting;
+    p.localOptimization = c.lo;
+    p.seedsPerFamily = c.seedsPerFamily;
+    cv::poly4::RansacStats st;
+    cv::Vec3d r, t;
+    std::vector<int> inliers;
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool found = cv::poly4::solvePnPRansac(s.objectPoints, s.imagePoints, s.K, cv::noArray(), r, t, inliers, p, &st);
+    tally.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double re = 180, te = 1;
+    if (found)
+        ransacPoseErrors(s, r, t, re, te);
+    tally.ok += re < 1 && te < 0.01;
+    tally.rot.push_back(re);
+    tally.poses += st.poses;
+    tally.scored += st.posesScored;
+    tally.rejected += st.seedsRejected;
+    tally.seeds += st.seedsDrawn;
+    tally.united += st.seedsUnited;
+}
+
+void printRow(const Config& c, Tally& tally, int scenes)
+{
+    std::vector<double>& rot = tally.rot;
     std::nth_element(rot.begin(), rot.begin() + rot.size() / 2, rot.end());
-    const double m = static_cast<double>(scenes.size());
-    std::printf("| %s | %.1f | %.4f | %.3f | %.0f | %.0f%% | %.1f | %.1f | %.1f |\n", c.name, 100.0 * ok / m,
-                rot[rot.size() / 2], seconds / m * 1e3, seeds / m, seeds ? 100.0 * rejected / seeds : 0.0,
-                united / m, poses / m, scored / m);
+    const double m = scenes;
+    std::printf("| %s | %.1f | %.4f | %.3f | %.0f | %.0f%% | %.1f | %.1f | %.1f |\n", c.name, 100.0 * tally.ok / m,
+                rot[rot.size() / 2], tally.seconds / m * 1e3, tally.seeds / m,
+                tally.seeds ? 100.0 * tally.rejected / tally.seeds : 0.0, tally.united / m, tally.poses / m,
+                tally.scored / m);
 }
 
 }  // namespace
@@ -103,8 +111,23 @@ int main(int argc, char** argv)
             std::printf("\n### %s, N = %d, %.0f%% outliers, 1 px, threshold %g px, confidence 0.999, %d scenes\n\n",
                         planar ? "planar" : "non-planar", n, rate * 100, threshold, count);
             std::printf("| configuration | success %% | rotation median deg | ms per call | seeds | rejected | united | poses | scored in full |\n|---|---|---|---|---|---|---|---|---|\n");
-            for (const Config& c : configs)
-                runConfig(c, scenes, threshold);
+            // every configuration on one scene before the next scene, so that the machine's drift in
+            // speed falls on all of them alike; an untimed call first brings the scene into the caches
+            // (the first configuration would otherwise pay for that alone), and the order rotates
+            const int nConfigs = static_cast<int>(sizeof(configs) / sizeof(configs[0]));
+            std::vector<Tally> tallies(nConfigs);
+            for (int k = 0; k < count; k++)
+            {
+                Tally warmUp;
+                runOnce(configs[0], scenes[k], k, threshold, warmUp);
+                for (int j = 0; j < nConfigs; j++)
+                {
+                    const int c = (j + k) % nConfigs;
+                    runOnce(configs[c], scenes[k], k, threshold, tallies[c]);
+                }
+            }
+            for (int c = 0; c < nConfigs; c++)
+                printRow(configs[c], tallies[c], count);
         }
     return 0;
 }

@@ -18,7 +18,7 @@ namespace {
 
 const int kSeedsPerBatch = 64;      // seeds solved per batch-core call
 const int kLocalSteps = 2;          // refine-and-rescore rounds of the local optimisation
-const int kLocalPoints = 256;       // it refines on at most this many of the inliers, evenly spaced
+const int kLocalPoints = 32;        // it refines on at most this many inliers (a pose for the inlier count only)
 const int kLocalIterations = 5;
 // a new best is optimised locally only with this many more inliers than the last one that was: a
 // marginally better hypothesis (another all-inlier seed) gains nothing the final refinement would not
@@ -30,6 +30,7 @@ const int kFinalRounds = 2;         // refine, take the inliers again, refine ag
 // refined without it stays in that basin (the narrower steps of LO+ add nothing on the scenes of
 // doc/benchmarks.md)
 const double kWidenedThresholdScale = 2.0;
+const int kWidenedPoints = 256;     // that step refines on at most this many inliers
 const int kFinalFirstPoints = 1024; // the first final round refines on at most this many inliers
 const int kMinInliers = 4;
 // the final refinement leaves out inliers far beyond the noise level that the inliers' median error
@@ -92,9 +93,9 @@ private:
     //! the families of K seeds needed for the confidence at the best inlier ratio (at most maxIterations)
     int familiesNeeded(int K) const;
     void localOptimize();
-    //! one round of the local optimisation: the best refined on its inliers at the threshold times
-    //! thresholdScale, kept when that lowers its MSAC cost (then true)
-    bool localStep(double thresholdScale);
+    //! one round of the local optimisation: the best refined on at most maxPoints of its inliers at
+    //! the threshold times thresholdScale, kept when that lowers its MSAC cost (then true)
+    bool localStep(double thresholdScale, int maxPoints);
     //! the inliers of (R, t) at the threshold times thresholdScale and their errors (pixels), the
     //! first maxCount in the random order: by the score kernel for an undistorted camera, with the full
     //! camera model otherwise
@@ -157,16 +158,21 @@ void RansacDriver::sample(const std::vector<int>& pool)
     FamilyCounters counters;
     std::vector<Hypothesis> hypotheses;
     const int K = families.seedsPerFamily(), familiesPerBatch = std::max(1, kSeedsPerBatch / K);
-    for (int drawn = 0; drawn < familiesNeeded(K);)
+    int drawn = 0;
+    while (drawn < familiesNeeded(K))
     {
         const int batch = std::min(familiesPerBatch, familiesNeeded(K) - drawn);
         hypotheses.clear();
         families.generate(rng_, batch, hypotheses, counters);
-        drawn += batch;
-        stats_.iterations += batch;
+        // the families of the batch beyond the count that the confidence needs at the best so far are
+        // discarded as if never drawn (the count only falls as the best improves): a good hypothesis
+        // early in the first batch ends the search there instead of at the batch's end
         for (const Hypothesis& h : hypotheses)
-            consider(h.R, h.t);
+            if (drawn + h.family < familiesNeeded(K))
+                consider(h.R, h.t);
+        drawn += std::min(batch, std::max(0, familiesNeeded(K) - drawn));
     }
+    stats_.iterations += drawn;
     stats_.seedsDrawn += counters.seeds;
     stats_.seedsRejected += counters.rejected;
     stats_.seedsUnited += counters.united;
@@ -213,12 +219,12 @@ void RansacDriver::inliersOf(const Matx33d& R, const Vec3d& t, std::vector<int>&
         score_.inliers(R, t, used, errors, maxCount, thresholdScale);
 }
 
-bool RansacDriver::localStep(double thresholdScale)
+bool RansacDriver::localStep(double thresholdScale, int maxPoints)
 {
-    // the first kLocalPoints inliers in the random order: a random sample, found without a pass over
+    // the first maxPoints inliers in the random order: a random sample, found without a pass over
     // every point
     std::vector<int> used;
-    inliersOf(best_.R, best_.t, used, nullptr, kLocalPoints, thresholdScale);
+    inliersOf(best_.R, best_.t, used, nullptr, maxPoints, thresholdScale);
     if (static_cast<int>(used.size()) < 6)
         return false;
     Matx33d R = best_.R;
@@ -232,7 +238,7 @@ bool RansacDriver::localStep(double thresholdScale)
 void RansacDriver::localOptimize()
 {
     for (int step = 0; step < kLocalSteps; step++)
-        if (!localStep(1.0))
+        if (!localStep(1.0, kLocalPoints))
             return;
 }
 
@@ -240,7 +246,7 @@ bool RansacDriver::finish(RansacOutcome& out)
 {
     if (best_.cost == HUGE_VAL)
         return false;
-    localStep(kWidenedThresholdScale);
+    localStep(kWidenedThresholdScale, kWidenedPoints);
     Matx33d R = best_.R;
     Vec3d t = best_.t;
     std::vector<int> used;

@@ -178,6 +178,7 @@ void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out
                 Hypothesis h;
                 if (valid_[s] && unitedPose(members, h))
                 {
+                    h.family = f;
                     out.push_back(h);
                     counters.poses++;
                 }
@@ -188,6 +189,7 @@ void SeedFamilies::generate(RNG& rng, int families, std::vector<Hypothesis>& out
         Hypothesis h;
         if (!members.empty() && unitedPose(members, h))
         {
+            h.family = f;
             out.push_back(h);
             counters.poses++;
             counters.united += static_cast<int>(members.size()) - 1;

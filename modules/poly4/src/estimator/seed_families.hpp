@@ -19,12 +19,14 @@ struct FamilySettings
     double uniting = 3.0;          //!< relative depth agreement, in the same unit (<= 0: no uniting)
 };
 
-//! A pose hypothesis and how many seeds of its family agreed on it (1 when not united).
+//! A pose hypothesis, how many seeds of its family agreed on it (1 when not united), and its family's
+//! place in the order of drawing within its generate() call.
 struct Hypothesis
 {
     Matx33d R;
     Vec3d t;
     int support;
+    int family;
 };
 
 struct FamilyCounters
