@@ -145,6 +145,27 @@ TEST(Poly4_SolvePnPRansac, seed_rejection_saves_poses)
     }
 }
 
+// Within families of seeds that share a triple, uniting the seeds that agree must save poses (one
+// pose for the agreeing seeds instead of one each) at no loss of success, on the same scenes and
+// seeds. (doc/benchmarks.md: 12-60% fewer poses, 1-4% less time in 18 of 21 tables.)
+TEST(Poly4_SolvePnPRansac, uniting_saves_poses_within_families)
+{
+    for (double rate : {0.5, 0.7})
+    {
+        poly4::RansacParams with = hardParams(0), without = hardParams(0);
+        with.seedsPerFamily = without.seedsPerFamily = 4;
+        without.unitingTolerance = 0;
+        long posesWith = 0, posesWithout = 0;
+        const double successWith = successRate(1000, rate, false, 50, with, &posesWith);
+        const double successWithout = successRate(1000, rate, false, 50, without, &posesWithout);
+        std::cout << rate * 100 << "% outliers, families of 4: " << posesWith << " poses with uniting, "
+                  << posesWithout << " without; success " << successWith * 100 << "% / " << successWithout * 100
+                  << "%" << std::endl;
+        EXPECT_LT(posesWith * 10, posesWithout * 9);
+        EXPECT_GE(successWith, successWithout);
+    }
+}
+
 struct Problem
 {
     vector<Point3d> obj;

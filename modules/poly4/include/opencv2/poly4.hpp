@@ -124,9 +124,10 @@ distance, size the RMS distance between its object points: the residual is dimen
 with the angular error times depth over size). With seedsPerFamily > 1 each hypothesis comes from a
 *family* of seeds, a random triple of correspondences with that many random fourth ones; surviving
 seeds of a family whose depths of the shared triple agree within unitingTolerance * (threshold / f) *
-(depth / size) (relative) are united: one pose by Horn from all their points. Uniting is off by
-default (seedsPerFamily = 1): on the scenes of doc/benchmarks.md families cost more seeds and poses
-than independent seeds for the same success, and uniting does not change the final accuracy. */
+(depth / size) (relative) are united: one pose by Horn from all their points. Within families uniting
+saves poses and time (doc/benchmarks.md), but a family needs more seeds than independent seeds for the
+same confidence, more than uniting saves: so the default draws independent seeds (seedsPerFamily = 1),
+where there is nothing to unite. */
 struct CV_EXPORTS_W_SIMPLE RansacParams
 {
     CV_WRAP RansacParams() {}
@@ -148,7 +149,7 @@ struct CV_EXPORTS_W_SIMPLE RansacParams
 struct CV_EXPORTS_W_SIMPLE RansacStats
 {
     CV_WRAP RansacStats() {}
-    CV_PROP_RW int iterations = 0;     //!< hypotheses (seed families) drawn
+    CV_PROP_RW int iterations = 0;     //!< seeds (or seed families) counted toward the confidence
     CV_PROP_RW int seedsDrawn = 0;     //!< 4-point seeds solved by the batch core
     CV_PROP_RW int seedsRejected = 0;  //!< dropped by the residual of (4) (or invalid) before any pose
     CV_PROP_RW int seedsUnited = 0;    //!< seeds that joined another seed of their family
