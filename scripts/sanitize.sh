@@ -4,7 +4,9 @@
 # a short random run. scripts/test.sh runs this after the main suite. Any sanitizer report fails it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# (float-cast-overflow is not part of GCC's -fsanitize=undefined: a NaN or out-of-range double converted
+# to an integer)
+sanitize="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DPOLY4_BUILD_PYTHON=OFF -DPOLY4_BUILD_PERF=OFF -DPOLY4_BUILD_SAMPLES=OFF \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
