@@ -37,7 +37,7 @@ const int kMinInliers = 4;
 // implies (2D Gaussian noise: the median error is 1.1774 sigma): kNoiseCap sigmas at most
 const double kNoiseCap = 3.5;
 const double kRayleighMedian = 1.1774;
-// A point far off axis (normalized radius above kFarOffAxis: beyond 63 degrees) moves by many pixels for
+// A point far off axis (normalized radius above 2: beyond 63 degrees) moves by many pixels for
 // a tiny change of the pose, so that a pixel threshold rejects it even at the best pose the data allow;
 // such a point also counts as an inlier when its error is within kGateSigmas standard deviations of its
 // predicted position (the pose's covariance from the inliers propagated to it)
@@ -53,6 +53,20 @@ std::vector<int> randomOrder(int n, RNG& rng)
     for (int i = n - 1; i > 0; i--)
         std::swap(order[i], order[rng.uniform(0, i + 1)]);
     return order;
+}
+
+// the inliers `used` whose errors are within kNoiseCap sigmas of the noise their median error
+// implies (all of them when fewer than 6 would be left)
+std::vector<int> withinNoise(const std::vector<int>& used, const std::vector<double>& errors)
+{
+    std::vector<double> sorted = errors;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double cap = kNoiseCap * sorted[sorted.size() / 2] / kRayleighMedian;
+    std::vector<int> tight;
+    for (size_t k = 0; k < used.size(); k++)
+        if (errors[k] <= cap)
+            tight.push_back(used[k]);
+    return tight.size() >= 6 ? tight : used;
 }
 
 struct Best
@@ -249,7 +263,7 @@ bool RansacDriver::finish(RansacOutcome& out)
     localStep(kWidenedThresholdScale, kWidenedPoints);
     Matx33d R = best_.R;
     Vec3d t = best_.t;
-    std::vector<int> used;
+    std::vector<int> used, fitted;
     std::vector<double> errors;
     for (int round = 0; round < kFinalRounds; round++)
     {
@@ -258,15 +272,9 @@ bool RansacDriver::finish(RansacOutcome& out)
         inliersOf(R, t, used, &errors, round == 0 ? kFinalFirstPoints : INT_MAX);
         if (static_cast<int>(used.size()) < kMinInliers)
             break;
-        // leave out the inliers far beyond the noise level the median error implies
-        std::vector<double> sorted = errors;
-        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-        const double cap = kNoiseCap * sorted[sorted.size() / 2] / kRayleighMedian;
-        std::vector<int> tight;
-        for (size_t k = 0; k < used.size(); k++)
-            if (errors[k] <= cap)
-                tight.push_back(used[k]);
-        const std::vector<int>& fit = static_cast<int>(tight.size()) >= 6 ? tight : used;
+        std::vector<int> fit = withinNoise(used, errors);
+        if (fit == fitted)  // the problem the last round solved: (R, t) is its minimum already
+            break;
         Matx33d R2 = R;
         Vec3d t2 = t;
         refineOn(fit, R2, t2, true);
@@ -274,6 +282,7 @@ bool RansacDriver::finish(RansacOutcome& out)
             break;
         R = R2;
         t = t2;
+        fitted = std::move(fit);
     }
     std::vector<int> farOffAxis;
     problem_.inliers(R, t, thr2_, out.inliers, nullptr, nullptr, INT_MAX, &farOffAxis);
