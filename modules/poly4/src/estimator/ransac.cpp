@@ -180,7 +180,9 @@ void RansacDriver::sample(const std::vector<int>& pool)
         families.generate(rng_, batch, hypotheses, counters);
         // the families of the batch beyond the count that the confidence needs at the best so far are
         // discarded as if never drawn (the count only falls as the best improves): a good hypothesis
-        // early in the first batch ends the search there instead of at the batch's end
+        // early in the first batch ends the search there instead of at the batch's end. (Families come
+        // most supported first; one considered before the count fell below it stays considered: more
+        // hypotheses than counted, never fewer.)
         for (const Hypothesis& h : hypotheses)
             if (drawn + h.family < familiesNeeded(K))
                 consider(h.R, h.t);
