@@ -52,4 +52,8 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/opencv_poly4ConfigVersion.c
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/opencv_poly4Config.cmake ${CMAKE_BINARY_DIR}/opencv_poly4ConfigVersion.cmake
   DESTINATION ${POLY4_CMAKE_DIR})
-install(EXPORT opencv_poly4Targets DESTINATION ${POLY4_CMAKE_DIR})
+install(EXPORT opencv_poly4Targets NAMESPACE opencv_poly4:: DESTINATION ${POLY4_CMAKE_DIR})
+# pkg-config --cflags --libs opencv_poly4 (relocatable: the prefix is found from the .pc file's place)
+file(RELATIVE_PATH POLY4_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/opencv_poly4.pc.in ${CMAKE_BINARY_DIR}/opencv_poly4.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/opencv_poly4.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

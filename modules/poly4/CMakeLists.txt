@@ -80,7 +80,10 @@ target_include_directories(opencv_poly4 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(opencv_poly4 PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres)
-set_target_properties(opencv_poly4 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(opencv_poly4 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME opencv_poly4)
+# the name find_package(opencv_poly4) gives, for projects that add this tree with add_subdirectory too
+add_library(opencv_poly4::opencv_poly4 ALIAS opencv_poly4)
 
 install(TARGETS opencv_poly4 EXPORT opencv_poly4Targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

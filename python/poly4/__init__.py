@@ -11,6 +11,9 @@ import numpy as np
 
 from . import _poly4
 
+# the project's version, declared once: project(... VERSION) in the top CMakeLists.txt
+__version__ = _poly4.__version__
+
 # the constants are declared once, in the extension (kConstants in python/src/poly4_module.cpp)
 globals().update(_poly4.CONSTANTS)
 

@@ -6,6 +6,8 @@ import numpy.typing as npt
 
 MatLike = Union[npt.NDArray[np.floating], Sequence[Sequence[float]]]
 
+__version__: str
+
 SOLVEPNP_POLY4: int
 SOLVEPNP_GAO_TANG: int
 REFINE_LOSS_TRIVIAL: int

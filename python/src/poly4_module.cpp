@@ -45,12 +45,14 @@ py::object& cv2Error()
 
 int depthOf(const py::dtype& dt)
 {
-    switch (dt.num())  // numpy's type numbers (NPY_DOUBLE, ...): no dtype objects made per call
+    // numpy's type numbers (NPY_DOUBLE, ...): no dtype objects made per call. The sizes of NPY_INT and
+    // NPY_LONG are those of C's int and long, known here without reading numpy's dtype struct.
+    switch (dt.num())
     {
     case 12: return CV_64F;  // NPY_DOUBLE
     case 11: return CV_32F;  // NPY_FLOAT
-    case 5: return dt.itemsize() == 4 ? CV_32S : -1;  // NPY_INT
-    case 7: return dt.itemsize() == 4 ? CV_32S : -1;  // NPY_LONG (4 bytes on some platforms)
+    case 5: return sizeof(int) == 4 ? CV_32S : -1;  // NPY_INT
+    case 7: return sizeof(long) == 4 ? CV_32S : -1;  // NPY_LONG (4 bytes on some platforms)
     case 3: return CV_16S;   // NPY_SHORT
     case 4: return CV_16U;   // NPY_USHORT
     case 1: return CV_8S;    // NPY_BYTE
@@ -129,19 +131,74 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
     badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
 }
 
+// A new C-contiguous numpy array of `shape` and numpy type number `typeNum`, its strides spelled out
+// from `itemSize` (the C++ element's size). pybind11's py::array(dtype, shape) derives them from the
+// dtype's itemsize, read through numpy's struct layout: pybind11 before 2.12 reads NumPy 1's layout,
+// and under NumPy 2 got 0, so every element aliased the first. Nothing here reads a numpy struct.
+py::array newArray(int typeNum, const std::vector<py::ssize_t>& shape, size_t itemSize)
+{
+    CV_Assert(!shape.empty() && shape.size() <= 3);
+    Py_intptr_t dims[3], strides[3];
+    const int nd = static_cast<int>(shape.size());
+    Py_intptr_t step = static_cast<Py_intptr_t>(itemSize);
+    for (int k = nd - 1; k >= 0; k--)
+    {
+        dims[k] = shape[k];
+        strides[k] = step;
+        step *= std::max<Py_intptr_t>(shape[k], 1);
+    }
+    auto& api = py::detail::npy_api::get();
+    PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, api.PyArray_DescrFromType_(typeNum), nd, dims, strides,
+                                            nullptr, 0, nullptr);
+    if (!a)
+        throw py::error_already_set();
+    return py::reinterpret_steal<py::array>(a);
+}
+
+// numpy's type number for a cv::Mat depth the module returns (NPY_DOUBLE, NPY_FLOAT, NPY_INT32, NPY_UBYTE)
+int numpyTypeOf(int depth)
+{
+    auto& api = py::detail::npy_api::get();
+    switch (depth)
+    {
+    case CV_64F: return api.NPY_DOUBLE_;
+    case CV_32F: return api.NPY_FLOAT_;
+    case CV_32S: return api.NPY_INT32_;
+    case CV_8U: return api.NPY_UBYTE_;
+    default: CV_Error(cv::Error::StsInternal, "poly4: no numpy type for this output depth");
+    }
+}
+
+// a copy of m as a numpy array: (rows, cols), or (rows, cols, channels) for several channels
 py::array matToArray(const cv::Mat& m)
 {
     const cv::Mat c = m.isContinuous() ? m : m.clone();
     std::vector<py::ssize_t> shape = {c.rows, c.cols};
     if (c.channels() > 1)
         shape.push_back(c.channels());
-    py::dtype dt = c.depth() == CV_64F ? py::dtype::of<double>()
-                 : c.depth() == CV_32F ? py::dtype::of<float>()
-                 : c.depth() == CV_32S ? py::dtype::of<int32_t>()
-                                       : py::dtype::of<uint8_t>();
-    py::array out(dt, shape);
-    std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
+    py::array out = newArray(numpyTypeOf(c.depth()), shape, c.elemSize1());
+    if (c.total() > 0)
+        std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
     return out;
+}
+
+// a new numpy array of doubles or bools of the given shape (the batch functions' outputs)
+py::array newDoubles(py::ssize_t rows, py::ssize_t cols)
+{
+    return newArray(py::detail::npy_api::get().NPY_DOUBLE_, {rows, cols}, sizeof(double));
+}
+py::array newBools(py::ssize_t rows, py::ssize_t cols)
+{
+    return newArray(py::detail::npy_api::get().NPY_BOOL_, {rows, cols}, 1);
+}
+
+// a CV_8U matrix of 0 and 1 as a numpy bool array of its shape
+py::array boolsOf(const cv::Mat& ok)
+{
+    py::array valid = newBools(ok.rows, ok.cols);
+    if (ok.total() > 0)
+        std::memcpy(valid.mutable_data(), ok.clone().data, ok.total());
+    return valid;
 }
 
 // A new (3, 1) float64 array from numpy's C API, as pybind11's array constructor makes it but without
@@ -235,7 +292,7 @@ void registerPnP(py::module_& m)
 {
     m.def(
         "solvePnP",
-        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess, int flags) {
+        [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t, bool guess, int flags) -> py::tuple {
             PnPArgs a("poly4.solvePnP", o, i, k, d, r, t, guess);
             // the results are written straight into the (3, 1) float64 arrays returned
             py::array_t<double> rout = newColumn3(), tout = newColumn3();
@@ -307,7 +364,7 @@ void registerRansac(py::module_& m)
         .def_readonly("posesScored", &RansacStats::posesScored)
         .def_readonly("inliers", &RansacStats::inliers);
     m.def("solvePnPRansac", [](py::handle o, py::handle i, py::handle k, py::handle d, py::handle r, py::handle t,
-                               bool guess, const RansacParams& params) {
+                               bool guess, const RansacParams& params) -> py::tuple {
         PnPArgs a("poly4.solvePnPRansac", o, i, k, d, r, t, guess);
         cv::Mat rv, tv, inliers;
         if (guess)
@@ -365,7 +422,7 @@ void registerBatch(py::module_& m)
 {
     m.def(
         "solveP4PBatch",
-        [](py::handle o, py::handle l, int solutions, int polish, double minCosine) {
+        [](py::handle o, py::handle l, int solutions, int polish, double minCosine) -> py::tuple {
             py::object keep[2];
             const char* func = "poly4.solveP4PBatch";
             const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
@@ -377,38 +434,32 @@ void registerBatch(py::module_& m)
             const bool plausible = solutions >= 1 && solutions <= 16;
             const int S = plausible ? solutions : 1;
             const int n = plausible ? static_cast<int>(P.total() * P.channels() / 12) : 0;
-            py::array_t<double> Xa(std::vector<py::ssize_t>{n, 12 * S}), Ea(std::vector<py::ssize_t>{n, S});
-            py::array_t<bool> Va(std::vector<py::ssize_t>{n, S});  // numpy bool: one byte, 0 or 1
+            py::array Xa = newDoubles(n, 12 * S), Ea = newDoubles(n, S);
+            py::array Va = newBools(n, S);  // numpy bool: one byte, 0 or 1
             cv::Mat X(n, 12 * S, CV_64F, Xa.mutable_data()), E(n, S, CV_64F, Ea.mutable_data()),
                 ok(n, S, CV_8U, Va.mutable_data());
             const uchar *xData = X.data, *eData = E.data, *okData = ok.data;
             const int count = withoutGil([&] { return cv::poly4::solveP4PBatch(P, L, X, E, ok, solutions, polish, minCosine); });
             if (n == 0 || (X.data == xData && E.data == eData && ok.data == okData))
                 return py::make_tuple(count, Xa, Ea, Va);
-            py::array_t<bool> valid(std::vector<py::ssize_t>{ok.rows, ok.cols});
-            if (ok.total() > 0)
-                std::memcpy(valid.mutable_data(), ok.data, ok.total());
-            return py::make_tuple(count, matToArray(X), matToArray(E), valid);
+            return py::make_tuple(count, matToArray(X), matToArray(E), boolsOf(ok));
         });
 
-    m.def("p4pBatchPoses", [](py::handle o, py::handle x) {
+    m.def("p4pBatchPoses", [](py::handle o, py::handle x) -> py::tuple {
         py::object keep[2];
         const char* func = "poly4.p4pBatchPoses";
         const cv::Mat P = toMat(o, func, "objectQuads", false, keep[0]);
         const cv::Mat X = toMat(x, func, "cameraPoints", false, keep[1]);
         // numpy outputs written in place, as in solveP4PBatch (a wrong size guess is replaced)
         const int n = X.rows, S = std::max(1, X.cols / 12);
-        py::array_t<double> Ta(std::vector<py::ssize_t>{n, 12 * S});
-        py::array_t<bool> Va(std::vector<py::ssize_t>{n, S});
+        py::array Ta = newDoubles(n, 12 * S);
+        py::array Va = newBools(n, S);
         cv::Mat T(n, 12 * S, CV_64F, Ta.mutable_data()), ok(n, S, CV_8U, Va.mutable_data());
         const uchar *tData = T.data, *okData = ok.data;
         const int count = withoutGil([&] { return cv::poly4::p4pBatchPoses(P, X, T, ok); });
         if (n == 0 || (T.data == tData && ok.data == okData))
             return py::make_tuple(count, Ta, Va);
-        py::array_t<bool> valid(std::vector<py::ssize_t>{ok.rows, ok.cols});
-        if (ok.total() > 0)
-            std::memcpy(valid.mutable_data(), ok.data, ok.total());
-        return py::make_tuple(count, matToArray(T), valid);
+        return py::make_tuple(count, matToArray(T), boolsOf(ok));
     });
 
     m.def("setP4PBatchPath", &cv::poly4::setP4PBatchPath);
@@ -438,6 +489,7 @@ void registerBenchmarkHooks(py::module_& m)
 PYBIND11_MODULE(_poly4, m)
 {
     m.doc() = "C++ core of the poly4 package (use the poly4 package, not this module)";
+    m.attr("__version__") = POLY4_VERSION;  // the project's version, from CMakeLists.txt
     registerErrors();
     registerConstants(m);
     registerPnP(m);
