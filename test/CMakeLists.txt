@@ -18,6 +18,7 @@ add_executable(opencv_poly4_test
   test_multiple_poses.cpp
   test_peer_accuracy.cpp
   noise_study.cpp
+  fuzz/pose_layouts.cpp
 )
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
 include(GoogleTest)

@@ -1,5 +1,6 @@
 // solvePnPRefineCeres against cv::solvePnPRefineLM, the distortion models, the robust losses.
 #include "test_precomp.hpp"
+#include "fuzz/pose_layouts.hpp"
 
 namespace opencv_test { namespace {
 
@@ -214,6 +215,43 @@ TEST(Poly4_RefineCeres, one_by_one_three_channel_poses_are_written_back)
     EXPECT_LT(rmsError(s, noDist, rv, tvec), 0.1 * before);
     EXPECT_LT(norm(Vec3d(tv[0]) - tvec), 1e-9);  // the vector<Point3d> layout too
     EXPECT_LT(norm(r2.at<Vec3d>(0) - rv), 1e-9);
+}
+
+// Every pair of the layouts a pose may have (test/fuzz/pose_layouts.hpp: Mat 3x1, 1x3, 1x1 three-channel,
+// a non-continuous column, CV_64F or CV_32F, vectors of double / float / one Point3, Vec3d / Vec3f,
+// Matx31d) gives what 3x1 CV_64F gives from the values they hold: the same doubles, or their float
+// rounding. Among the problems: the held-out fuzz run's configuration (4 points, 14 distortion
+// coefficients, COUNT 300, an rvec of floats and a 1x1 CV_64FC3 tvec), whose refinement diverges.
+TEST(Poly4_RefineCeres, every_pair_of_pose_layouts_gives_the_3x1_result)
+{
+    using poly4_fuzz::PoseVector;
+    vector<double> wild(14);
+    RNG rng(29);
+    for (double& d : wild)
+        d = rng.uniform(-0.5, 0.5);
+    const NoisyScene four(4, wild, 3.0, 33), ten(10, vector<double>(), 0.5, 34);
+    const Vec3d r0(0.0479227, -0.0569726, 0.122444), t0(0.24, 0.16, 5.17);
+    int pairs = 0;
+    for (const NoisyScene* s : {&four, &ten})
+        for (const TermCriteria& criteria : {TermCriteria(TermCriteria::COUNT, 300, 0),
+                                             TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 20, 1e-9)})
+            for (int rl = 0; rl < PoseVector::kLayouts; rl++)
+                for (int tl = 0; tl < PoseVector::kLayouts; tl++)
+                {
+                    const vector<double>& dist = s == &four ? wild : vector<double>();
+                    PoseVector r(rl, r0), t(tl, t0);
+                    Mat r3(r.values()), t3(t.values());
+                    poly4::solvePnPRefineCeres(s->obj, s->img, s->K, dist, r3, t3, criteria);
+                    poly4::solvePnPRefineCeres(s->obj, s->img, s->K, dist, r.arg(), t.arg(), criteria);
+                    const Vec3d rExpected(r3.ptr<double>()), tExpected(t3.ptr<double>());
+                    ASSERT_EQ(r.values(), r.isFloat() ? poly4_fuzz::roundedToFloat(rExpected) : rExpected)
+                        << "rvec layout " << rl << ", tvec layout " << tl;
+                    ASSERT_EQ(t.values(), t.isFloat() ? poly4_fuzz::roundedToFloat(tExpected) : tExpected)
+                        << "rvec layout " << rl << ", tvec layout " << tl;
+                    ASSERT_NE(r.values(), r.isFloat() ? poly4_fuzz::roundedToFloat(r0) : r0);  // it was refined
+                    pairs++;
+                }
+    EXPECT_EQ(pairs, 4 * PoseVector::kLayouts * PoseVector::kLayouts);
 }
 
 TEST(Poly4_RefineCeres, overflowing_rotation_leaves_the_pose_unchanged)

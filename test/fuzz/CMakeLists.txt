@@ -1,6 +1,6 @@
 # The fuzz target of every public entry point (fuzz_target.cpp), its random-input driver, and with
 # clang and -DPOLY4_LIBFUZZER=ON its libFuzzer build (test/fuzz/run_campaign.sh builds that one).
-add_library(poly4_fuzz_target STATIC fuzz_target.cpp fuzz_input.cpp)
+add_library(poly4_fuzz_target STATIC fuzz_target.cpp fuzz_input.cpp pose_layouts.cpp)
 target_link_libraries(poly4_fuzz_target PUBLIC opencv_poly4 ${OpenCV_LIBS})
 add_executable(poly4_fuzz_driver random_driver.cpp)
 target_link_libraries(poly4_fuzz_driver PRIVATE poly4_fuzz_target)

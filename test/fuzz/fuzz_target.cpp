@@ -7,6 +7,7 @@
 // A violation prints what failed and aborts (a finding for libFuzzer and for the random driver).
 #include "fuzz_target.hpp"
 #include "fuzz_input.hpp"
+#include "pose_layouts.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/poly4.hpp>
@@ -154,6 +155,42 @@ double pixelScale(const Problem& p)
     return std::max(a, b);
 }
 
+// Generic's solutions against the oracle: finite, sorted, every point in front of the camera, each
+// reported error the returned pose's own (recomputed by cv::projectPoints from the pose as returned)
+void checkGenericSolutions(const Problem& p, const std::vector<cv::Mat>& rvecs, const std::vector<cv::Mat>& tvecs,
+                           const cv::Mat& errors)
+{
+    const int n = static_cast<int>(rvecs.size());
+    std::vector<double> e;
+    if (n > 0)
+        errors.reshape(1, 1).convertTo(e, CV_64F);
+    require((int)e.size() == n, "Generic's reprojectionError has one value per solution");
+    for (int i = 0; i < n; i++)
+    {
+        require(finite(rvecs[i]) && finite(tvecs[i]), "Generic returned a non-finite pose");
+        require(std::isfinite(e[i]) && e[i] >= 0, "Generic returned a non-finite error");
+        require(i == 0 || e[i] >= e[i - 1], "Generic's errors are not sorted");
+        require(inFront(p, rvecs[i], tvecs[i]), "Generic returned a pose with a point behind the camera");
+        const double rms = rmsOf(p, rvecs[i], tvecs[i]);
+        // (rounding: relative to the error, and to the scale of the pixel coordinates themselves)
+        if (!(std::abs(rms - e[i]) <= 1e-6 * (1 + rms) + 1e-12 * pixelScale(p)))
+        {
+            char what[256];
+            std::snprintf(what, sizeof(what),
+                          "Generic's reported error is not the returned pose's (solution %d of %d: reported %.9g, pose's %.9g; "
+                          "%d points, object type %d, image type %d, pose type %d, %d distortion coefficients)",
+                          i, n, e[i], rms, p.count, p.object.type(), p.image.type(), rvecs[i].type(), (int)p.dist.total());
+            if (std::getenv("POLY4_FUZZ_WHY"))
+            {
+                cv::FileStorage fs("poly4-fuzz-problem.yml", cv::FileStorage::WRITE);
+                fs << "object" << p.object << "image" << p.image << "K" << p.K << "dist" << p.dist << "rvec" << rvecs[i]
+                   << "tvec" << tvecs[i] << "reported" << e[i];
+            }
+            violation(what);
+        }
+    }
+}
+
 void fuzzGeneric(FuzzInput& in, const Problem& p)
 {
     const int flag = flagOf(in);
@@ -164,39 +201,30 @@ void fuzzGeneric(FuzzInput& in, const Problem& p)
     if (!isModuleFlag(flag))
         return;
     require(n >= 0 && n <= 4 && (int)rvecs.size() == n && (int)tvecs.size() == n, "Generic's count");
-    std::vector<double> e;
-    if (n > 0)
-        errors.reshape(1, 1).convertTo(e, CV_64F);
-    require((int)e.size() == n, "Generic's reprojectionError has one value per solution");
-    for (int i = 0; i < n; i++)
-    {
-        require(finite(rvecs[i]) && finite(tvecs[i]), "Generic returned a non-finite pose");
-        require(std::isfinite(e[i]) && e[i] >= 0, "Generic returned a non-finite error");
-        require(i == 0 || e[i] >= e[i - 1], "Generic's errors are not sorted");
-        const double rms = rmsOf(p, rvecs[i], tvecs[i]);
-        // (rounding: relative to the error, and to the scale of the pixel coordinates themselves)
-        if (!(std::abs(rms - e[i]) <= 1e-6 * (1 + rms) + 1e-12 * pixelScale(p)))
-        {
-            char what[256];
-            std::snprintf(what, sizeof(what),
-                          "Generic's reported error is not the returned pose's (solution %d of %d: reported %.9g, pose's %.9g; "
-                          "%d points, object type %d, image type %d, %d distortion coefficients)",
-                          i, n, e[i], rms, p.count, p.object.type(), p.image.type(), (int)p.dist.total());
-            if (std::getenv("POLY4_FUZZ_WHY"))
-            {
-                cv::FileStorage fs("poly4-fuzz-problem.yml", cv::FileStorage::WRITE);
-                fs << "object" << p.object << "image" << p.image << "K" << p.K << "dist" << p.dist << "rvec" << rvecs[i]
-                   << "tvec" << tvecs[i] << "reported" << e[i];
-            }
-            violation(what);
-        }
-    }
+    checkGenericSolutions(p, rvecs, tvecs, errors);
     cv::Mat rvec, tvec;
     const bool ok = cv::poly4::solvePnP(p.object, p.image, p.K, p.dist, rvec, tvec, false, flag);
     require(ok == (n > 0), "solvePnP and solvePnPGeneric disagree on whether a pose exists");
+    // (read after the others: inputs written before keep their meaning) the poses as float vectors and
+    // the errors as float: the same oracle on what was returned
+    if (in.pick(2) == 0)
+        return;
+    std::vector<cv::Vec3f> rf, tf;
+    cv::Mat errorsF(0, 1, CV_32F);
+    const int nf = cv::poly4::solvePnPGeneric(p.object, p.image, p.K, p.dist, rf, tf, false, flag, cv::noArray(),
+                                             cv::noArray(), errorsF);
+    require(nf == n && (int)rf.size() == nf && (int)tf.size() == nf, "Generic's count with float outputs");
+    std::vector<cv::Mat> rm, tm;
+    for (int i = 0; i < nf; i++)
+    {
+        rm.push_back(cv::Mat(cv::Vec3d(rf[i])));
+        tm.push_back(cv::Mat(cv::Vec3d(tf[i])));
+    }
+    checkGenericSolutions(p, rm, tm, errorsF);
 }
 
-// the refinement in the caller's layout must give what the 3x1 double layout gives
+// the refinement in any pair of the layouts a pose may have (pose_layouts.hpp) gives what 3x1 CV_64F gives
+// from the same values: the same doubles, or their float rounding in a float layout
 void fuzzRefine(FuzzInput& in, const Problem& p)
 {
     const cv::Vec3d r0 = in.vec3(), t0 = in.vec3() + cv::Vec3d(0, 0, 3);
@@ -205,19 +233,33 @@ void fuzzRefine(FuzzInput& in, const Problem& p)
     const int lossChoice = in.pick(5);
     const int loss = lossChoice - (in.pick(8) == 0);  // -1 .. 4: two invalid values
     const double scale = in.pick(3) == 0 ? in.number() : 1.0;
-    const int layout = in.pick(3);  // double layouts: the results must agree exactly
-    cv::Mat rvec = poseVector(0, r0), tvec = poseVector(0, t0);
-    cv::Mat rOther = poseVector(layout, r0), tOther = poseVector(layout, t0);
+    const int layout = in.pick(3);  // rvec and tvec alike, one of the three CV_64F Mat layouts
+    // (read after the others: inputs written before mixed layouts keep their meaning)
+    const bool mixed = in.pick(2) == 1;
+    const int rLayout = mixed ? in.pick(PoseVector::kLayouts) : layout;
+    const int tLayout = mixed ? in.pick(PoseVector::kLayouts) : layout;
+    PoseVector rOther(rLayout, r0), tOther(tLayout, t0);
+    cv::Mat rvec(rOther.values()), tvec(tOther.values());
     const cv::TermCriteria criteria(type, maxCount, eps);
     if (std::getenv("POLY4_FUZZ_WHY"))
-        std::printf("solvePnPRefineCeres: criteria (%d, %d, %g), loss %d, scale %g, start r %g %g %g t %g %g %g\n", type,
-                    maxCount, eps, loss, scale, r0[0], r0[1], r0[2], t0[0], t0[1], t0[2]);
+        std::printf("solvePnPRefineCeres: criteria (%d, %d, %g), loss %d, scale %g, start r %g %g %g t %g %g %g, "
+                    "layouts %d %d\n", type, maxCount, eps, loss, scale, r0[0], r0[1], r0[2], t0[0], t0[1], t0[2],
+                    rLayout, tLayout);
     std::fflush(stdout);
     cv::poly4::solvePnPRefineCeres(p.object, p.image, p.K, p.dist, rvec, tvec, criteria, loss, scale);
     require(finite(rvec) && finite(tvec), "solvePnPRefineCeres left a non-finite pose");
-    cv::poly4::solvePnPRefineCeres(p.object, p.image, p.K, p.dist, rOther, tOther, criteria, loss, scale);
-    require(valuesOf(rOther) == valuesOf(rvec) && valuesOf(tOther) == valuesOf(tvec),
-            "solvePnPRefineCeres gives another pose in another output layout");
+    cv::poly4::solvePnPRefineCeres(p.object, p.image, p.K, p.dist, rOther.arg(), tOther.arg(), criteria, loss, scale);
+    const cv::Vec3d r = valuesOf(rvec), t = valuesOf(tvec);
+    if (std::getenv("POLY4_FUZZ_WHY"))
+    {
+        const cv::Vec3d ro = rOther.values(), to = tOther.values();
+        std::printf("3x1: r %.17g %.17g %.17g t %.17g %.17g %.17g\nlayouts: r %.17g %.17g %.17g t %.17g %.17g %.17g\n",
+                    r[0], r[1], r[2], t[0], t[1], t[2], ro[0], ro[1], ro[2], to[0], to[1], to[2]);
+        std::fflush(stdout);
+    }
+    require(rOther.values() == (rOther.isFloat() ? roundedToFloat(r) : r) &&
+                tOther.values() == (tOther.isFloat() ? roundedToFloat(t) : t),
+            "solvePnPRefineCeres gives another pose in another pair of output layouts");
 }
 
 void checkInliers(const cv::Mat& inliers, int count)

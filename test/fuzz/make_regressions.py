@@ -6,6 +6,8 @@ in the byte encoding of test/fuzz/fuzz_input.hpp (each read below mirrors one re
   defect2_refine_1x1x3_pose           a 1x1 three-channel rvec/tvec was never written back
   defect4_refine_huge_rvec            |rvec| >= 1.4e154 came back NaN
   defect5_float_guess_overflow        a guess with t = 1e300 came back as inf in a float output
+  generic-points-on-the-camera-plane  a Generic pose with every point on the camera plane to rounding:
+                                      behind it after the rvec round trip, its error not the pose's
 
 Defects 3 and 6 (a non-rigid planar mirror seed; solvePnP and Generic disagreeing) need particular
 random problems; their regression tests are in test/test_degenerate.cpp and test/test_solvepnp_inputs.cpp.
@@ -76,6 +78,23 @@ def scene(enc, count=10):
     enc.pick(1)                 # noise 0.5 px
     for i in range(2 * count):
         enc.byte((i * 97) % 256)
+    arrays_and_camera(enc)
+
+
+def raw_scene(enc, obj, img):
+    """problem() with raw numbers: the object and image points given, f = 200, arrays and camera as in scene()"""
+    enc.pick(1)                 # count: not a multiple-of-4 batch
+    enc.pick(len(obj) - 3)      # 3 + pick(12)
+    enc.pick(1)                 # f: not a raw number
+    enc.pick(0)                 # f = 200
+    enc.pick(0)                 # kind 0: raw numbers
+    for x in [v for P in obj for v in P] + [v for q in img for v in q]:
+        enc.number(x)
+    arrays_and_camera(enc)
+
+
+def arrays_and_camera(enc):
+    """the rest of problem(): N x 3 / N x 2 CV_64F arrays, the camera matrix as it is, no distortion"""
     for which in range(2):      # object, then image points: N x dims (layout table entry 0), CV_64F
         if which == 1:
             enc.pick(1)         # the image array has every point
@@ -103,6 +122,15 @@ def refine(enc, r0, t0, max_count, eps, loss, layout):
     enc.pick(layout)            # 0: 3x1, 1: 1x3, 2: 1x1 three-channel
 
 
+GENERIC_ON_THE_CAMERA_PLANE = (
+    [[3.5491018180749444e-11, 8.0960190806869067e-11, 0], [-4.1816491990049025e-11, 3.4616820265706231e-11, 0],
+     [6.8031665039323166e-11, 2.5050339828228775e-11, 0], [6.3464337835407747e-11, 7.4018920934205819e-11, 0],
+     [7.5132067484200745e-11, -2.6405817840839007e-11, 0]],
+    [[-4.1780280554496439e+29, 2.6691841300048025e+29], [2.08423875373124e+29, -6.1176432825953511e+29],
+     [5.422112258746876e+29, -7.7633335442611481e+29], [1.0891012581755377e+29, -4.6333745069014374e+29],
+     [-3.7695812497602331e+29, -8.3122445226536781e+28]])
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "regressions")
     os.makedirs(out, exist_ok=True)
@@ -125,6 +153,14 @@ def main():
     e.vec3([0.25, -0.125, 0.5])
     e.vec3([0.0, 0.0, 1e300])   # tvec guess (+1 on z)
     cases["defect5_float_guess_overflow"] = e
+    # five coplanar points 1e-10 across seen at 1e29 px: the pose found had tz ~ 1e-34, and after the
+    # rvec round trip a point behind the camera, and a reported error 16% below the returned pose's
+    e = Encoder()
+    e.pick(ENTRY["Generic"])
+    raw_scene(e, GENERIC_ON_THE_CAMERA_PLANE[0], GENERIC_ON_THE_CAMERA_PLANE[1])
+    e.pick(0)                   # flag: POLY4
+    e.pick(1)                   # the float-output call too
+    cases["generic-points-on-the-camera-plane"] = e
     for name, enc in cases.items():
         with open(os.path.join(out, name), "wb") as f:
             f.write(bytes(enc.data))

@@ -1,7 +1,78 @@
 #include "precomp.hpp"
 #include "api/output_arrays.hpp"
+#include "geometry/camera_model.hpp"
+#include "geometry/rotation.hpp"
+#include "refine/refine.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
+
+int vectorsDepth(OutputArrayOfArrays out)
+{
+    return out.fixedType() ? out.depth() : CV_64F;
+}
+
+namespace {
+// v as a float output holds it. Through volatile floats: GCC 12.2's SLP vectorizer (-O2 and up) drops
+// the double -> float -> double round trip of neighbouring elements (test/fuzz/pose_layouts.cpp has
+// the same helper; checked with objdump).
+Vec3d roundedToFloat(const Vec3d& v)
+{
+    volatile float f[3];
+    for (int i = 0; i < 3; i++)
+        f[i] = static_cast<float>(v[i]);
+    return Vec3d(f[0], f[1], f[2]);
+}
+
+// every point in front of the camera in the pose r, t
+bool inFront(const PnPInput& input, const Vec3d& r, const Vec3d& t)
+{
+    const Matx33d R = rotationOf(r.val);
+    for (const Vec3d& P : input.objectPoints)
+        if (!(R(2, 0) * P[0] + R(2, 1) * P[1] + R(2, 2) * P[2] + t[2] > 0))
+            return false;
+    return true;
+}
+}  // namespace
+
+void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vector<Vec3d>& r, std::vector<Vec3d>& t,
+                       std::vector<double>& rms)
+{
+    CameraModel camera;
+    camera.set(input.cameraMatrix, input.distCoeffs);
+    const int n = static_cast<int>(input.objectPoints.size());
+    std::vector<int> order(r.size());
+    for (size_t i = 0; i < r.size(); i++)
+    {
+        if (floatR)
+        {
+            checkFitsFloat(r[i].val, 3);
+            r[i] = roundedToFloat(r[i]);
+        }
+        if (floatT)
+        {
+            checkFitsFloat(t[i].val, 3);
+            t[i] = roundedToFloat(t[i]);
+        }
+        const double squared = reprojectionSquaredError(input.objectPoints.data(), input.imagePoints.data(), n, camera,
+                                                        rotationOf(r[i].val), t[i]);
+        rms[i] = std::sqrt(squared / (2 * n));
+        order[i] = static_cast<int>(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rms[a] < rms[b]; });
+    std::vector<Vec3d> r2, t2;
+    std::vector<double> rms2;
+    for (int i : order)
+    {
+        if (!inFront(input, r[i], t[i]))
+            continue;  // the rounding put a point on or behind the camera plane: no pose any more
+        r2.push_back(r[i]);
+        t2.push_back(t[i]);
+        rms2.push_back(rms[i]);
+    }
+    r.swap(r2);
+    t.swap(t2);
+    rms.swap(rms2);
+}
 
 // cv::solvePnPGeneric's convention for one output vector: CV_64F unless the caller fixed the type;
 // a fixed-type vector<Vec3f/Vec3d> gets elements written in place.

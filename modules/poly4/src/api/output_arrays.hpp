@@ -3,6 +3,8 @@
 #ifndef OPENCV_POLY4_API_OUTPUT_ARRAYS_HPP
 #define OPENCV_POLY4_API_OUTPUT_ARRAYS_HPP
 
+#include "api/input_checks.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <vector>
@@ -12,6 +14,15 @@ namespace cv { namespace poly4 { namespace detail {
 //! cv::solvePnPGeneric's convention for rvecs / tvecs: CV_64F unless the caller fixed the type; a
 //! fixed-type vector<Vec3f/Vec3d> gets elements written in place. (Float outputs: see checkFitsFloat.)
 void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values);
+
+//! The depth writeVectors gives `out`: CV_64F unless the caller fixed the type.
+int vectorsDepth(OutputArrayOfArrays out);
+
+//! Generic's poses as float outputs will hold them: r (where floatR) and t (where floatT) rounded to
+//! float, rms recomputed from the rounded poses, the three re-sorted by rms; a pose the rounding put
+//! a point behind the camera in is dropped.
+void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vector<Vec3d>& r, std::vector<Vec3d>& t,
+                       std::vector<double>& rms);
 
 //! cv::solvePnPGeneric's reprojectionError: one RMS value per solution, CV_32FC1 or CV_64FC1.
 void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDepth);

@@ -16,9 +16,9 @@ const size_t kCallArenaBytes = 4096;
 
 detail::Poly4Solutions runSeedSearch(const char* func, int flags, InputArray objectPoints, InputArray imagePoints,
                                 InputArray cameraMatrix, InputArray distCoeffs, bool useExtrinsicGuess,
-                                InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena)
+                                InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena,
+                                detail::PnPInput& input)
 {
-    detail::PnPInput input(arena);
     detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
     double guess[6];
     if (useExtrinsicGuess)
@@ -36,8 +36,9 @@ bool solvePnP(InputArray objectPoints, InputArray imagePoints, InputArray camera
         return cv::solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, useExtrinsicGuess, flags);
     alignas(64) unsigned char arenaBytes[kCallArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
-    const detail::Poly4Solutions solutions = runSeedSearch(
-        "poly4::solvePnP", flags, objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena);
+    detail::PnPInput input(&arena);
+    const detail::Poly4Solutions solutions = runSeedSearch("poly4::solvePnP", flags, objectPoints, imagePoints, cameraMatrix,
+                                                           distCoeffs, useExtrinsicGuess, rvec, tvec, 1, &arena, input);
     if (solutions.empty())
         return false;
     detail::writeVector3(rvec, solutions[0].params);
@@ -54,9 +55,10 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
                                    static_cast<SolvePnPMethod>(flags), rvec, tvec, reprojectionError);
     alignas(64) unsigned char arenaBytes[kCallArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    detail::PnPInput input(&arena);
     const detail::Poly4Solutions solutions =
         runSeedSearch("poly4::solvePnPGeneric", flags, objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
-                 tvec, detail::kMaxGenericSolutions, &arena);
+                 tvec, detail::kMaxGenericSolutions, &arena, input);
     std::vector<Vec3d> r, t;
     std::vector<double> rms;
     for (const detail::Poly4Solution& s : solutions)
@@ -65,6 +67,10 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
         t.push_back(Vec3d(s.params[3], s.params[4], s.params[5]));
         rms.push_back(s.rms);
     }
+    // float poses: each reported error is the rounded pose's own, as the caller will recompute it
+    const bool floatR = detail::vectorsDepth(rvecs) == CV_32F, floatT = detail::vectorsDepth(tvecs) == CV_32F;
+    if (floatR || floatT)
+        detail::roundPosesToFloat(input, floatR, floatT, r, t, rms);
     detail::writeVectors(rvecs, r);
     detail::writeVectors(tvecs, t);
     if (reprojectionError.needed())

@@ -71,6 +71,8 @@ const double kP3PBetterSigma = 0.5;
 // near minimum: stage 2 runs for any number of points
 const double kDistantObject = 300;
 const double kMinRelativeDepth = 1e-6;
+// a depth below this fraction of its terms' size is rounding (double's 2.2e-16 many times over)
+const double kRoundingDepth = 1e-12;
 // a minimum found only by the P3P seeds (the family's seeds found none) is kept when its RMS error is
 // within this fraction of the focal length (8 px at f = 800: several pixels of noise)
 const double kFallbackFit = 1e-2;
@@ -121,6 +123,26 @@ private:
     const RefineSettings refine_;
 };
 
+// Every point in front of the camera by more than kMinRelativeDepth of the deepest one (a float output
+// cannot put it behind), and by more than kRoundingDepth of its depth's own terms (|P| + |t|): the
+// returned rvec, R's Rodrigues round trip, cannot put it behind either, and the relative error of
+// each depth, and so of each projection, stays near 1e-4 at worst.
+bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
+{
+    double deepest = 0;
+    bool clear = true;
+    const double tNorm = cv::norm(t);
+    for (int i = 0; i < n; i++)
+    {
+        const double z = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2];
+        deepest = std::max(deepest, z);
+        clear = clear && z > kRoundingDepth * (cv::norm(P[i]) + tNorm);
+    }
+    for (int i = 0; i < n && clear; i++)
+        clear = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2] > kMinRelativeDepth * deepest;
+    return clear;
+}
+
 // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
 // (`refinedError`: R, t are refined already, with this final squared error)
 void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError)
@@ -137,17 +159,8 @@ void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* r
         problem_.refine(sol.R, sol.t, refine_, &err);  // (its own final cost: one evaluation fewer)
     if (!std::isfinite(err))
         err = problem_.squaredError(sol.R, sol.t);
-    // every point in front of the camera by more than kMinRelativeDepth of the deepest one: a point on
-    // the camera plane to rounding is none (a float output could put it behind)
-    double nearest = HUGE_VAL, deepest = 0;
-    for (int i = 0; i < n; i++)
-    {
-        const double z = sol.R(2, 0) * P[i][0] + sol.R(2, 1) * P[i][1] + sol.R(2, 2) * P[i][2] + sol.t[2];
-        nearest = std::min(nearest, z);
-        deepest = std::max(deepest, z);
-    }
     sol.rms = std::sqrt(err / (2 * n));
-    if (!(nearest > kMinRelativeDepth * deepest) || !std::isfinite(sol.rms))
+    if (!clearlyInFront(sol.R, sol.t, P, n) || !std::isfinite(sol.rms))
         return;
     for (Poly4Solution& s : solutions_)
         if (samePose(s.R, s.t, sol.R, sol.t, problem_.objectScale()))
