@@ -36,6 +36,12 @@ add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 
+# layers look down: every include of modules/poly4/src against the table in doc/design.md
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME include_layers
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR}/doc/design.md
+          ${PROJECT_SOURCE_DIR}/modules/poly4/src)
+
 # the per-instruction-set units keep their inline code to themselves (see check_isa_objects.cmake)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_NM)
   add_test(NAME ObjectsOfOneIsa

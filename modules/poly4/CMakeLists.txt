@@ -1,12 +1,13 @@
 # The poly4 module: the library target opencv_poly4 (kept self-contained so that it can later be
 # built as an OPENCV_EXTRA_MODULES_PATH module). src/ is laid out in the order the data flows:
-# api -> estimator -> solvers / batch -> geometry -> refine (see doc/design.md).
+# api -> estimator -> dispatch -> batch -> solvers -> refine -> geometry -> core (doc/design.md).
 set(POLY4_SOURCES
   src/api/solvepnp.cpp
   src/api/output_arrays.cpp
   src/api/input_checks.cpp
   src/api/solvepnp_ransac.cpp
   src/api/batch_api.cpp
+  src/api/square_tag.cpp
   src/estimator/seed_subsets.cpp
   src/estimator/seed_batch.cpp
   src/estimator/pnp_estimator.cpp
@@ -25,7 +26,8 @@ set(POLY4_SOURCES
   src/solvers/gao_tang/tuples.cpp
   src/solvers/gao_tang/p3p.cpp
   src/solvers/polynomial_roots.cpp
-  src/batch/dispatch.cpp
+  src/dispatch/kernel_table.cpp
+  src/dispatch/refinement.cpp
   src/batch/kernels_scalar.cpp
   src/geometry/camera_model.cpp
   src/geometry/object_shape.cpp
@@ -35,7 +37,7 @@ set(POLY4_SOURCES
   src/refine/square_tag_edges.cpp
 )
 # The kernels once per instruction set (batch/kernels_<isa>.cpp include batch/*.simd.hpp;
-# refine/refine_tiny_avx2.cpp the TinySolver refinement), registered in batch/dispatch.cpp's table.
+# refine/refine_tiny_avx2.cpp the TinySolver refinement), registered in dispatch/kernel_table.cpp's table.
 set(POLY4_SIMD_DEFINITIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   list(APPEND POLY4_SOURCES src/batch/kernels_simd128.cpp src/batch/kernels_avx2.cpp src/batch/kernels_avx512.cpp

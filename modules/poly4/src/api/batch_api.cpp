@@ -2,7 +2,7 @@
 // large batches over cv::parallel_for_.
 #include "precomp.hpp"
 #include "api/input_checks.hpp"
-#include "batch/dispatch.hpp"
+#include "dispatch/kernel_table.hpp"
 
 #include <functional>
 

@@ -2,25 +2,11 @@
 #ifndef OPENCV_POLY4_INPUT_CHECKS_HPP
 #define OPENCV_POLY4_INPUT_CHECKS_HPP
 
+#include "core/pnp_input.hpp"
+
 #include <opencv2/core.hpp>
 
-#include <memory_resource>
-#include <vector>
-
 namespace cv { namespace poly4 { namespace detail {
-
-struct PnPInput
-{
-    //! the point arrays draw from `memory` (a caller's stack arena spares a 4-point call two allocations)
-    explicit PnPInput(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
-        : objectPoints(memory), imagePoints(memory)
-    {
-    }
-    std::pmr::vector<Vec3d> objectPoints;
-    std::pmr::vector<Vec2d> imagePoints;  //!< pixels, as given
-    Matx33d cameraMatrix;
-    Vec<double, 14> distCoeffs;      //!< k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x tau_y, zeros where not given
-};
 
 /** Reads and checks the inputs of solvePnP-like functions; throws cv::Exception (StsBadArg,
 StsBadSize, StsUnmatchedSizes, StsOutOfRange) naming `func` and the argument. */

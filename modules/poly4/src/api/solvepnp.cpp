@@ -5,7 +5,7 @@
 #include "api/module_flags.hpp"
 #include "api/output_arrays.hpp"
 #include "estimator/seed_search.hpp"
-#include "refine/refine.hpp"
+#include "dispatch/refinement.hpp"
 
 namespace cv { namespace poly4 {
 

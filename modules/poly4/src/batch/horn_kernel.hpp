@@ -22,6 +22,9 @@ struct HornBatchKernelArgs
     unsigned char* solved;       //!< count
 };
 
+//! The scalar reference of one row (absoluteOrientationHorn); it also takes the rows a vector kernel
+//! leaves unsolved.
+void hornBatchScalarRow(const HornBatchKernelArgs& args, int row);
 void hornBatchKernelSimd128(const HornBatchKernelArgs& args);
 void hornBatchKernelAvx2(const HornBatchKernelArgs& args);
 void hornBatchKernelAvx512(const HornBatchKernelArgs& args);

@@ -5,7 +5,7 @@
 // Included by batch/kernels_<isa>.cpp after batch/p4p_kernel.simd.hpp, whose lane helpers it uses; that
 // file defines POLY4_HORN_KERNEL_NAME. See batch/horn_kernel.hpp for the interface.
 #include "batch/horn_kernel.hpp"
-#include "batch/simd/lane_mask.hpp"
+#include "core/simd/lane_mask.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 

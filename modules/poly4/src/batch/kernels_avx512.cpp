@@ -1,6 +1,6 @@
 // The batch P4P, Horn and score kernels for AVX-512 F/CD/BW/DQ/VL; CMake gives this file the matching compiler flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_avx512
-#include "batch/simd/intrin_isa.hpp"
+#include "core/simd/intrin_isa.hpp"
 
 #if CV_AVX512_SKX
 #define POLY4_KERNEL_NAME p4pBatchKernelAvx512

@@ -4,7 +4,7 @@
 // 4 tuples, solvePnP's case, on such a CPU (doc/benchmarks.md). CMake gives this file the flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_avx512_256
 #define POLY4_SIMD_256  // (intrin_isa.hpp: 256-bit universal intrinsics despite the AVX-512 flags)
-#include "batch/simd/intrin_isa.hpp"
+#include "core/simd/intrin_isa.hpp"
 
 #if CV_AVX2 && CV_FMA3 && defined(__AVX512VL__) && !CV_AVX_512F
 #define POLY4_KERNEL_NAME p4pBatchKernelAvx512x256

@@ -3,7 +3,9 @@
 // absolute orientation row by row (also the fallback for rows a vector kernel leaves unsolved), and
 // the MSAC score point by point (also the tail of the vector score kernels).
 #include "precomp.hpp"
-#include "batch/dispatch.hpp"
+#include "batch/horn_kernel.hpp"
+#include "batch/p4p_kernel.hpp"
+#include "batch/score_kernel.hpp"
 #include "geometry/absolute_orientation.hpp"
 
 namespace cv { namespace poly4 { namespace detail {

@@ -1,6 +1,6 @@
 // The batch P4P, Horn and score kernels for 128-bit (SSE2..SSE4.2 on x86-64, NEON on AArch64); CMake gives this file the matching compiler flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_simd128
-#include "batch/simd/intrin_isa.hpp"
+#include "core/simd/intrin_isa.hpp"
 
 #if CV_SIMD128_64F
 #define POLY4_KERNEL_NAME p4pBatchKernelSimd128

@@ -1,33 +1,13 @@
-// Internal: the batch P4P kernels, one per instruction set, and what they compute.
+// Internal: the batch P4P kernels, one per instruction set (what they compute: core/p4p_tuples.hpp).
 //
 // Kept free of OpenCV headers on purpose: the per-instruction-set translation units include it, and
 // an inline function they compiled with AVX-512 must never be the copy the linker keeps for others.
 #ifndef OPENCV_POLY4_P4P_BATCH_KERNEL_HPP
 #define OPENCV_POLY4_P4P_BATCH_KERNEL_HPP
 
-namespace cv { namespace poly4 { namespace detail {
+#include "core/p4p_tuples.hpp"
 
-/** What every kernel does to each 4-tuple t (rows of 12 doubles, point 3 plays L_3):
- - invariants of §2.4 (computeInvariants), quadrics Q0..Q3, both roots of each;
- - the 16 root combinations with the signs of §4, ranked by the sum of squares of equations (4);
- - for each of the best `solutions` combinations: `polishIterations` Gauss-Newton steps on (4), each
-   kept only if it lowers the cost (solveDepths with maxSolutions = 1 is the scalar reference for
-   solutions = 1), then the camera-frame points.
- Outputs for solution s of tuple t: cameraPoints[(t * solutions + s) * 12 + 3 * i + c],
- residuals[t * solutions + s] (equationResidual; +inf when invalid), valid[t * solutions + s] (1 or 0:
- degenerate invariants, no finite combination, or a point behind the camera). */
-struct P4PBatchKernelArgs
-{
-    const double* objectQuads;  //!< count x 12: P0 P1 P2 P3
-    const double* rayQuads;     //!< count x 12: L0 L1 L2 L3, any non-zero length
-    int count;
-    int solutions;              //!< 1..16 combinations polished per tuple
-    int polishIterations;
-    double minCosine;
-    double* cameraPoints;       //!< count x solutions x 12
-    double* residuals;          //!< count x solutions
-    unsigned char* valid;       //!< count x solutions
-};
+namespace cv { namespace poly4 { namespace detail {
 
 void p4pBatchKernelScalar(const P4PBatchKernelArgs& args);
 void p4pBatchKernelSimd128(const P4PBatchKernelArgs& args);

@@ -1,12 +1,12 @@
 // The batch P4P kernel, written once in universal intrinsics (double precision, one 4-tuple per
 // lane, structure of arrays) and compiled once per instruction set by batch/kernels_<isa>.cpp, which
-// define POLY4_SIMD_NAMESPACE and POLY4_KERNEL_NAME and include batch/simd/intrin_isa.hpp first.
+// define POLY4_SIMD_NAMESPACE and POLY4_KERNEL_NAME and include core/simd/intrin_isa.hpp first.
 // Every per-lane decision (root choice among the 16 combinations, polish steps, validity) is a
 // mask and v_select: no branch depends on a lane. See batch/p4p_kernel.hpp for what it computes.
 #include "batch/p4p_kernel.hpp"
 #include "solvers/lehavi_osserman/polish_rules.hpp"
 #include "solvers/lehavi_osserman/scalar_ops.hpp"
-#include "batch/simd/lane_mask.hpp"
+#include "core/simd/lane_mask.hpp"
 #include <cstring>
 
 namespace cv { namespace POLY4_SIMD_NAMESPACE {

@@ -3,7 +3,7 @@
 // batch/p4p_kernel.simd.hpp, whose lane helpers (V, vset, reciprocal) it uses; that file defines
 // POLY4_SCORE_KERNEL_NAME.
 #include "batch/score_kernel.hpp"
-#include "batch/simd/lane_mask.hpp"
+#include "core/simd/lane_mask.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 

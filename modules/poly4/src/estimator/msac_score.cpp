@@ -1,6 +1,6 @@
 #include "precomp.hpp"
 #include "estimator/msac_score.hpp"
-#include "batch/dispatch.hpp"
+#include "dispatch/kernel_table.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 

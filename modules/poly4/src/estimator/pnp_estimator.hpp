@@ -10,12 +10,12 @@
 
 #include <climits>
 
-#include "api/input_checks.hpp"
+#include "core/pnp_input.hpp"
 #include "estimator/scratch.hpp"
 #include "estimator/seed_batch.hpp"
 #include "geometry/camera_model.hpp"
 #include "geometry/object_shape.hpp"
-#include "refine/refine.hpp"
+#include "dispatch/refinement.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 

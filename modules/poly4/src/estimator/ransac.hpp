@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "api/input_checks.hpp"
+#include "core/pnp_input.hpp"
 #include "estimator/solver_family.hpp"
 
 namespace cv { namespace poly4 { namespace detail {

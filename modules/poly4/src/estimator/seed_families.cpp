@@ -1,6 +1,6 @@
 #include "precomp.hpp"
 #include "estimator/seed_families.hpp"
-#include "batch/dispatch.hpp"
+#include "dispatch/kernel_table.hpp"
 #include "geometry/absolute_orientation.hpp"
 
 namespace cv { namespace poly4 { namespace detail {

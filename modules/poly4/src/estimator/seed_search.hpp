@@ -3,7 +3,7 @@
 #ifndef OPENCV_POLY4_ESTIMATOR_SEED_SEARCH_HPP
 #define OPENCV_POLY4_ESTIMATOR_SEED_SEARCH_HPP
 
-#include "api/input_checks.hpp"
+#include "core/pnp_input.hpp"
 #include "estimator/minima.hpp"
 #include "estimator/solver_family.hpp"
 

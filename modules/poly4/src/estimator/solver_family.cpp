@@ -1,6 +1,6 @@
 #include "precomp.hpp"
 #include "estimator/solver_family.hpp"
-#include "batch/dispatch.hpp"
+#include "dispatch/kernel_table.hpp"
 #include "solvers/gao_tang/tuples.hpp"
 
 namespace cv { namespace poly4 { namespace detail {

@@ -1,4 +1,5 @@
-// Levenberg-Marquardt refinement of a pose on the pixel reprojection error, in Ceres.
+// Levenberg-Marquardt refinement of a pose on the pixel reprojection error, in Ceres: its settings, the
+// robust build, the reprojection error. (refinePose, which picks the build: dispatch/refinement.hpp.)
 #ifndef OPENCV_POLY4_REFINE_HPP
 #define OPENCV_POLY4_REFINE_HPP
 
@@ -27,18 +28,10 @@ struct RefineSettings
     std::function<bool(const Matx33d& R, const Vec3d& t, double squaredError)> stopAt;
 };
 
-/** Refines params = (rvec, tvec) in place. A trivial loss runs ceres::TinySolver (dense LM for small
-problems, no allocation per iteration beyond its buffers); a Huber or Cauchy loss runs ceres::Solve
-with that LossFunction on each point's 2-vector residual. Returns the number of iterations. */
-int refinePose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
-               double params[6], const RefineSettings& settings);
-
-//! refinePose with the trivial loss on a pose given as R, t (no angle-axis round trip on the way in);
-//! `squaredError`, if given, gets the sum of squared pixel errors at the refined pose (the solver's own
-//! final cost; NaN when the refinement failed and R, t are unchanged); `stopped`, if given, tells
-//! whether settings.stopAt ended the run.
-int refinePoseRt(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera, Matx33d& R,
-                 Vec3d& t, const RefineSettings& settings, double* squaredError = nullptr, bool* stopped = nullptr);
+//! refinePose's robust loss (Huber or Cauchy, settings.loss): ceres::Solve with that LossFunction on
+//! each point's 2-vector residual; params = (rvec, tvec) in place. Returns the number of iterations.
+int refinePoseRobust(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,
+                     double params[6], const RefineSettings& settings);
 
 //! Sum of squared pixel reprojection errors of R, t; `inFront` tells whether every point has camera depth > 0.
 double reprojectionSquaredError(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, const CameraModel& camera,

@@ -1,8 +1,8 @@
-// Pose refinement with Ceres: the robust loss through ceres::Solve, the trivial loss through
-// ceres::TinySolver (refine_tiny.impl.hpp) on the instruction set of the dispatch table's row.
+// Pose refinement with a robust loss through ceres::Solve, and the squared reprojection error. (The
+// trivial loss runs ceres::TinySolver, refine_tiny.impl.hpp, on the instruction set of the dispatch
+// table's row: dispatch/refinement.cpp chooses.)
 #include "precomp.hpp"
 #include "refine/refine.hpp"
-#include "batch/dispatch.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
@@ -52,7 +52,9 @@ struct PointResidual
     }
 };
 
-int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
+}  // namespace
+
+int refinePoseRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
                  const RefineSettings& s)
 {
     double x[6];
@@ -100,29 +102,6 @@ int refineRobust(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, 
     return static_cast<int>(summary.iterations.size());
 }
 
-}  // namespace
-
-int refinePoseRt(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
-                 const RefineSettings& s, double* squaredError, bool* stopped)
-{
-    // the build of the current instruction-set row (the refinement's count does not change the row)
-    return kernelsFor(1).refine(P, p, n, cam, R, t, s, squaredError, stopped);
-}
-
-int refinePose(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, double params[6],
-               const RefineSettings& s)
-{
-    if (s.loss != REFINE_LOSS_TRIVIAL)
-        return refineRobust(P, p, n, cam, params, s);
-    Matx33d R;
-    ceres::AngleAxisToRotationMatrix(params, ceres::RowMajorAdapter3x3(R.val));
-    Vec3d t(params[3], params[4], params[5]);
-    const int iterations = refinePoseRt(P, p, n, cam, R, t, s);
-    ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(static_cast<const double*>(R.val)), params);
-    for (int k = 0; k < 3; k++)
-        params[3 + k] = t[k];
-    return iterations;
-}
 
 double reprojectionSquaredError(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, const Matx33d& R,
                                   const Vec3d& t, bool* inFront)

@@ -1,5 +1,5 @@
 // Internal: the TinySolver refinement compiled once per instruction set (refine_tiny.impl.hpp);
-// the dispatch table (batch/dispatch.cpp) chooses.
+// the dispatch table (dispatch/kernel_table.cpp) chooses.
 #ifndef OPENCV_POLY4_REFINE_TINY_HPP
 #define OPENCV_POLY4_REFINE_TINY_HPP
 

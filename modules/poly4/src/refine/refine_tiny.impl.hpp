@@ -1,6 +1,6 @@
 // ceres::TinySolver on the pose, the refinement of SOLVEPNP_POLY4: included by refine_tiny.cpp
 // (baseline instruction set) and refine_tiny_avx2.cpp (AVX2 + FMA, chosen at run time), which define
-// POLY4_REFINE_TINY_NAME, the entry point's name, and include batch/simd/intrin_isa.hpp first (the
+// POLY4_REFINE_TINY_NAME, the entry point's name, and include core/simd/intrin_isa.hpp first (the
 // functor's per-point loop runs in universal intrinsics for an undistorted camera).
 //
 // Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this

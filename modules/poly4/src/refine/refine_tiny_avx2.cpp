@@ -6,6 +6,6 @@
 #define Eigen poly4_avx2_Eigen
 #define ceres poly4_avx2_ceres
 #define POLY4_SIMD_NAMESPACE hal_poly4_refine_avx2
-#include "batch/simd/intrin_isa.hpp"
+#include "core/simd/intrin_isa.hpp"
 #define POLY4_REFINE_TINY_NAME refineTinyAvx2
 #include "refine/refine_tiny.impl.hpp"

@@ -1,18 +1,14 @@
-// refineSquareTagPose: a square tag's pose fitted to the image of its border's outer edge (see
-// opencv2/poly4.hpp for what it does and why).
+// The work of refineSquareTagPose (api/square_tag.cpp): a square tag's pose fitted to the image of its
+// border's outer edge (see opencv2/poly4.hpp for what it does and why).
 #include "precomp.hpp"
-#include "api/input_checks.hpp"
-#include "api/output_arrays.hpp"
+#include "refine/square_tag_edges.hpp"
 #include "geometry/camera_model.hpp"
 #include "geometry/rotation.hpp"
 
 #include <ceres/jet.h>
 #include <ceres/rotation.h>
 
-
-namespace cv { namespace poly4 {
-
-namespace detail {
+namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
@@ -182,47 +178,16 @@ void fitPose(const std::vector<EdgeSample>& samples, const CameraModel& model, V
 
 }  // namespace
 
-}  // namespace detail
-
-bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
-                         InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec)
+bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, const CameraModel& model, Vec3d& r, Vec3d& t)
 {
-    const char* func = "poly4::refineSquareTagPose";
-    if (image.empty() || image.type() != CV_8UC1 || image.dims() != 2)
-        CV_Error(Error::StsBadArg, std::string(func) + ": image must be a non-empty 8-bit grayscale (CV_8UC1) image");
-    if (!(tagSize > 0) || !std::isfinite(tagSize))
-        CV_Error(Error::StsBadArg, std::string(func) + ": tagSize must be positive and finite");
-    if (borderCells < 3)
-        CV_Error(Error::StsOutOfRange, std::string(func) + ": borderCells must be at least 3 (8 for tag36h11)");
-    // the camera and distortion as solvePnP reads them (four dummy correspondences carry the check)
-    const Matx<double, 4, 3> square(-1, 1, 0, 1, 1, 0, 1, -1, 0, -1, -1, 0);
-    const Matx<double, 4, 2> pixels = Matx<double, 4, 2>::zeros();
-    detail::PnPInput input;
-    detail::readPnPInput(func, Mat(square), Mat(pixels), cameraMatrix, distCoeffs, 4, input);
-    double pose[6];
-    detail::readPose(func, rvec, tvec, pose);
-    const Mat gray = image.getMat();
-    detail::CameraModel model;
-    model.set(input.cameraMatrix, input.distCoeffs);
-    Vec3d r(pose[0], pose[1], pose[2]), t(pose[3], pose[4], pose[5]);
-    for (int round = 0; round < detail::kRounds; round++)
+    for (int round = 0; round < kRounds; round++)
     {
-        const std::vector<detail::EdgeSample> samples =
-            detail::measureEdges(gray, tagSize, borderCells, model, r, t);
-        if (samples.size() < (size_t)detail::kSamplesPerSide)
+        const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t);
+        if (samples.size() < (size_t)kSamplesPerSide)
             return false;
-        detail::fitPose(samples, model, r, t, detail::kStepsPerRound);
+        fitPose(samples, model, r, t, kStepsPerRound);
     }
-    if (!checkRange(r) || !checkRange(t) || !(t[2] > 0))
-        return false;
-    Mat rm = rvec.getMat(), tm = tvec.getMat();
-    if (rm.depth() == CV_32F)
-        detail::checkFitsFloat(r.val, 3);
-    if (tm.depth() == CV_32F)
-        detail::checkFitsFloat(t.val, 3);
-    detail::store3(rm, r.val);
-    detail::store3(tm, t.val);
-    return true;
+    return checkRange(r) && checkRange(t) && t[2] > 0;
 }
 
-}}  // namespace cv::poly4
+}}}  // namespace cv::poly4::detail

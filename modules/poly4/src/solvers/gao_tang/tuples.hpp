@@ -1,9 +1,9 @@
-// Internal: the Gao-Tang formula over 4-tuples laid out as for the batch core (batch/p4p_kernel.hpp),
+// Internal: the Gao-Tang formula over 4-tuples laid out as for the batch core (core/p4p_tuples.hpp),
 // so that the estimator seeds SOLVEPNP_GAO_TANG the way it seeds SOLVEPNP_POLY4.
 #ifndef OPENCV_POLY4_SOLVERS_GAO_TANG_TUPLES_HPP
 #define OPENCV_POLY4_SOLVERS_GAO_TANG_TUPLES_HPP
 
-#include "batch/p4p_kernel.hpp"
+#include "core/p4p_tuples.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 

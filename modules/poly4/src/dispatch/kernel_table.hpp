@@ -1,10 +1,10 @@
 // Internal: the one table of instruction-set builds. Every kernel that is compiled once per
 // instruction set (the P4P batch kernel, the Horn batch kernel, the TinySolver refinement, the MSAC
-// score) has a
-// column here; the path chosen at run time (P4P_BATCH_AUTO, setP4PBatchPath, POLY4_BATCH_PATH) is a
-// row. A new kernel adds a column, a new instruction set adds a row.
-#ifndef OPENCV_POLY4_BATCH_DISPATCH_HPP
-#define OPENCV_POLY4_BATCH_DISPATCH_HPP
+// score) has a column here; the path chosen at run time (P4P_BATCH_AUTO, setP4PBatchPath,
+// POLY4_BATCH_PATH) is a row. A new kernel adds a column, a new instruction set adds a row. The
+// table sits above batch/ and refine/, whose builds register here; neither includes the other.
+#ifndef OPENCV_POLY4_DISPATCH_KERNEL_TABLE_HPP
+#define OPENCV_POLY4_DISPATCH_KERNEL_TABLE_HPP
 
 #include <opencv2/core.hpp>
 
@@ -42,11 +42,6 @@ void runP4PBatch(const P4PBatchKernelArgs& args);
 //! absoluteOrientationHorn (a row it cannot solve either, or whose object or camera points coincide,
 //! gets zeros and solved = 0). Single-threaded.
 void runHornBatch(const HornBatchKernelArgs& args);
-
-//! The scalar reference kernels (the P4P_BATCH_SCALAR row; the scalar Horn also takes the rows a
-//! vector kernel leaves unsolved).
-void p4pBatchKernelScalar(const P4PBatchKernelArgs& args);
-void hornBatchScalarRow(const HornBatchKernelArgs& args, int row);
 
 }}}  // namespace cv::poly4::detail
 

@@ -1,7 +1,7 @@
 // The table of instruction-set builds, the choice of its row at run time, and the public functions
 // that force or report that choice.
 #include "precomp.hpp"
-#include "batch/dispatch.hpp"
+#include "dispatch/kernel_table.hpp"
 #include "refine/refine_tiny.hpp"
 
 #include <atomic>

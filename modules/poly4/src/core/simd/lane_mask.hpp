@@ -3,7 +3,7 @@
 // LaneMask is on SSE, NEON and AVX2. OpenCV's AVX-512 backend does the same, so each compare there is
 // a compare into a mask register plus a widening (vpmovm2q), and each select a compare back plus the
 // blend; with AVX-512 LaneMask is the mask register itself, and both cost one instruction.
-// Include after batch/simd/intrin_isa.hpp, in the kernel's POLY4_SIMD_NAMESPACE.
+// Include after core/simd/intrin_isa.hpp, in the kernel's POLY4_SIMD_NAMESPACE.
 #ifndef OPENCV_POLY4_SIMD_LANE_MASK_HPP
 #define OPENCV_POLY4_SIMD_LANE_MASK_HPP
 
