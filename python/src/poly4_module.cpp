@@ -61,54 +61,41 @@ int depthOf(const py::dtype& dt)
     }
 }
 
-// A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
-// the contiguous array the header points into. (Handles are py::object, not py::array: a default
-// py::array is a new empty numpy array, a cost per argument.)
-cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::object& keep)
+// obj as a C-contiguous numpy array: the array itself when it is one (the common case: no conversion
+// call into numpy), else np.asarray's; cv2.error naming the argument when numpy cannot make one
+py::object contiguousArray(const py::handle& obj, const char* func, const char* name)
 {
-    if (obj.is_none())
-    {
-        if (optional)
-            return cv::Mat();
-        badArgument(func, std::string(name) + " is None");
-    }
-    py::object contiguous;
     if (py::isinstance<py::array>(obj) && (py::reinterpret_borrow<py::array>(obj).flags() & py::array::c_style))
-        contiguous = py::reinterpret_borrow<py::object>(obj);  // the common case: no conversion call into numpy
-    else
+        return py::reinterpret_borrow<py::object>(obj);
+    if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+        badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
+    py::object contiguous;
+    try
     {
-        if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
-            badArgument(func, std::string(name) + " must be a numpy array or a sequence of numbers, not a string");
-        try
-        {
-            contiguous = py::array::ensure(obj, py::array::c_style);
-        }
-        catch (const py::error_already_set&)
-        {
-        }
+        contiguous = py::array::ensure(obj, py::array::c_style);
+    }
+    catch (const py::error_already_set&)
+    {
     }
     if (!contiguous)
         badArgument(func, std::string(name) + " is not a numpy array, neither a sequence of numbers");
-    py::array a = py::reinterpret_borrow<py::array>(contiguous);
-    // another byte order than the machine's (e.g. '>f8' here): converted, never read as native
+    return contiguous;
+}
+
+// another byte order than the machine's (e.g. '>f8' here): converted, never read as native
+py::array inNativeByteOrder(py::array a)
+{
     const char order = a.dtype().byteorder();
     const uint16_t probe = 1;
     const bool littleEndian = *reinterpret_cast<const unsigned char*>(&probe) == 1;
     if ((order == '>' && littleEndian) || (order == '<' && !littleEndian))
-    {
-        a = py::reinterpret_steal<py::array>(
-            a.attr("astype")(a.dtype().attr("newbyteorder")("=")).release());
-        contiguous = a;
-    }
-    for (py::ssize_t k = 0; k < a.ndim(); k++)
-        if (a.shape(k) > INT_MAX)
-            badArgument(func, std::string(name) + " has a dimension of " + std::to_string(a.shape(k)) +
-                                  " elements, more than an OpenCV matrix can hold (2^31 - 1)");
-    const int depth = depthOf(a.dtype());
-    if (depth < 0)
-        badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
-                              " (expected float32 or float64)");
-    keep = contiguous;
+        return py::reinterpret_steal<py::array>(a.attr("astype")(a.dtype().attr("newbyteorder")("=")).release());
+    return a;
+}
+
+// the cv::Mat header of a C-contiguous array of 1 to 3 dimensions (the last one channels), cv2's way
+cv::Mat headerOf(const py::array& a, int depth, const char* func, const char* name)
+{
     const int nd = static_cast<int>(a.ndim());
     void* data = const_cast<void*>(a.data());
     if (a.size() == 0)
@@ -122,13 +109,34 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
         if (a.shape(2) <= CV_CN_MAX)
             return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)),
                            CV_MAKETYPE(depth, static_cast<int>(a.shape(2))), data);
-        break;
-    default: break;
-    }
-    if (nd == 3)
         badArgument(func, std::string(name) + " has " + std::to_string(a.shape(2)) + " channels in its last dimension (" +
                               std::to_string(CV_CN_MAX) + " at most)");
-    badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
+    default: badArgument(func, std::string(name) + " must have 1 to 3 dimensions (got " + std::to_string(nd) + ")");
+    }
+}
+
+// A numpy array (or anything np.asarray accepts) as a cv::Mat header, cv2's way. `keep` holds
+// the contiguous array the header points into. (Handles are py::object, not py::array: a default
+// py::array is a new empty numpy array, a cost per argument.)
+cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool optional, py::object& keep)
+{
+    if (obj.is_none())
+    {
+        if (optional)
+            return cv::Mat();
+        badArgument(func, std::string(name) + " is None");
+    }
+    const py::array a = inNativeByteOrder(py::reinterpret_borrow<py::array>(contiguousArray(obj, func, name)));
+    for (py::ssize_t k = 0; k < a.ndim(); k++)
+        if (a.shape(k) > INT_MAX)
+            badArgument(func, std::string(name) + " has a dimension of " + std::to_string(a.shape(k)) +
+                                  " elements, more than an OpenCV matrix can hold (2^31 - 1)");
+    const int depth = depthOf(a.dtype());
+    if (depth < 0)
+        badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
+                              " (expected float32 or float64)");
+    keep = a;
+    return headerOf(a, depth, func, name);
 }
 
 // A new C-contiguous numpy array of `shape` and numpy type number `typeNum`, its strides spelled out

@@ -28,15 +28,11 @@ How a pose is computed for SOLVEPNP_POLY4:
  4. the candidate poses are ranked by reprojection error and the best is refined by Levenberg-Marquardt
     (ceres::TinySolver, analytic Jacobian) on the pixel reprojection error with the full distortion
     model; for a planar object each refined pose also seeds its mirror image (the two-fold ambiguity);
- 5. for n <= 6, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
-    degrees of freedom left) is above 1 px, the other seeds are refined; above 2 px, the best 8 root
-    combinations of every tuple are tried: the local minima of few-point problems. The same runs for
-    objects further than 300 times their size (whose flipped, Necker, pose is a near minimum), and
-    the first for nearly collinear points. For 4 points the P3P solutions of two triangles are seeds
-    too: above 1 px (and for nearly collinear points) every plausible one, above 0.5 px those of the
-    largest triangle that already fit better than the best minimum, and every one (kept within 1% of
-    the focal length) where the quadrics' seeds found no pose. A refinement that the cost-change rule or the
-    iteration count stopped where a Gauss-Newton step would still gain goes on.
+ 5. where the pose is not pinned down (few points and a poor fit, nearly collinear points, distant
+    objects), the search retries: the other seeds, more root combinations of every tuple, and for 4
+    points the P3P solutions of the subset's triangles. A refinement that its cost-change rule or its
+    iteration count stopped where a Gauss-Newton step would still gain goes on (doc/design.md has
+    the rules and why).
 With more than 4 points (no outliers assumed, as for cv::solvePnP), 8 well-spread 4-subsets seed
 step 4, ranked on up to 64 of the points and refined on all of them.
 

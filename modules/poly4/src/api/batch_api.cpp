@@ -103,28 +103,61 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
 }
 
 
+namespace {
+
+// p4pBatchPoses' cameraPoints as N x 12S CV_64F, continuous (N x 4S 3-channel input reshaped, CV_32F
+// converted); S is set to the solutions per tuple it holds
+Mat batchCameraPointsOf(InputArray cameraPoints, int n, const char* func, int& S)
+{
+    Mat X0 = cameraPoints.getMat();
+    if (X0.channels() > 1 && X0.isContinuous())  // N x 4S 3-channel, e.g. numpy (N, 4, 3)
+        X0 = X0.reshape(1, X0.rows);
+    if (!X0.empty() && (X0.depth() != CV_64F && X0.depth() != CV_32F))
+        CV_Error_(Error::StsUnsupportedFormat, ("%s: cameraPoints must be CV_64F or CV_32F", func));
+    if (X0.empty() ? n != 0 : (X0.rows != n || X0.channels() != 1 || X0.cols % 12 != 0 || X0.cols == 0))
+        CV_Error_(Error::StsBadSize, ("%s: cameraPoints must be N x 12S, as solveP4PBatch gives it, for the N = %d "
+                                      "object 4-tuples (got %d x %d with %d channels)",
+                                      func, n, X0.rows, X0.cols, X0.channels()));
+    S = X0.empty() ? 1 : X0.cols / 12;
+    if (X0.depth() == CV_64F && X0.isContinuous())
+        return X0;
+    Mat X;
+    if (!X0.empty())
+        X0.convertTo(X, CV_64F);
+    return X;
+}
+
+// the solved rows; all-zero camera points (solveP4PBatch's mark of an invalid solution) coincide, so
+// runHornBatch already left them unsolved with a zero pose; any other unsolved row is checked for NaN
+// or Inf
+int countSolvedPoses(const Mat& P, const Mat& X, const Mat& solved, const char* func)
+{
+    const int S = solved.cols;
+    int found = 0;
+    for (int t = 0; t < solved.rows; t++)
+        for (int s = 0; s < S; s++)
+        {
+            const double* x = X.ptr<double>(t) + 12 * s;
+            const uchar ok = solved.at<uchar>(t, s);
+            if (!ok && !std::all_of(x, x + 12, [](double v) { return v == 0; }) &&
+                (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(X.ptr<double>(t), 12 * S)))
+                CV_Error_(Error::StsBadArg, ("%s: NaN or Inf in 4-tuple %d", func, t));
+            found += ok;
+        }
+    return found;
+}
+
+}  // namespace
+
 int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray poses, OutputArray valid)
 {
     const char* func = "poly4::p4pBatchPoses";
     if (!poses.needed())
         CV_Error_(Error::StsNullPtr, ("%s: poses is a required output", func));
     const Mat P = batchQuadsOf(objectQuads, func, "objectQuads");
-    Mat X0 = cameraPoints.getMat();
-    if (X0.channels() > 1 && X0.isContinuous())  // N x 4S 3-channel, e.g. numpy (N, 4, 3)
-        X0 = X0.reshape(1, X0.rows);
-    if (!X0.empty() && (X0.depth() != CV_64F && X0.depth() != CV_32F))
-        CV_Error_(Error::StsUnsupportedFormat, ("%s: cameraPoints must be CV_64F or CV_32F", func));
     const int n = P.rows;
-    if (X0.empty() ? n != 0 : (X0.rows != n || X0.channels() != 1 || X0.cols % 12 != 0 || X0.cols == 0))
-        CV_Error_(Error::StsBadSize, ("%s: cameraPoints must be N x 12S, as solveP4PBatch gives it, for the N = %d "
-                                      "object 4-tuples (got %d x %d with %d channels)",
-                                      func, n, X0.rows, X0.cols, X0.channels()));
-    const int S = X0.empty() ? 1 : X0.cols / 12;
-    Mat X;
-    if (X0.depth() == CV_64F && X0.isContinuous())
-        X = X0;
-    else if (!X0.empty())
-        X0.convertTo(X, CV_64F);
+    int S = 1;
+    const Mat X = batchCameraPointsOf(cameraPoints, n, func, S);
     poses.create(n, 12 * S, CV_64F);
     Mat T = poses.getMat();
     if (!T.isContinuous())
@@ -141,23 +174,10 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
         detail::runHornBatch(a);
     };
     forEachBatchRange(n, run);
-    // all-zero camera points (solveP4PBatch's mark of an invalid solution) coincide, so runHornBatch
-    // already left them unsolved with a zero pose; any other unsolved row is checked for NaN or Inf
-    int found = 0;
-    for (int t = 0; t < n; t++)
-        for (int s = 0; s < S; s++)
-        {
-            const double* x = X.ptr<double>(t) + 12 * s;
-            const uchar ok = solved.at<uchar>(t, s);
-            if (!ok && !std::all_of(x, x + 12, [](double v) { return v == 0; }) &&
-                (!detail::allFinite(P.ptr<double>(t), 12) || !detail::allFinite(X.ptr<double>(t), 12 * S)))
-                CV_Error_(Error::StsBadArg, ("%s: NaN or Inf in 4-tuple %d", func, t));
-            found += ok;
-        }
+    const int found = countSolvedPoses(P, X, solved, func);
     if (valid.needed())
         solved.copyTo(valid);
     return found;
 }
-
 
 }}  // namespace cv::poly4

@@ -165,6 +165,60 @@ void readPoints(const char* func, const char* name, InputArray arr, std::pmr::ve
     checkFinite<D>(func, name, dst, n);
 }
 
+// a 3x3 CV_32F or CV_64F camera matrix, finite, fx > 0 and fy > 0
+void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
+{
+    const void* data;
+    int rows, cols, depth;
+    if (viewMatrix(cameraMatrix, data, rows, cols, depth) && rows == 3 && cols == 3)
+        copyNumbers(data, depth, 9, K.val);
+    else
+    {
+        if (cameraMatrix.empty())
+            fail(Error::StsBadArg, func, "cameraMatrix is empty");
+        const Mat m = cameraMatrix.getMat();
+        if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || (m.depth() != CV_32F && m.depth() != CV_64F))
+            fail(Error::StsBadArg, func,
+                 format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(m).c_str()));
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                K(r, c) = m.depth() == CV_64F ? m.at<double>(r, c) : m.at<float>(r, c);
+    }
+    if (!allFinite(K.val, 9))
+        fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
+    if (!(K(0, 0) > 0) || !(K(1, 1) > 0))
+        fail(Error::StsOutOfRange, func,
+             format("cameraMatrix must have fx > 0 and fy > 0 (got fx = %g, fy = %g)", K(0, 0), K(1, 1)));
+}
+
+// none, or a vector of 4, 5, 8, 12 or 14 finite CV_32F or CV_64F numbers; zeros where not given
+void readDistortion(const char* func, InputArray distCoeffs, Vec<double, 14>& dist)
+{
+    dist = Vec<double, 14>();
+    if ((distCoeffs.getFlags() & _InputArray::KIND_MASK) == _InputArray::NONE)
+        return;
+    const void* data;
+    int rows, cols, depth;
+    if (viewMatrix(distCoeffs, data, rows, cols, depth) && (rows == 1 || cols == 1) &&
+        allowedDistortionCount(rows * cols))
+    {
+        copyNumbers(data, depth, rows * cols, dist.val);
+    }
+    else if (!distCoeffs.empty())
+    {
+        const Mat D = distCoeffs.getMat();
+        const int count = static_cast<int>(D.total()) * D.channels();
+        if ((D.depth() != CV_32F && D.depth() != CV_64F) || (D.rows != 1 && D.cols != 1) ||
+            !allowedDistortionCount(count))
+            fail(Error::StsBadArg, func,
+                 format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
+                        describe(D).c_str()));
+        copyToDouble(D, count, dist.val);
+    }
+    if (!allFinite(dist.val, 14))
+        fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
+}
+
 }  // namespace
 
 void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
@@ -178,51 +232,8 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
              format("objectPoints and imagePoints must have the same number of points (got %d and %d)", nObj, nImg));
     if (nObj < minPoints)
         fail(Error::StsBadSize, func, format("needs at least %d point correspondences (got %d)", minPoints, nObj));
-
-    const void* data;
-    int rows, cols, depth;
-    if (viewMatrix(cameraMatrix, data, rows, cols, depth) && rows == 3 && cols == 3)
-        copyNumbers(data, depth, 9, out.cameraMatrix.val);
-    else
-    {
-        if (cameraMatrix.empty())
-            fail(Error::StsBadArg, func, "cameraMatrix is empty");
-        const Mat K = cameraMatrix.getMat();
-        if (K.rows != 3 || K.cols != 3 || K.channels() != 1 || (K.depth() != CV_32F && K.depth() != CV_64F))
-            fail(Error::StsBadArg, func,
-                 format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(K).c_str()));
-        for (int r = 0; r < 3; r++)
-            for (int c = 0; c < 3; c++)
-                out.cameraMatrix(r, c) = K.depth() == CV_64F ? K.at<double>(r, c) : K.at<float>(r, c);
-    }
-    if (!allFinite(out.cameraMatrix.val, 9))
-        fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
-    if (!(out.cameraMatrix(0, 0) > 0) || !(out.cameraMatrix(1, 1) > 0))
-        fail(Error::StsOutOfRange, func,
-             format("cameraMatrix must have fx > 0 and fy > 0 (got fx = %g, fy = %g)", out.cameraMatrix(0, 0),
-                    out.cameraMatrix(1, 1)));
-
-    out.distCoeffs = Vec<double, 14>();
-    if ((distCoeffs.getFlags() & _InputArray::KIND_MASK) == _InputArray::NONE)
-        return;
-    if (viewMatrix(distCoeffs, data, rows, cols, depth) && (rows == 1 || cols == 1) &&
-        allowedDistortionCount(rows * cols))
-    {
-        copyNumbers(data, depth, rows * cols, out.distCoeffs.val);
-    }
-    else if (!distCoeffs.empty())
-    {
-        const Mat D = distCoeffs.getMat();
-        const int count = static_cast<int>(D.total()) * D.channels();
-        if ((D.depth() != CV_32F && D.depth() != CV_64F) || (D.rows != 1 && D.cols != 1) ||
-            !allowedDistortionCount(count))
-            fail(Error::StsBadArg, func,
-                 format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
-                        describe(D).c_str()));
-        copyToDouble(D, count, out.distCoeffs.val);
-    }
-    if (!allFinite(out.distCoeffs.val, 14))
-        fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
+    readCameraMatrix(func, cameraMatrix, out.cameraMatrix);
+    readDistortion(func, distCoeffs, out.distCoeffs);
 }
 
 bool allFinite(const double* values, size_t count)

@@ -392,7 +392,9 @@ void blockRoots(Block& block)
     }
 }
 
-// Phase 3: the `solutions` best of the 16 root combinations, as polish items
+// Phase 3: the `solutions` best of the 16 root combinations, as polish items. (A kernel body over the
+// length and branching the project allows, as hornLanes: the unrolled tree of pairwise minima is meant
+// to keep the 16 costs and the winners' depths in registers; a split into calls is not measured yet.)
 void blockCombinations(int solutions, Block& block)
 {
     const LaneInvariants& v = block.v;

@@ -1,28 +1,11 @@
-// The staged seed search of SOLVEPNP_POLY4 (no outliers), so that easy cases stop early:
-//  - stage 1: the best root combination per 4-tuple and choice of L_3; only the depth solutions of
-//    least residual of (4) become poses (one of the four choices of L_3 for 4 points, kFirstPassPoses
-//    of the 32 for more, all of them for planar objects of more than 4 points and for
-//    solvePnPGeneric), and the best of those by reprojection error is refined;
-//  - stage 2, while the pixel noise the best refined pose implies (its RMS error over the 2n - 6
-//    degrees of freedom left) is above kRetrySigma: the other seeds of stage 1 are refined;
-//  - stage 3, above kDeepRetrySigma and for nearly collinear points: the best eight combinations per
-//    tuple (more local minima of the 4-point problem) are polished and their best seeds refined.
-//  - stage 4, four points: the P3P solutions of two triangles of the subset (all four for nearly
-//    collinear points), every plausible one in solvePnPGeneric (non-planar objects), above
-//    kRetrySigma and for nearly collinear points; above kP3PBetterSigma those of the largest
-//    triangle that already fit better than the best minimum; every one where the quadrics' seeds
-//    found no pose (kFallbackFit). Where P4P has several exact poses the quadrics hold
-//    one of them, and every one is a P3P solution of each triangle; under noise the P3P seeds reach
-//    minima that the seeds of the solver family miss (doc/benchmarks.md).
-// Stages 2 and 3 run for n <= kRetryMaxPoints, and for distant objects (kDistantObject) of any size;
-// both also for nearly collinear points, whose formula seeds are far off (10-25% in the depths, noise-free)
-// and whose minima crowd along the near-line. Seeds close to a minimum already found are skipped.
-// For a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
+// The staged seed search of SOLVEPNP_POLY4 and SOLVEPNP_GAO_TANG without outliers. What each stage does
+// is seed_search.hpp's; its numbers are search_policy.hpp's; why, doc/design.md's.
 #include "precomp.hpp"
 
 #include <climits>
 
 #include "estimator/p3p_seeds.hpp"
+#include "estimator/search_policy.hpp"
 #include "estimator/seed_search.hpp"
 #include "estimator/seed_subsets.hpp"
 #include "geometry/rotation.hpp"
@@ -31,51 +14,9 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const int kFirstPassSolutions = 1;
-// Gauss-Newton steps of the depth polish: 4 in general, 2 for the stage-1 seeds of 4 non-planar
-// points, which the refinement moves anyway (doc/benchmarks.md: the same accuracy, a shorter call)
-const int kPolish = 4;
-const int kFirstPassPolish4NonPlanar = 2;
-const int kFirstPassPoses4 = 1;
-const int kFirstPassPoses = 8;
-const int kSecondPassSolutions = kStackSolutions;
-const int kSecondPassPoses = kStackPoses;  // of the 8 x 4 x (subsets) depth solutions of stage 3
-const double kRetrySigma = 1.0;
-const double kDeepRetrySigma = 2.0;
-const int kRetryMaxPoints = 6;   // stages 2 and 3 run for at most this many points
-const int kRankingPoints = 64;   // seeds are ranked on at most this many of the points
-// A planar image whose homography puts a point behind the camera (by more than kStraddleDepth of the
-// deepest point's depth) is refused, from kStraddleMinPoints points on: with 4 or 5 points the
-// homography of a nearly collinear set swings with the noise.
-const double kStraddleDepth = 1e-2;
-const int kStraddleMinPoints = 6;
-const int kRefinedCandidates = 4;  // seeds refined by the later stages (solvePnPGeneric: at least its count + 1)
+// the policy this search runs with (search_policy.hpp)
+const SearchPolicy kPolicy;
 const size_t kArenaBytes = 6144;
-// solvePnPGeneric's P3P seeds come from this many triangles of the subset (one holds every exact pose;
-// a second covers the poses the first's quartic loses to rounding, as on Table 1 of Gao & Tang)
-const int kP3PTriangles = 2;
-// the pass for seeds that fit better than the best minimum (solvePnP, fair fits) takes the largest
-// triangle only: the second found no better minimum on the accuracy families of test_peer_accuracy.cpp
-const int kP3PBetterTriangles = 1;
-// Two exact poses can lie closer than kSeedTolerance (near where they coalesce): a P3P seed that fits
-// every point to kExactSeedPixels (RMS) is skipped only when it is kP3PSeedTolerance close to a start
-// or a minimum
-const double kExactSeedPixels = 1e-6;
-const double kP3PSeedTolerance = 1e-4;
-// P3P seeds are refined when their RMS error is within this factor of solvePnPGeneric's plausibility bound
-const double kP3PSeedSlack = 1.5;
-// solvePnP on four points also tries the P3P seeds that fit better than its best minimum when the
-// noise that minimum implies is above this (pixels); the plausible ones above kRetrySigma
-const double kP3PBetterSigma = 0.5;
-// beyond this many times its size, an object's view is nearly affine and its flipped (Necker) pose a
-// near minimum: stage 2 runs for any number of points
-const double kDistantObject = 300;
-const double kMinRelativeDepth = 1e-6;
-// a depth below this fraction of its terms' size is rounding (double's 2.2e-16 many times over)
-const double kRoundingDepth = 1e-12;
-// a minimum found only by the P3P seeds (the family's seeds found none) is kept when its RMS error is
-// within this fraction of the focal length (8 px at f = 800: several pixels of noise)
-const double kFallbackFit = 1e-2;
 
 RefineSettings searchRefineSettings()
 {
@@ -97,14 +38,22 @@ public:
         : problem_(problem), maxSolutions_(maxSolutions), solutions_(solutions), arena_(arena), started_(arena),
           refine_(searchRefineSettings())
     {
-        started_.reserve(2 * kRefinedCandidates + 1);
+        started_.reserve(2 * kPolicy.refinedCandidates + 1);
     }
 
     void fromGuess(const double guess[6]);
-    //! the three stages on the 4-subsets
+    //! the four stages on the 4-subsets (seed_search.hpp)
     void staged(const Scratch<Vec4i>& subsets);
 
 private:
+    enum class P3PSeeds { None, Plausible, Better };
+    //! the stage tests: how many minima the caller wants, stage 1's poses and polish, whether the
+    //! retries of stages 2 and 3 run at this implied noise, and which P3P seeds stage 4 refines
+    int wantedMinima() const;
+    int firstPoses() const;
+    int firstPolish() const;
+    bool retries(double sigma) const;
+    P3PSeeds p3pSeedsWanted() const;
     void p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter);
     void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr);
     void refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance = kSeedTolerance);
@@ -112,7 +61,7 @@ private:
     bool seen(const ScoredPose& c, double seedTolerance) const;
     //! the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
     double bestSigma() const;
-    //! a minimum found puts the object further than kDistantObject times its size
+    //! a minimum found puts the object further than kPolicy.distantObject times its size
     bool distant() const;
 
     const PnPEstimator& problem_;
@@ -123,8 +72,8 @@ private:
     const RefineSettings refine_;
 };
 
-// Every point in front of the camera by more than kMinRelativeDepth of the deepest one (a float output
-// cannot put it behind), and by more than kRoundingDepth of its depth's own terms (|P| + |t|): the
+// Every point in front of the camera by more than kPolicy.minRelativeDepth of the deepest one (a float output
+// cannot put it behind), and by more than kPolicy.roundingDepth of its depth's own terms (|P| + |t|): the
 // returned rvec, R's Rodrigues round trip, cannot put it behind either, and the relative error of
 // each depth, and so of each projection, stays near 1e-4 at worst.
 bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
@@ -136,10 +85,10 @@ bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
     {
         const double z = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2];
         deepest = std::max(deepest, z);
-        clear = clear && z > kRoundingDepth * (cv::norm(P[i]) + tNorm);
+        clear = clear && z > kPolicy.roundingDepth * (cv::norm(P[i]) + tNorm);
     }
     for (int i = 0; i < n && clear; i++)
-        clear = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2] > kMinRelativeDepth * deepest;
+        clear = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2] > kPolicy.minRelativeDepth * deepest;
     return clear;
 }
 
@@ -200,8 +149,8 @@ void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, doubl
         refineAndKeep(c.R, c.t);
     }
     // many points pin a planar pose down too (the two-fold ambiguity is a few-point, weak-perspective
-    // effect): beyond kRetryMaxPoints only solvePnPGeneric, which reports both minima, tries mirrors
-    const bool mirror = problem_.size() <= kRetryMaxPoints || maxSolutions_ > 1;
+    // effect): beyond kPolicy.retryMaxPoints only solvePnPGeneric, which reports both minima, tries mirrors
+    const bool mirror = problem_.size() <= kPolicy.retryMaxPoints || maxSolutions_ > 1;
     if (problem_.shape().planar && mirror)
         refineMirrors(before);
 }
@@ -243,7 +192,7 @@ void SeedSearch::refineMirrors(size_t firstNew)
 bool SeedSearch::distant() const
 {
     for (const Poly4Solution& s : solutions_)
-        if (std::sqrt(s.t.dot(s.t)) > kDistantObject * problem_.objectScale())
+        if (std::sqrt(s.t.dot(s.t)) > kPolicy.distantObject * problem_.objectScale())
             return true;
     return false;
 }
@@ -266,50 +215,75 @@ void SeedSearch::fromGuess(const double guess[6])
     refineBest(candidates, 1);
 }
 
-void SeedSearch::staged(const Scratch<Vec4i>& subsets)
+int SeedSearch::wantedMinima() const
+{
+    // solvePnPGeneric wants several minima: no early stop there
+    return maxSolutions_ > 1 ? std::max(kPolicy.refinedCandidates, maxSolutions_ + 1) : 1;
+}
+
+int SeedSearch::firstPoses() const
 {
     const int n = problem_.size();
-    const bool planar = problem_.shape().planar;
-    // solvePnPGeneric wants several minima: no early stop there
-    const int wanted = maxSolutions_ > 1 ? std::max(kRefinedCandidates, maxSolutions_ + 1) : 1;
-    const int all = INT_MAX;
-    const int firstPoses = maxSolutions_ > 1 || (planar && n > 4) ? all : (n == 4 ? kFirstPassPoses4 : kFirstPassPoses);
-    const int firstPolish = n == 4 && !planar ? kFirstPassPolish4NonPlanar : kPolish;
-    const SeedBatch first = problem_.generate(subsets, kFirstPassSolutions, firstPolish);
+    if (maxSolutions_ > 1 || (problem_.shape().planar && n > 4))
+        return INT_MAX;
+    return n == 4 ? kPolicy.firstPosesFourPoints : kPolicy.firstPoses;
+}
+
+int SeedSearch::firstPolish() const
+{
+    return problem_.size() == 4 && !problem_.shape().planar ? kPolicy.firstPolishFourNonPlanar : kPolicy.polish;
+}
+
+// More points pin the pose down: the retries are for the few-point ambiguities where the fit is
+// poor; and, whatever the fit, for nearly collinear points (their minima crowd along the near-line)
+// and for distant objects of any size (the flipped, Necker, minimum of a nearly affine view).
+bool SeedSearch::retries(double sigma) const
+{
+    const bool fewPoints = problem_.size() <= kPolicy.retryMaxPoints;
+    return (fewPoints && (!(bestSigma() <= sigma) || problem_.shape().nearlyCollinear)) || distant();
+}
+
+// Four points: every plausible P3P seed in solvePnPGeneric (non-planar: the exact poses of a
+// configuration with several), where the fit is poor and for nearly collinear points (minima crowd
+// along the near-line); where the fit is fair, the ones that fit better than the best minimum
+// already (they can only descend to a lower one).
+SeedSearch::P3PSeeds SeedSearch::p3pSeedsWanted() const
+{
+    if (problem_.size() != 4)
+        return P3PSeeds::None;
+    if ((maxSolutions_ > 1 && !problem_.shape().planar) || !(bestSigma() <= kPolicy.retrySigma) ||
+        problem_.shape().nearlyCollinear)
+        return P3PSeeds::Plausible;
+    return !(bestSigma() <= kPolicy.p3pBetterSigma) ? P3PSeeds::Better : P3PSeeds::None;
+}
+
+void SeedSearch::staged(const Scratch<Vec4i>& subsets)
+{
+    // stage 1: the best root combination per tuple, its best seeds refined
+    const SeedBatch first = problem_.generate(subsets, kPolicy.firstSolutions, firstPolish());
     Scratch<ScoredPose> candidates(arena_);
     candidates.reserve(first.size());
-    problem_.scoreSeeds(first, 0, firstPoses, kRankingPoints, candidates);
-    refineBest(candidates, wanted);
-    // more points pin the pose down: the retries are for the few-point ambiguities; and, whatever the
-    // fit, for nearly collinear points (their minima crowd along the near-line) and for distant
-    // objects of any size (the flipped, Necker, minimum of a nearly affine view)
-    const bool retry = n <= kRetryMaxPoints;
-    const bool crowded = problem_.shape().nearlyCollinear;
-    if (((retry && (!(bestSigma() <= kRetrySigma) || crowded)) || distant()) && wanted < kRefinedCandidates)
+    problem_.scoreSeeds(first, 0, firstPoses(), kPolicy.rankingPoints, candidates);
+    refineBest(candidates, wantedMinima());
+    // stage 2: the rest of stage 1's seeds
+    if (retries(kPolicy.retrySigma) && wantedMinima() < kPolicy.refinedCandidates)
     {
-        problem_.scoreSeeds(first, firstPoses, all, kRankingPoints, candidates);  // the rest of stage 1's
-        refineBest(candidates, kRefinedCandidates - wanted);
+        problem_.scoreSeeds(first, firstPoses(), INT_MAX, kPolicy.rankingPoints, candidates);
+        refineBest(candidates, kPolicy.refinedCandidates - wantedMinima());
     }
-    // (the Gao-Tang formula has no other root combinations to try); nearly collinear points: whatever
-    // the fit, as stage 2
-    if (((retry && (!(bestSigma() <= kDeepRetrySigma) || crowded)) || distant()) &&
-        maxSolutionsPerTuple(problem_.family()) >= kSecondPassSolutions)
+    // stage 3: more root combinations per tuple (the Gao-Tang formula has no others)
+    if (retries(kPolicy.deepRetrySigma) && maxSolutionsPerTuple(problem_.family()) >= kPolicy.deepSolutions)
     {
-        const SeedBatch second = problem_.generate(subsets, kSecondPassSolutions, kPolish);
+        const SeedBatch second = problem_.generate(subsets, kPolicy.deepSolutions, kPolicy.polish);
         candidates.clear();
-        problem_.scoreSeeds(second, 0, maxSolutions_ > 1 ? all : kSecondPassPoses, kRankingPoints, candidates);
-        refineBest(candidates, std::max(kRefinedCandidates, wanted));
+        problem_.scoreSeeds(second, 0, maxSolutions_ > 1 ? INT_MAX : kPolicy.deepPoses, kPolicy.rankingPoints,
+                            candidates);
+        refineBest(candidates, std::max(kPolicy.refinedCandidates, wantedMinima()));
     }
-    // four points: the P3P seeds of p3pPass, every plausible one in solvePnPGeneric (non-planar: the
-    // exact poses of a configuration with several), where the fit is poor and for nearly collinear
-    // points (minima crowd along the near-line); where the fit is fair, the ones that fit better than
-    // the best minimum already (they can only descend to a lower one)
-    if (n != 4)
-        return;
-    if ((maxSolutions_ > 1 && !planar) || !(bestSigma() <= kRetrySigma) || crowded)
-        p3pPass(subsets, false);
-    else if (!(bestSigma() <= kP3PBetterSigma))
-        p3pPass(subsets, true);
+    // stage 4: the P3P seeds of four points
+    const P3PSeeds p3p = p3pSeedsWanted();
+    if (p3p != P3PSeeds::None)
+        p3pPass(subsets, p3p == P3PSeeds::Better);
 }
 
 // Stage 4: the P3P solutions of the subsets' triangles, which hold every exact pose of a configuration
@@ -325,34 +299,34 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
         return;
     Scratch<PoseCandidate> poses(arena_);
     for (const Vec4i& s : subsets)
-        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : (onlyBetter ? kP3PBetterTriangles : kP3PTriangles), poses);
+        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : (onlyBetter ? kPolicy.p3pBetterTriangles : kPolicy.p3pTriangles), poses);
     Scratch<ScoredPose> candidates(arena_);
-    problem_.scorePoses(poses, kRankingPoints, candidates);
+    problem_.scorePoses(poses, kPolicy.rankingPoints, candidates);
     // only seeds that could refine to a plausible minimum (keepPlausible's bound on the RMS error,
     // with room for the refinement's gain) are worth a refinement
     double best = HUGE_VAL;
     for (const Poly4Solution& s : solutions_)
         best = std::min(best, s.rms);
     const CameraModel& cam = problem_.camera();
-    const double plausible = kP3PSeedSlack * (2 * best + 1e-3 * 0.5 * (cam.fx + cam.fy));
+    const double plausible = kPolicy.p3pSeedSlack * (2 * best + 1e-3 * 0.5 * (cam.fx + cam.fy));
     const double bound = onlyBetter ? best * best * 2 * problem_.size() : plausible * plausible * 2 * problem_.size();
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                     [bound](const ScoredPose& c) { return !(c.cost <= bound); }),
                      candidates.end());
-    // the seeds that fit the image to kExactSeedPixels, or better than the best minimum (LM only
+    // the seeds that fit the image to kPolicy.exactSeedPixels, or better than the best minimum (LM only
     // descends: from there it cannot reach a known minimum), first, each unless within
-    // kP3PSeedTolerance of a start or a minimum; then the others, each unless within kSeedTolerance
-    const double exact = std::max(kExactSeedPixels * kExactSeedPixels, best * best) * 2 * problem_.size();
+    // kPolicy.exactSeedTolerance of a start or a minimum; then the others, each unless within kSeedTolerance
+    const double exact = std::max(kPolicy.exactSeedPixels * kPolicy.exactSeedPixels, best * best) * 2 * problem_.size();
     Scratch<ScoredPose> exactSeeds(arena_);
     for (const ScoredPose& c : candidates)
         if (c.cost < exact)
             exactSeeds.push_back(c);
-    refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kP3PSeedTolerance);
+    refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kPolicy.exactSeedTolerance);
     refineBest(candidates, static_cast<int>(candidates.size()));
     // with no minimum of the family's to compare with, a fallback minimum must fit on its own
     if (fallback)
         solutions_.erase(std::remove_if(solutions_.begin(), solutions_.end(),
-                                        [&cam](const Poly4Solution& s) { return !(s.rms <= kFallbackFit * 0.5 * (cam.fx + cam.fy)); }),
+                                        [&cam](const Poly4Solution& s) { return !(s.rms <= kPolicy.fallbackFit * 0.5 * (cam.fx + cam.fy)); }),
                          solutions_.end());
 }
 
@@ -363,8 +337,8 @@ bool searchSubsets(const PnPEstimator& problem, std::pmr::memory_resource* arena
     const Vec3d* P = problem.objectPoints();
     const Scratch<int>& reliable = problem.reliable();
     const int nr = static_cast<int>(reliable.size());
-    if (problem.shape().planar && nr >= kStraddleMinPoints &&
-        straddlesCameraPlane(P, problem.rays().data(), reliable.data(), nr, problem.shape(), kStraddleDepth))
+    if (problem.shape().planar && nr >= kPolicy.straddleMinPoints &&
+        straddlesCameraPlane(P, problem.rays().data(), reliable.data(), nr, problem.shape(), kPolicy.straddleDepth))
         return false;
     Scratch<Vec3d> Pr(nr, arena);
     for (int k = 0; k < nr; k++)
@@ -391,7 +365,7 @@ Poly4Solutions solveSeedSearch(const PnPInput& in, SolverFamily family, int maxS
     alignas(64) unsigned char arenaBytes[kArenaBytes];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     Poly4Solutions solutions(memory);
-    solutions.reserve(2 * kRefinedCandidates + 2);
+    solutions.reserve(2 * kPolicy.refinedCandidates + 2);
     PnPEstimator problem(in, family, &arena);
     if (problem.degenerate())
         return solutions;

@@ -107,11 +107,15 @@ bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Ve
     return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
 }
 
-bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, Vec3d& t)
+namespace {
+
+// Horn's 4x4 matrix N of the centred pairs, and the characteristic polynomial's coefficients:
+// det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (N is traceless). G is the sum of both squared spreads
+// (2 lambda_max <= G); pc, xc the centroids.
+void hornMatrix(const Vec3d* P, const Vec3d* X, int n, Vec3d& pc, Vec3d& xc, double N[4][4], double c[3], double& G)
 {
-    if (n < 3)
-        return false;
-    Vec3d pc, xc;
+    pc = Vec3d();
+    xc = Vec3d();
     for (int i = 0; i < n; i++)
     {
         pc += P[i];
@@ -120,7 +124,7 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
     pc *= 1.0 / n;
     xc *= 1.0 / n;
     double S[3][3] = {};  // S[a][b] = sum (P - pc)_a (X - xc)_b
-    double G = 0;         // sum of both squared spreads: 2 lambda_max <= G
+    G = 0;
     for (int i = 0; i < n; i++)
     {
         const Vec3d p = P[i] - pc, x = X[i] - xc;
@@ -131,17 +135,21 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
     }
     const double Sxx = S[0][0], Sxy = S[0][1], Sxz = S[0][2], Syx = S[1][0], Syy = S[1][1], Syz = S[1][2],
                  Szx = S[2][0], Szy = S[2][1], Szz = S[2][2];
-    const double N[4][4] = {{Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx},
+    const double M[4][4] = {{Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx},
                             {Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz},
                             {Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy},
                             {Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz}};
-    if (!(G > 0) || !std::isfinite(G))
-        return false;
-    // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (N is traceless)
-    const double c2 = -2 * ((Sxx * Sxx + Sxy * Sxy + Sxz * Sxz) + (Syx * Syx + Syy * Syy + Syz * Syz) +
-                            (Szx * Szx + Szy * Szy + Szz * Szz));
-    const double c1 = -8 * det3(Sxx, Sxy, Sxz, Syx, Syy, Syz, Szx, Szy, Szz);
-    const double c0 = det4(N);
+    std::copy(&M[0][0], &M[0][0] + 16, &N[0][0]);
+    c[2] = -2 * ((Sxx * Sxx + Sxy * Sxy + Sxz * Sxz) + (Syx * Syx + Syy * Syy + Syz * Syz) +
+                 (Szx * Szx + Szy * Szy + Szz * Szz));
+    c[1] = -8 * det3(Sxx, Sxy, Sxz, Syx, Syy, Syz, Szx, Szy, Szz);
+    c[0] = det4(N);
+}
+
+// the largest root of l^4 + c2 l^2 + c1 l + c0 by Newton's method from G / 2, above it
+double largestEigenvalue(const double c[3], double G)
+{
+    const double c0 = c[0], c1 = c[1], c2 = c[2];
     double l = 0.5 * G;
     for (int it = 0; it < 50; it++)
     {
@@ -157,11 +165,17 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
         if (std::abs(step) <= tiny || std::abs(ddf) * step * step <= 2 * std::abs(df) * tiny)
             break;
     }
-    double A[4][4], q[4];
+    return l;
+}
+
+// the eigenvector q of N for lambda_max = l: a column of the adjugate of N - l I where lambda_max is
+// well separated (its norm tells), Eigen's symmetric eigensolver otherwise
+bool largestEigenvector(const double N[4][4], double l, double G, double q[4])
+{
+    double A[4][4];
     for (int a = 0; a < 4; a++)
         for (int b = 0; b < 4; b++)
             A[a][b] = N[a][b] - (a == b ? l : 0.0);
-    // the adjugate is reliable when lambda_max is well separated; its column norm tells
     bool ok = std::isfinite(l) && nullVector(A, q);
     if (ok)
     {
@@ -169,16 +183,32 @@ bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, 
         const double q2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]), G3 = G * G * G;
         ok = q2 > 1e-12 * G3 * G3;
     }
-    if (!ok)
-    {
-        const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Ne);
-        if (eig.info() != Eigen::Success)
-            return false;
-        const Eigen::Vector4d e = eig.eigenvectors().col(3);  // eigenvalues ascending: the largest is last
-        for (int k = 0; k < 4; k++)
-            q[k] = e[k];
-    }
+    if (ok)
+        return true;
+    const Eigen::Matrix4d Ne = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&N[0][0]);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Ne);
+    if (eig.info() != Eigen::Success)
+        return false;
+    const Eigen::Vector4d e = eig.eigenvectors().col(3);  // eigenvalues ascending: the largest is last
+    for (int k = 0; k < 4; k++)
+        q[k] = e[k];
+    return true;
+}
+
+}  // namespace
+
+bool absoluteOrientationHorn(const Vec3d* P, const Vec3d* X, int n, Matx33d& R, Vec3d& t)
+{
+    if (n < 3)
+        return false;
+    Vec3d pc, xc;
+    double N[4][4], c[3], G;
+    hornMatrix(P, X, n, pc, xc, N, c, G);
+    if (!(G > 0) || !std::isfinite(G))
+        return false;
+    double q[4];
+    if (!largestEigenvector(N, largestEigenvalue(c, G), G, q))
+        return false;
     quaternionToRotation(q[0], q[1], q[2], q[3], R);
     t = xc - R * pc;
     return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
