@@ -16,6 +16,10 @@ set(POLY4_SOURCES
   src/estimator/seed_families.cpp
   src/estimator/msac_score.cpp
   src/estimator/ransac.cpp
+  src/estimator/ransac/context.cpp
+  src/estimator/ransac/termination.cpp
+  src/estimator/ransac/local_optimization.cpp
+  src/estimator/ransac/final_refinement.cpp
   src/estimator/solver_family.cpp
   src/estimator/p3p_seeds.cpp
   src/solvers/lehavi_osserman/invariants.cpp
