@@ -40,7 +40,7 @@ endif()
 
 if(POLY4_BUILD_TESTS)
   add_subdirectory(test)
-  add_subdirectory(benchmarks)
+  add_subdirectory(perf/studies)  # they share the tests' scene helpers (test/)
 endif()
 
 # find_package(opencv_poly4) for installed trees

@@ -7,4 +7,4 @@ bash scripts/install_deps.sh python3-matplotlib
 bash scripts/build.sh
 mkdir -p build/perf
 ./build/bin/opencv_poly4_perf --benchmark_out=build/perf/results.json --benchmark_out_format=json "$@" >/dev/null
-/usr/bin/python3 tools/perf_table.py build/perf/results.json --png build/perf/perf.png
+/usr/bin/python3 perf/perf_table.py build/perf/results.json --png build/perf/perf.png

@@ -8,6 +8,20 @@
 
 namespace poly4_data {
 
+//! a random rotation (its rvec in [-3, 3]^3) and a translation in [-1, 1]^2 x [4, 8]: every random
+//! 4-tuple of the tests and benchmarks is drawn at such a pose
+inline void randomPose(cv::RNG& rng, cv::Matx33d& R, cv::Vec3d& T)
+{
+    cv::Rodrigues(cv::Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
+    T = cv::Vec3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+}
+
+//! a random object point in [-1, 1]^3
+inline cv::Vec3d randomPoint(cv::RNG& rng)
+{
+    return cv::Vec3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+}
+
 inline void randomQuads(int n, double noise, uint64 seed, cv::Mat& P, cv::Mat& L)
 {
     using namespace cv;
@@ -17,11 +31,11 @@ inline void randomQuads(int n, double noise, uint64 seed, cv::Mat& P, cv::Mat& L
     for (int t = 0; t < n; t++)
     {
         Matx33d R;
-        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
-        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+        Vec3d T;
+        randomPose(rng, R, T);
         for (int i = 0; i < 4; i++)
         {
-            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+            const Vec3d p = randomPoint(rng);
             const Vec3d X = R * p + T;
             const double x = X[0] / X[2] + rng.gaussian(noise) / 800, y = X[1] / X[2] + rng.gaussian(noise) / 800;
             for (int k = 0; k < 3; k++)

@@ -39,11 +39,11 @@ void knownPoses(int n, uint64 seed, Mat& P, Mat& X, Mat& truth)
     for (int t = 0; t < n; t++)
     {
         Matx33d R;
-        Rodrigues(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)), R);
-        const Vec3d T(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+        Vec3d T;
+        poly4_data::randomPose(rng, R, T);
         for (int i = 0; i < 4; i++)
         {
-            const Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)), x = R * p + T;
+            const Vec3d p = poly4_data::randomPoint(rng), x = R * p + T;
             for (int k = 0; k < 3; k++)
             {
                 P.at<double>(t, 3 * i + k) = p[k];

@@ -1,4 +1,4 @@
-# Programs that print studies rather than test anything. poly4_accuracy_table prints POLY4 beside
+# Studies: programs that print accuracy and behaviour tables rather than time anything (perf/ times). poly4_accuracy_table prints POLY4 beside
 # OpenCV's solvers on the same noisy cases (method x noise x median / p90 / p99), on the noise study
 # that test/test_noise_comparison.cpp asserts on.
 add_executable(poly4_accuracy_table accuracy_table.cpp ${PROJECT_SOURCE_DIR}/test/noise_study.cpp)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Turns the JSON of build/bin/opencv_poly4_perf into one Markdown table, and optionally a PNG chart.
 
-usage: perf_table.py results.json [--png chart.png]
+usage: perf/perf_table.py results.json [--png chart.png]
 
 Every figure is the median of the repetitions of one benchmark. Batch rows give ns per 4-tuple;
 solvePnP rows give microseconds per call and each method's time relative to POLY4 on the same data.

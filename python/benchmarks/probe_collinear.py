@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Probe of issue 19's nearly collinear family: 4 noise-free points on a line with offsets of 1e-4 to
 1e-3 of its length; counts the POLY4 solvePnP calls above 1e-6 px RMS, and what a further
-solvePnPRefineCeres reaches from them. Usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/probe_collinear.py"""
+solvePnPRefineCeres reaches from them. Usage: PYTHONPATH=build/python /usr/bin/python3 python/benchmarks/probe_collinear.py"""
 import cv2
 import numpy as np
 import poly4
