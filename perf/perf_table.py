@@ -117,14 +117,8 @@ def ransac_table(rows):
     return lines
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("--png")
-    args = ap.parse_args()
-    context, rows = medians(args.results)
-    print(f"# opencv_poly4 benchmarks ({context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
-          "median of the repetitions)\n")
+def print_tables(rows):
+    """every table, in order; returns what the chart needs"""
     lines, paths, sizes, cell = batch_table(rows)
     print("## solveP4PBatch, ns per 4-tuple (one 4-tuple, one choice of L_3, 4 polish steps)\n")
     print("\n".join(lines))
@@ -148,41 +142,57 @@ def main():
         print("\n## solvePnPRansac, ms per call (success rate: rotation < 1 deg, translation < 1 %), "
               "1 px, threshold 3 px, confidence 0.999\n")
         print("\n".join(rlines))
+    return paths, sizes, cell, groups
+
+
+def grouped_bars(ax, labels, series, values):
+    """one bar per (label, series), grouped by label"""
+    width = 0.8 / max(1, len(series))
+    for k, name in enumerate(series):
+        ax.bar([i + k * width for i in range(len(labels))], [values(label, name) for label in labels], width, label=name)
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(labels))])
+
+
+def draw_chart(png, paths, sizes, cell, groups):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print(f"\n(matplotlib missing: no chart; apt-get install python3-matplotlib)", file=sys.stderr)
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(14, 5))
+    ax = axes[0]
+    grouped_bars(ax, sizes, paths, lambda n, p: cell.get((p, n), 0))
+    ax.set_xticklabels([f"N={n}" for n in sizes])
+    ax.set_ylabel("ns per 4-tuple")
+    ax.set_yscale("log")
+    ax.set_title("solveP4PBatch")
+    ax.legend()
+    ax = axes[1]
+    keys = [k for k in sorted(groups) if k[1] == 4]
+    algos = sorted({a for k in keys for a in groups[k]})
+    grouped_bars(ax, keys, algos, lambda k, a: groups[k].get(a, 0))
+    ax.set_xticklabels([f"{k[0]} n={k[1]}" for k in keys])
+    ax.set_ylabel("us per solvePnP call")
+    ax.set_title("solvePnP, 4 points")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
+    print(f"\nchart: {png}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("--png")
+    args = ap.parse_args()
+    context, rows = medians(args.results)
+    print(f"# opencv_poly4 benchmarks ({context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
+          "median of the repetitions)\n")
+    paths, sizes, cell, groups = print_tables(rows)
     if args.png:
-        try:
-            import matplotlib
-            matplotlib.use("Agg")
-            import matplotlib.pyplot as plt
-        except ImportError:
-            print(f"\n(matplotlib missing: no chart; apt-get install python3-matplotlib)", file=sys.stderr)
-            return
-        fig, axes = plt.subplots(1, 2, figsize=(14, 5))
-        ax = axes[0]
-        width = 0.8 / max(1, len(paths))
-        for k, p in enumerate(paths):
-            xs = [i + k * width for i in range(len(sizes))]
-            ax.bar(xs, [cell.get((p, n), 0) for n in sizes], width, label=p)
-        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(sizes))])
-        ax.set_xticklabels([f"N={n}" for n in sizes])
-        ax.set_ylabel("ns per 4-tuple")
-        ax.set_yscale("log")
-        ax.set_title("solveP4PBatch")
-        ax.legend()
-        ax = axes[1]
-        keys = [k for k in sorted(groups) if k[1] == 4]
-        algos = sorted({a for k in keys for a in groups[k]})
-        width = 0.8 / max(1, len(algos))
-        for j, a in enumerate(algos):
-            xs = [i + j * width for i in range(len(keys))]
-            ax.bar(xs, [groups[k].get(a, 0) for k in keys], width, label=a)
-        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(keys))])
-        ax.set_xticklabels([f"{k[0]} n={k[1]}" for k in keys])
-        ax.set_ylabel("us per solvePnP call")
-        ax.set_title("solvePnP, 4 points")
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(args.png, dpi=100)
-        print(f"\nchart: {args.png}")
+        draw_chart(args.png, paths, sizes, cell, groups)
 
 
 if __name__ == "__main__":

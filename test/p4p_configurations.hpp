@@ -69,6 +69,76 @@ struct TwoPoses
     cv::Vec3d t[2];
 };
 
+// cv::solveP3P's solution made exact by Levenberg-Marquardt on the three points (six equations in six
+// unknowns; its solutions are good to about 1e-6); false where it does not reproject to 1e-10
+inline bool exactP3PPose(const std::vector<cv::Point3d>& tri, const std::vector<cv::Point2d>& triImage,
+                         const cv::Matx33d& K, const cv::Mat& rvec, const cv::Mat& tvec, cv::Matx33d& R, cv::Vec3d& t)
+{
+    using namespace cv;
+    Mat r2 = rvec.clone(), t2m = tvec.clone();
+    solvePnPRefineLM(tri, triImage, K, noArray(), r2, t2m, TermCriteria(TermCriteria::COUNT, 50, 0));
+    std::vector<Point2d> reprojected;
+    projectPoints(tri, r2, t2m, K, noArray(), reprojected);
+    if (!(norm(reprojected, triImage, NORM_INF) < 1e-10))
+        return false;
+    Rodrigues(r2, R);
+    t = Vec3d(t2m);
+    return true;
+}
+
+// whether every object point is in front of both cameras and inside the 640 x 480 image
+inline bool visibleFromBoth(const TwoPoses& c, const cv::Matx33d& R1, const cv::Vec3d& t1, const cv::Matx33d& R2,
+                            const cv::Vec3d& t2)
+{
+    bool ok = true;
+    for (const cv::Point2d& p : c.image)
+        ok = ok && p.x > 0 && p.x < 640 && p.y > 0 && p.y < 480;
+    for (const cv::Point3d& p : c.object)
+        ok = ok && (R1 * cv::Vec3d(p) + t1)[2] > 0 && (R2 * cv::Vec3d(p) + t2)[2] > 0;
+    return ok;
+}
+
+// a fourth point D whose image is the same from both poses of the triangle (on both cameras' ray of one
+// image direction d: d^T [t]x R d = 0), far enough off the triangle's plane; up to 20 random attempts
+inline bool fourthPoint(cv::RNG& rng, const cv::Matx33d& K, const std::vector<cv::Point3d>& tri, const cv::Matx33d& R1,
+                        const cv::Vec3d& t1, const cv::Matx33d& R2, const cv::Vec3d& t2, double minHeight, TwoPoses& out)
+{
+    using namespace cv;
+    const double size = norm(tri[1] - tri[0]) + norm(tri[2] - tri[1]) + norm(tri[0] - tri[2]);
+    const Vec3d normal = normalize(Vec3d(tri[1] - tri[0]).cross(Vec3d(tri[2] - tri[0])));
+    // camera 2 from camera 1: X2 = R X1 + t
+    const Matx33d R = R2 * R1.t();
+    const Vec3d t = t2 - R * t1;
+    const Matx33d tx(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0);
+    const Matx33d E = tx * R, S = 0.5 * (E + E.t());
+    for (int attempt = 0; attempt < 20; attempt++)
+    {
+        const double x = (rng.uniform(40.0, 600.0) - K(0, 2)) / K(0, 0);
+        const double qa = S(1, 1), qb = 2 * (S(0, 1) * x + S(1, 2)), qc = S(0, 0) * x * x + 2 * S(0, 2) * x + S(2, 2);
+        const double disc = qb * qb - 4 * qa * qc;
+        if (!(disc >= 0) || std::abs(qa) < 1e-12)
+            continue;
+        const double y = (-qb + (rng.uniform(0, 2) ? 1 : -1) * std::sqrt(disc)) / (2 * qa);
+        const Vec3d d(x, y, 1);
+        // lambda d and mu d are the same point: mu d - lambda R d = t (least squares on 3 equations)
+        const Matx32d A(d[0], -(R * d)[0], d[1], -(R * d)[1], d[2], -(R * d)[2]);
+        Vec2d mu_lambda;
+        solve(Mat(A), Mat(t), mu_lambda, DECOMP_SVD);
+        const double mu = mu_lambda[0], lambda = mu_lambda[1];
+        if (!(lambda > 0.5 && mu > 0.5))
+            continue;
+        const Vec3d D = R1.t() * (lambda * d - t1);
+        if (std::abs((D - Vec3d(tri[0])).dot(normal)) < minHeight * size || norm(D - Vec3d(tri[0])) > 3 * size)
+            continue;
+        out.object = tri;
+        out.object.push_back(Point3d(D));
+        projectPoints(out.object, Mat(R1), Mat(t1), K, noArray(), out.image);
+        if (visibleFromBoth(out, R1, t1, R2, t2))
+            return true;
+    }
+    return false;
+}
+
 /** Draws a configuration with two exact poses (the image of A, B, C, D is the same from both), with
 every point in front of both cameras, D at least `minHeight` (relative to the triangle's size) off the
 plane ABC and every image point within the image of K (640 x 480). False when this draw has none
@@ -86,58 +156,14 @@ inline bool twoPoseConfiguration(cv::RNG& rng, const cv::Matx33d& K, TwoPoses& o
     projectPoints(tri, Mat(R1), Mat(t1), K, noArray(), triImage);
     std::vector<Mat> rvecs, tvecs;
     const int n = solveP3P(tri, triImage, K, noArray(), rvecs, tvecs, SOLVEPNP_P3P);
-    const double size = norm(tri[1] - tri[0]) + norm(tri[2] - tri[1]) + norm(tri[0] - tri[2]);
-    const Vec3d normal = normalize(Vec3d(tri[1] - tri[0]).cross(Vec3d(tri[2] - tri[0])));
     for (int s = 0; s < n; s++)
     {
-        // cv::solveP3P's solutions are good to about 1e-6: Newton (Levenberg-Marquardt on the three
-        // points, six equations in six unknowns) makes the second pose exact, or the draw is dropped
-        Mat r2 = rvecs[s].clone(), t2m = tvecs[s].clone();
-        solvePnPRefineLM(tri, triImage, K, noArray(), r2, t2m, TermCriteria(TermCriteria::COUNT, 50, 0));
-        std::vector<Point2d> reprojected;
-        projectPoints(tri, r2, t2m, K, noArray(), reprojected);
-        if (!(norm(reprojected, triImage, NORM_INF) < 1e-10))
-            continue;
         Matx33d R2;
-        Rodrigues(r2, R2);
-        const Vec3d t2(t2m);
-        if (norm(R2 - R1) < 1e-3)
-            continue;  // the first pose itself
-        // camera 2 from camera 1: X2 = R X1 + t; the rays of one direction d meet where d^T [t]x R d = 0
-        const Matx33d R = R2 * R1.t();
-        const Vec3d t = t2 - R * t1;
-        const Matx33d tx(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0);
-        const Matx33d E = tx * R, S = 0.5 * (E + E.t());
-        for (int attempt = 0; attempt < 20; attempt++)
+        Vec3d t2;
+        if (!exactP3PPose(tri, triImage, K, rvecs[s], tvecs[s], R2, t2) || norm(R2 - R1) < 1e-3)
+            continue;  // not exact, or the first pose itself
+        if (fourthPoint(rng, K, tri, R1, t1, R2, t2, minHeight, out))
         {
-            const double x = (rng.uniform(40.0, 600.0) - K(0, 2)) / K(0, 0);
-            const double qa = S(1, 1), qb = 2 * (S(0, 1) * x + S(1, 2)), qc = S(0, 0) * x * x + 2 * S(0, 2) * x + S(2, 2);
-            const double disc = qb * qb - 4 * qa * qc;
-            if (!(disc >= 0) || std::abs(qa) < 1e-12)
-                continue;
-            const double y = (-qb + (rng.uniform(0, 2) ? 1 : -1) * std::sqrt(disc)) / (2 * qa);
-            const Vec3d d(x, y, 1);
-            // lambda d and mu d are the same point: mu d - lambda R d = t (least squares on 3 equations)
-            const Matx32d A(d[0], -(R * d)[0], d[1], -(R * d)[1], d[2], -(R * d)[2]);
-            Vec2d mu_lambda;
-            solve(Mat(A), Mat(t), mu_lambda, DECOMP_SVD);
-            const double mu = mu_lambda[0], lambda = mu_lambda[1];
-            if (!(lambda > 0.5 && mu > 0.5))
-                continue;
-            const Vec3d D = R1.t() * (lambda * d - t1);
-            if (std::abs((D - Vec3d(tri[0])).dot(normal)) < minHeight * size || norm(D - Vec3d(tri[0])) > 3 * size)
-                continue;
-            out.object = tri;
-            out.object.push_back(Point3d(D));
-            projectPoints(out.object, Mat(R1), Mat(t1), K, noArray(), out.image);
-            bool inside = true;
-            for (const Point2d& p : out.image)
-                inside = inside && p.x > 0 && p.x < 640 && p.y > 0 && p.y < 480;
-            bool inFront = true;
-            for (const Point3d& p : out.object)
-                inFront = inFront && (R1 * Vec3d(p) + t1)[2] > 0 && (R2 * Vec3d(p) + t2)[2] > 0;
-            if (!inside || !inFront)
-                continue;
             out.R[0] = R1;
             out.t[0] = t1;
             out.R[1] = R2;

@@ -185,12 +185,20 @@ class Dag:
         if not without_v:
             return content * s1, var if n1 is None else self.node("mul", var, n1)
         s0, n0 = self.emit(without_v)
-        if n0 is None:  # s1 (var n1 + s0 / s1), the constant exact when the ratio is a power of two
-            r = Fraction(s0, s1)
-            if r.denominator & (r.denominator - 1) == 0:
-                k = self.node("const", float(r))
-                return content * s1, self.node("add", var, k) if n1 is None else self.node("fma", var, n1, k)
-            return content, self.node("fma", var, self.scaled(n1, s1), self.node("const", s0))
+        if n0 is None:
+            return self._plus_constant(content, var, s1, n1, s0)
+        return self._plus_node(content, var, s1, n1, s0, n0)
+
+    def _plus_constant(self, content, var, s1, n1, s0):
+        """content (s1 var n1 + s0): s1 (var n1 + s0 / s1), the constant exact when the ratio is a power of two"""
+        r = Fraction(s0, s1)
+        if r.denominator & (r.denominator - 1) == 0:
+            k = self.node("const", float(r))
+            return content * s1, self.node("add", var, k) if n1 is None else self.node("fma", var, n1, k)
+        return content, self.node("fma", var, self.scaled(n1, s1), self.node("const", s0))
+
+    def _plus_node(self, content, var, s1, n1, s0, n0):
+        """content (s1 var n1 + s0 n0), with the common factor of s0 and s1 taken out where there is one"""
         if n1 is not None and s0 == s1:
             return content * s1, self.node("fma", var, n1, n0)
         if n1 is not None and s0 == -s1:
@@ -377,18 +385,51 @@ def reachable_ops(roots, scaled=True):
     return seen
 
 
-def build(polys):
-    """The DAG's twelve roots (scale, key), with the products by -2 folded, checked to expand exactly
-    to the appendix polynomials."""
-    factored = [[factored_terms(c) for c in q] for q in target_polys(polys)]
+def evaluate_dag(key, value):
+    """the sympy expression of a DAG node (memoized in `value`)"""
+    if key not in value:
+        op, args = key[0], key[1:]
+        if op == "var":
+            value[key] = SYMS[args[0]]
+        elif op == "const":
+            value[key] = sp.nsimplify(args[0])
+        else:
+            v = [evaluate_dag(a, value) for a in args]
+            value[key] = {"mul": lambda: v[0] * v[1], "add": lambda: v[0] + v[1], "sub": lambda: v[0] - v[1],
+                          "neg": lambda: -v[0], "twice": lambda: 2 * v[0], "fma": lambda: v[0] * v[1] + v[2],
+                          "fms": lambda: v[0] * v[1] - v[2], "fnma": lambda: v[2] - v[0] * v[1]}[op]()
+    return value[key]
+
+
+def check_dag(roots, polys):
+    """every root expands exactly to its appendix polynomial"""
+    value = {}
+    for q, targets in zip(roots, target_polys(polys)):
+        for (s, key), target in zip(q, targets):
+            got = s * (1 if key is None else evaluate_dag(key, value))
+            if sp.expand(got - target) != 0:
+                raise SystemExit("the generated DAG does not expand to the appendix polynomial")
+
+
+def shared_linear_forms(factored):
+    """the linear forms of the factored coefficients, built once each (LinearForms), and the pool keys of
+    those that become variables L0, L1, ... of the Horner schemes"""
     vectors = {linear_vector(f) for q in factored for c in q for _, _, fs in c for f, _ in fs}
     vectors.discard(None)
     forms = LinearForms()
     for vec in sorted(vectors, key=lambda v: (sum(1 for x in v if x), v)):
         forms.build(vec)
+    keys = [v for v in forms.pool if forms.lookup(v)[0][0] != "var" and (v in vectors or negated(v) in vectors)]
+    return forms, keys
+
+
+def build(polys):
+    """The DAG's twelve roots (scale, key), with the products by -2 folded, checked to expand exactly
+    to the appendix polynomials."""
+    factored = [[factored_terms(c) for c in q] for q in target_polys(polys)]
+    forms, keys = shared_linear_forms(factored)
     # the forms become variables L0, L1, ... (one per node, so value(Lk) is the pool vector) of the Horner
     # schemes, and their nodes replace them afterwards
-    keys = [v for v in forms.pool if forms.lookup(v)[0][0] != "var" and (v in vectors or negated(v) in vectors)]
     forms_vars = [sp.Symbol(f"L{k}") for k in range(len(keys))]
     index = {v: k for k, v in enumerate(keys)}
 
@@ -407,27 +448,7 @@ def build(polys):
         roots.append([dag.emit(poly_terms(sp.expand(e), syms)) for e in exprs])
     roots = substitute(roots, {("var", str(v)): forms.pool[key] for v, key in zip(forms_vars, keys)})
     roots = fold_minus_two([with_scale_signs(q) for q in roots])
-    value = {}
-
-    def evaluate(key):
-        if key not in value:
-            op, args = key[0], key[1:]
-            if op == "var":
-                value[key] = SYMS[args[0]]
-            elif op == "const":
-                value[key] = sp.nsimplify(args[0])
-            else:
-                v = [evaluate(a) for a in args]
-                value[key] = {"mul": lambda: v[0] * v[1], "add": lambda: v[0] + v[1], "sub": lambda: v[0] - v[1],
-                              "neg": lambda: -v[0], "twice": lambda: 2 * v[0], "fma": lambda: v[0] * v[1] + v[2],
-                              "fms": lambda: v[0] * v[1] - v[2], "fnma": lambda: v[2] - v[0] * v[1]}[op]()
-        return value[key]
-
-    for q, targets in zip(roots, target_polys(polys)):
-        for (s, key), target in zip(q, targets):
-            got = s * (1 if key is None else evaluate(key))
-            if sp.expand(got - target) != 0:
-                raise SystemExit("the generated DAG does not expand to the appendix polynomial")
+    check_dag(roots, polys)
     return roots
 
 

@@ -142,6 +142,51 @@ void experiment1(int sets)
     std::printf("| Lehavi-Osserman, equations (4), batch core, 4 Gauss-Newton steps | %.3g | |\n\n", worstEq4);
 }
 
+// one cell of Table 2: `trials` trials of 100 parameter sets at one noise level, printed as absolute
+// error / mean worst relative error / median relative error
+void table2Cell(const Method& method, double level, int trials)
+{
+    RNG rng(2006);  // the same data for every method
+    double sameSum = 0, relativeSum = 0;
+    int relativeTrials = 0;
+    std::vector<double> all;
+    for (int trial = 0; trial < trials; trial++)
+    {
+        int same = 0;
+        double worst = -1;
+        for (int s = 0; s < 100; s++)
+        {
+            const Tuple t = randomTuple(rng);
+            Vec3d noisy[4];
+            for (int i = 0; i < 4; i++)
+                noisy[i] = t.P[i] + Vec3d(rng.uniform(-level, level), rng.uniform(-level, level), rng.uniform(-level, level));
+            double d[4];
+            if (!method(noisy, t.rays, d))
+                continue;
+            double diff = 0, rel = 0;
+            for (int i = 0; i < 4; i++)
+            {
+                diff = std::max(diff, std::abs(d[i] - t.distances[i]));
+                if (i != 2)  // X, Y, Z: the paper leaves L out of the relative error
+                    rel = std::max(rel, std::abs(d[i] - t.distances[i]) / t.distances[i]);
+            }
+            same += diff < 1.5 ? 1 : 0;
+            worst = std::max(worst, rel);
+            all.push_back(rel);
+        }
+        sameSum += same;
+        if (worst >= 0)
+        {
+            relativeSum += worst;
+            relativeTrials++;
+        }
+    }
+    const double mean = sameSum / trials;
+    std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+    std::printf(" %.2g / %.2g / %.2g |", std::abs(100 - mean) / 100, relativeSum / std::max(relativeTrials, 1),
+                all.empty() ? 0.0 : all[all.size() / 2]);
+}
+
 void table2(int trials)
 {
     const double levels[] = {0.001, 0.01, 0.1, 0.5, 1.0, 2.0, 3.0, 4.0};
@@ -178,48 +223,7 @@ void table2(int trials)
     {
         std::printf("| %s |", m.name);
         for (double level : levels)
-        {
-            RNG rng(2006);  // the same data for every method
-            double sameSum = 0, relativeSum = 0;
-            int relativeTrials = 0;
-            std::vector<double> all;
-            for (int trial = 0; trial < trials; trial++)
-            {
-                int same = 0;
-                double worst = -1;
-                for (int s = 0; s < 100; s++)
-                {
-                    const Tuple t = randomTuple(rng);
-                    Vec3d noisy[4];
-                    for (int i = 0; i < 4; i++)
-                        noisy[i] = t.P[i] + Vec3d(rng.uniform(-level, level), rng.uniform(-level, level),
-                                                  rng.uniform(-level, level));
-                    double d[4];
-                    if (!m.method(noisy, t.rays, d))
-                        continue;
-                    double diff = 0, rel = 0;
-                    for (int i = 0; i < 4; i++)
-                    {
-                        diff = std::max(diff, std::abs(d[i] - t.distances[i]));
-                        if (i != 2)  // X, Y, Z: the paper leaves L out of the relative error
-                            rel = std::max(rel, std::abs(d[i] - t.distances[i]) / t.distances[i]);
-                    }
-                    same += diff < 1.5 ? 1 : 0;
-                    worst = std::max(worst, rel);
-                    all.push_back(rel);
-                }
-                sameSum += same;
-                if (worst >= 0)
-                {
-                    relativeSum += worst;
-                    relativeTrials++;
-                }
-            }
-            const double mean = sameSum / trials;
-            std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
-            std::printf(" %.2g / %.2g / %.2g |", std::abs(100 - mean) / 100, relativeSum / std::max(relativeTrials, 1),
-                        all.empty() ? 0.0 : all[all.size() / 2]);
-        }
+            table2Cell(m.method, level, trials);
         std::printf("\n");
     }
     std::printf("\n");

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -59,35 +60,39 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& opt
     return v;
 }
 
-Options parseOptions(int argc, char** argv)
+// the options that take a value, and what each sets
+typedef std::function<void(Options&, const std::string& value, const std::string& option)> ValueSetter;
+const std::map<std::string, ValueSetter>& valueOptions()
 {
-    Options o;
-    for (int i = 1; i < argc; i++)
-    {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--camera") o.cameraFile = value();
-        else if (a == "--tag-size") o.tagSize = parseNumbers(value(), a).at(0);
-        else if (a == "--family") o.family = value();
-        else if (a == "--json") o.json = value();
-        else if (a == "--out-dir") o.outDir = value();
-        else if (a == "--ground-truth") o.groundTruth = value();
-        else if (a == "--plot") o.plot = value();
-        else if (a == "--compare") o.compare = true;
-        else if (a == "--no-border") o.onBorder = false;
-        else if (a == "--track") o.track = 1;
-        else if (a == "--no-track") o.track = 0;
-        else if (a == "--intrinsics") o.intrinsics = parseNumbers(value(), a);
-        else if (a == "--distortion") o.distortion = parseNumbers(value(), a);
-        else if (!a.empty() && a[0] == '-' && a.size() > 1 && !std::isdigit((unsigned char)a[1]))
-            throw UsageError("unknown option " + a);
-        else if (o.input.empty()) o.input = a;
-        else throw UsageError("more than one INPUT: " + o.input + ", " + a);
-    }
+    static const std::map<std::string, ValueSetter> options = {
+        {"--camera", [](Options& o, const std::string& v, const std::string&) { o.cameraFile = v; }},
+        {"--tag-size", [](Options& o, const std::string& v, const std::string& a) { o.tagSize = parseNumbers(v, a).at(0); }},
+        {"--family", [](Options& o, const std::string& v, const std::string&) { o.family = v; }},
+        {"--json", [](Options& o, const std::string& v, const std::string&) { o.json = v; }},
+        {"--out-dir", [](Options& o, const std::string& v, const std::string&) { o.outDir = v; }},
+        {"--ground-truth", [](Options& o, const std::string& v, const std::string&) { o.groundTruth = v; }},
+        {"--plot", [](Options& o, const std::string& v, const std::string&) { o.plot = v; }},
+        {"--intrinsics", [](Options& o, const std::string& v, const std::string& a) { o.intrinsics = parseNumbers(v, a); }},
+        {"--distortion", [](Options& o, const std::string& v, const std::string& a) { o.distortion = parseNumbers(v, a); }},
+    };
+    return options;
+}
+
+// the options without a value
+const std::map<std::string, std::function<void(Options&)>>& flagOptions()
+{
+    static const std::map<std::string, std::function<void(Options&)>> options = {
+        {"--compare", [](Options& o) { o.compare = true; }},
+        {"--no-border", [](Options& o) { o.onBorder = false; }},
+        {"--track", [](Options& o) { o.track = 1; }},
+        {"--no-track", [](Options& o) { o.track = 0; }},
+    };
+    return options;
+}
+
+// what a complete command line needs
+void checkOptions(const Options& o)
+{
     if (o.input.empty())
         throw UsageError("no INPUT (an image, a directory of images, a video file or a camera index)");
     if (!(o.tagSize > 0))
@@ -98,6 +103,32 @@ Options parseOptions(int argc, char** argv)
         throw UsageError("--intrinsics needs fx,fy,cx,cy with positive focal lengths");
     if (o.compare && o.groundTruth.empty())
         throw UsageError("--compare needs --ground-truth TRUTH.json");
+}
+
+Options parseOptions(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; i++)
+    {
+        const std::string a = argv[i];
+        const auto valued = valueOptions().find(a);
+        const auto flag = flagOptions().find(a);
+        if (valued != valueOptions().end())
+        {
+            if (i + 1 >= argc)
+                throw UsageError(a + " needs a value");
+            valued->second(o, argv[++i], a);
+        }
+        else if (flag != flagOptions().end())
+            flag->second(o);
+        else if (!a.empty() && a[0] == '-' && a.size() > 1 && !std::isdigit((unsigned char)a[1]))
+            throw UsageError("unknown option " + a);
+        else if (o.input.empty())
+            o.input = a;
+        else
+            throw UsageError("more than one INPUT: " + o.input + ", " + a);
+    }
+    checkOptions(o);
     return o;
 }
 

@@ -275,6 +275,40 @@ def truth_lookup(path):
         raise UsageError("cannot read the ground truth file %s (%s)" % (path, e))
 
 
+def report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, report, compared):
+    """each detection with a ground truth: its error into `report`, and with --compare every method's"""
+    base = os.path.basename(name)
+    for d in dets:
+        t = truth.get((base, d["id"]))
+        if t is None:
+            continue
+        width = tag_width_px(d["corners"])
+        err = pose_error(d["pose"]["rvec"], d["pose"]["tvec"], t) if d["pose"] is not None else None
+        report.append((base, d["id"], width, err))
+        if args.compare:
+            poses = compare_methods(gray, d["corners"], args.tag_size, border_cells, K, dist)
+            compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
+
+
+def write_annotated(name, gray, dets, args, K, dist, is_video):
+    """the image with every tag's outline, id and axes, into --out-dir (and each tag's line printed)"""
+    canvas = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
+    for d in dets:
+        print_detection(name, d)
+        draw(canvas, d, args.tag_size, K, dist)
+    base = os.path.basename(name)
+    if args.out_dir and not cv2.imwrite(os.path.join(args.out_dir, base + (".png" if is_video else "")), canvas):
+        raise UsageError("cannot write into %s" % args.out_dir)
+
+
+def print_truth_report(report, truth_count):
+    print("\nPOLY4 against the ground truth (%d tags detected of %d)" % (len(report), truth_count))
+    print("| image | id | width px | rotation deg | translation % | flipped |\n|---|---|---|---|---|---|")
+    for base, tag_id, width, err in report:
+        print("| %s | %d | %.1f | %s |" % (base, tag_id, width, "no pose | |" if err is None else
+                                         "%.3f | %.3f | %s" % (err[0], err[1], "yes" if err[2] else "no")))
+
+
 def run(args):
     K, dist = read_camera(args)
     if args.family not in FAMILIES:
@@ -289,32 +323,14 @@ def run(args):
         track = is_video if args.track is None else args.track
         dets = detections_of(detector, gray, args, border_cells, K, dist, previous, track)
         previous = {d["id"]: d["pose"] for d in dets if d["pose"] is not None}
-        canvas = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
-        base = os.path.basename(name)
-        for d in dets:
-            print_detection(name, d)
-            draw(canvas, d, args.tag_size, K, dist)
-            t = truth.get((base, d["id"]))
-            if t is None:
-                continue
-            width = tag_width_px(d["corners"])
-            err = pose_error(d["pose"]["rvec"], d["pose"]["tvec"], t) if d["pose"] is not None else None
-            report.append((base, d["id"], width, err))
-            if args.compare:
-                poses = compare_methods(gray, d["corners"], args.tag_size, border_cells, K, dist)
-                compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
-        if args.out_dir and not cv2.imwrite(os.path.join(args.out_dir, base + (".png" if is_video else "")), canvas):
-            raise UsageError("cannot write into %s" % args.out_dir)
-        images.append({"file": base, "detections": [detection_json(d) for d in dets]})
+        write_annotated(name, gray, dets, args, K, dist, is_video)
+        report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, report, compared)
+        images.append({"file": os.path.basename(name), "detections": [detection_json(d) for d in dets]})
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"images": images}, f, indent=1)
     if args.ground_truth:
-        print("\nPOLY4 against the ground truth (%d tags detected of %d)" % (len(report), truth_count))
-        print("| image | id | width px | rotation deg | translation % | flipped |\n|---|---|---|---|---|---|")
-        for base, tag_id, width, err in report:
-            print("| %s | %d | %.1f | %s |" % (base, tag_id, width, "no pose | |" if err is None else
-                                             "%.3f | %.3f | %s" % (err[0], err[1], "yes" if err[2] else "no")))
+        print_truth_report(report, truth_count)
     if args.compare:
         print("\nComparison on the same corners")
         print_comparison(compared)

@@ -30,23 +30,12 @@ cv::Mat pointArray(FuzzInput& in, const std::vector<double>& values, int count, 
     }
 }
 
-void sceneValues(FuzzInput& in, int count, std::vector<double>& object, std::vector<double>& image, cv::Matx33d& K)
+namespace {
+
+// the object points of a scene of `kind` 1-5: points in a box (scaled for kind 1), coplanar (2),
+// collinear up to a tiny offset (3), coincident pairs (4)
+void sceneObject(FuzzInput& in, int kind, double scale, int count, std::vector<double>& object)
 {
-    object.assign(3 * count, 0.0);
-    image.assign(2 * count, 0.0);
-    const double f = in.pick(4) == 0 ? in.number() : 200 + 100 * in.pick(10);
-    K = cv::Matx33d(f, 0, 320, 0, f, 240, 0, 0, 1);
-    const int kind = in.pick(8);
-    if (kind == 0)  // raw numbers
-    {
-        for (double& v : object)
-            v = in.number();
-        for (double& v : image)
-            v = in.number();
-        return;
-    }
-    // a scene: points in a box, some degenerate shape, a pose in front of the camera, noise
-    const double scale = kind == 1 ? std::pow(10.0, in.pick(17) - 8) : 1.0;
     for (int i = 0; i < count; i++)
     {
         const double x = in.unit(), y = in.unit(), z = in.unit();
@@ -64,6 +53,13 @@ void sceneValues(FuzzInput& in, int count, std::vector<double>& object, std::vec
         for (int k = 0; k < 3; k++)
             object[3 * i + k] = scale * X[k];
     }
+}
+
+// the image of the object at a random pose in front of the camera (10^4 times further for kind 5),
+// with noise
+void sceneImage(FuzzInput& in, int kind, double scale, int count, const std::vector<double>& object,
+                const cv::Matx33d& K, std::vector<double>& image)
+{
     const double rx = in.unit(), ry = in.unit(), rz = in.unit();
     const cv::Vec3d rvec(rx, ry, rz);
     const double tx = 0.1 * in.unit(), ty = 0.1 * in.unit();
@@ -73,7 +69,7 @@ void sceneValues(FuzzInput& in, int count, std::vector<double>& object, std::vec
         P[i] = cv::Point3d(object[3 * i], object[3 * i + 1], object[3 * i + 2]);
     std::vector<cv::Point2d> p;
     if (count > 0 && cv::checkRange(rvec) && cv::checkRange(tvec) && cv::checkRange(cv::Mat(P).reshape(1)) &&
-        std::isfinite(f))
+        std::isfinite(K(0, 0)))
         cv::projectPoints(P, rvec, tvec, K, cv::noArray(), p);
     const double noise = in.pick(4) * 0.5;
     for (int i = 0; i < (int)p.size(); i++)
@@ -81,6 +77,29 @@ void sceneValues(FuzzInput& in, int count, std::vector<double>& object, std::vec
         image[2 * i] = p[i].x + noise * (in.byte() / 128.0 - 1);
         image[2 * i + 1] = p[i].y + noise * (in.byte() / 128.0 - 1);  // (a statement each: in order)
     }
+}
+
+}  // namespace
+
+void sceneValues(FuzzInput& in, int count, std::vector<double>& object, std::vector<double>& image, cv::Matx33d& K)
+{
+    object.assign(3 * count, 0.0);
+    image.assign(2 * count, 0.0);
+    const double f = in.pick(4) == 0 ? in.number() : 200 + 100 * in.pick(10);
+    K = cv::Matx33d(f, 0, 320, 0, f, 240, 0, 0, 1);
+    const int kind = in.pick(8);
+    if (kind == 0)  // raw numbers
+    {
+        for (double& v : object)
+            v = in.number();
+        for (double& v : image)
+            v = in.number();
+        return;
+    }
+    // a scene: points in a box, some degenerate shape, a pose in front of the camera, noise
+    const double scale = kind == 1 ? std::pow(10.0, in.pick(17) - 8) : 1.0;
+    sceneObject(in, kind, scale, count, object);
+    sceneImage(in, kind, scale, count, object, K, image);
 }
 
 cv::Mat cameraMatrix(FuzzInput& in, const cv::Matx33d& K)

@@ -76,9 +76,7 @@ void replay(const std::string& file, bool quiet)
     poly4_fuzz::fuzzOneInput(bytes.data(), bytes.size());
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+struct DriverOptions
 {
     long long runs = 0;
     double seconds = 0;
@@ -87,70 +85,96 @@ int main(int argc, char** argv)
     bool quiet = false;
     std::string saveDir;
     std::vector<std::string> inputs;
+};
+
+DriverOptions parseArguments(int argc, char** argv)
+{
+    DriverOptions o;
     for (int i = 1; i < argc; i++)
     {
         const std::string a = argv[i];
         auto value = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
-        if (a == "--runs") runs = std::atoll(value().c_str());
-        else if (a == "--seconds") seconds = std::atof(value().c_str());
-        else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
-        else if (a == "--max-len") maxLen = std::strtoul(value().c_str(), nullptr, 10);
-        else if (a == "--quiet") quiet = true;
-        else if (a == "--save-accepted") saveDir = value();
-        else inputs.push_back(a);
+        if (a == "--runs") o.runs = std::atoll(value().c_str());
+        else if (a == "--seconds") o.seconds = std::atof(value().c_str());
+        else if (a == "--seed") o.seed = std::strtoull(value().c_str(), nullptr, 10);
+        else if (a == "--max-len") o.maxLen = std::strtoul(value().c_str(), nullptr, 10);
+        else if (a == "--quiet") o.quiet = true;
+        else if (a == "--save-accepted") o.saveDir = value();
+        else o.inputs.push_back(a);
     }
-    long long replayed = 0;
-    for (const std::string& path : inputs)
-        for (const std::string& f : filesOf(path))
-        {
-            replay(f, quiet);
-            replayed++;
-        }
+    return o;
+}
+
+// a hang is a finding too: an input still running after a minute (or POLY4_FUZZ_WATCHDOG seconds) is
+// saved and aborts the driver; returns the watchdog's seconds
+unsigned installSignalHandlers()
+{
     std::signal(SIGABRT, saveCrashInput);
-    // a hang is a finding too: an input still running after a minute (or POLY4_FUZZ_WATCHDOG seconds)
-    // is saved and aborts the driver
     const char* watchdogEnv = std::getenv("POLY4_FUZZ_WATCHDOG");
-    const unsigned watchdog = watchdogEnv ? (unsigned)std::atoi(watchdogEnv) : 60u;
     std::signal(SIGALRM, [](int) {
         std::fprintf(stderr, "poly4 fuzz: oracle violated: an input ran past the watchdog\n");
         std::abort();
     });
-    std::mt19937_64 rng(seed);
+    return watchdogEnv ? (unsigned)std::atoi(watchdogEnv) : 60u;
+}
+
+// the seeded random inputs, for o.runs runs or o.seconds seconds; returns the number run
+long long runRandomInputs(const DriverOptions& o, unsigned watchdog)
+{
+    std::mt19937_64 rng(o.seed);
     const auto start = std::chrono::steady_clock::now();
     long long done = 0;
     std::vector<uint8_t> bytes;
-    for (; runs > 0 ? done < runs : seconds > 0; done++)
+    for (; o.runs > 0 ? done < o.runs : o.seconds > 0; done++)
     {
-        if (seconds > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= seconds)
+        if (o.seconds > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= o.seconds)
             break;
-        bytes.resize(rng() % (maxLen + 1));
+        bytes.resize(rng() % (o.maxLen + 1));
         for (uint8_t& b : bytes)
             b = (uint8_t)rng();
-        if (!quiet && done % 1000 == 0)
+        if (!o.quiet && done % 1000 == 0)
         {
-            std::printf("seed %llu run %lld\n", seed, done);
+            std::printf("seed %llu run %lld\n", o.seed, done);
             std::fflush(stdout);
         }
-        std::snprintf(crashFile, sizeof(crashFile), "poly4-fuzz-crash-%llu-%lld", seed, done);
+        std::snprintf(crashFile, sizeof(crashFile), "poly4-fuzz-crash-%llu-%lld", o.seed, done);
         currentInput = &bytes;
         alarm(watchdog);
         const long long refusedBefore = poly4_fuzz::fuzzStats().refused;
         poly4_fuzz::fuzzOneInput(bytes.data(), bytes.size());
         alarm(0);
-        if (!saveDir.empty() && poly4_fuzz::fuzzStats().refused == refusedBefore)
+        if (!o.saveDir.empty() && poly4_fuzz::fuzzStats().refused == refusedBefore)
         {
             char name[64];
-            std::snprintf(name, sizeof(name), "/seed%llu-run%lld", seed, done);
-            std::ofstream(saveDir + name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+            std::snprintf(name, sizeof(name), "/seed%llu-run%lld", o.seed, done);
+            std::ofstream(o.saveDir + name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         }
         currentInput = nullptr;
     }
+    return done;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const DriverOptions o = parseArguments(argc, argv);
+    long long replayed = 0;
+    for (const std::string& path : o.inputs)
+        for (const std::string& f : filesOf(path))
+        {
+            replay(f, o.quiet);
+            replayed++;
+        }
+    const unsigned watchdog = installSignalHandlers();
+    const auto start = std::chrono::steady_clock::now();
+    const long long done = runRandomInputs(o, watchdog);
     const poly4_fuzz::FuzzStats& s = poly4_fuzz::fuzzStats();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("poly4_fuzz_driver: %lld inputs replayed, %lld random runs (seed %llu) in %.1f s; calls: solvePnP %lld, "
                 "Generic %lld, RefineCeres %lld, RANSAC %lld, batch %lld, square tag %lld; %lld raised cv::Exception; "
                 "no oracle violated\n",
-                replayed, done, seed, elapsed, s.calls[0], s.calls[1] + s.calls[2], s.calls[3], s.calls[4] + s.calls[5],
+                replayed, done, o.seed, elapsed, s.calls[0], s.calls[1] + s.calls[2], s.calls[3], s.calls[4] + s.calls[5],
                 s.calls[6], s.calls[7], s.refused);
     return 0;
 }
