@@ -6,7 +6,7 @@
 #   3. that wheel as built (what pip install ./python gives) in a --system-site-packages venv on Debian's stack;
 #   4. for each of pip's cv2 (opencv-python-headless 4.14 and 5.1) a plain venv with NumPy 2: the whole pytest
 #      suite and the matrix, first with the CMake-built package (pybind11 from .deps/venv), then with the
-#      repaired wheel installed.
+#      repaired wheel installed (with its [headless] extra, which the cv2 already there satisfies).
 # The matrix must give the reference's numbers to 1e-12 everywhere (python/tests/dropin_matrix.py).
 # Usage: python/ci/pip_stack.sh [BUILD_DIR]   (run by CTest as python_pip_stack; needs PyPI)
 set -euo pipefail
@@ -34,9 +34,20 @@ venv "$work/tools"
 PATH="$work/tools/bin:$PATH" "$work/tools/bin/auditwheel" repair -w "$work/wheelhouse" "$work"/dist/*.whl
 wheel=$(ls "$work"/wheelhouse/*.whl)
 
+step "a plain venv without cv2: import poly4 says what is missing"
+venv "$work/no-cv2"
+"$work/no-cv2/bin/pip" install --quiet "$wheel"
+if in_root "$work/no-cv2/bin/python" -c "import poly4" 2>"$work/no-cv2/import.txt"; then
+  echo "import poly4 succeeded without cv2"; exit 1
+fi
+grep "needs OpenCV's Python package cv2" "$work/no-cv2/import.txt"
+
 step "Debian's stack: the wheel as pip install ./python builds it, in a --system-site-packages venv"
 venv --system-site-packages "$work/debian"
-"$work/debian/bin/pip" install --quiet "$work"/dist/*.whl
+# (--ignore-installed: the package the README's commands installed into Debian's site directory is
+# seen from this venv too, and would be taken as already there)
+"$work/debian/bin/pip" install --quiet --ignore-installed --no-deps "$work"/dist/*.whl
+in_root "$work/debian/bin/python" -c "import poly4, sys; assert poly4.__file__.startswith('$work/debian/'), poly4.__file__"
 in_root "$work/debian/bin/python" "$tests/dropin_matrix.py" --compare "$work/reference.npz"
 "$work/debian/bin/pip" show opencv-poly4 | grep -E "^(Name|Version|Location):"
 
@@ -51,7 +62,8 @@ assert numpy.__version__.startswith('2.'), 'not NumPy 2'"
   in_root env PYTHONPATH="$build/python" "$env/bin/python" -m pytest -q -p no:cacheprovider "$tests"
   in_root env PYTHONPATH="$build/python" "$env/bin/python" "$tests/dropin_matrix.py" --compare "$work/reference.npz"
   echo "-- the repaired wheel"
-  "$env/bin/pip" install --quiet "$wheel"
+  "$env/bin/pip" install --quiet "$wheel[headless]"  # (the extra: the cv2 installed above satisfies it)
+  in_root "$env/bin/python" -c "import poly4; assert poly4.__file__.startswith('$env/'), poly4.__file__"
   in_root env POLY4_EXPECT_BUNDLED=1 "$env/bin/python" -m pytest -q -p no:cacheprovider "$tests"
   in_root "$env/bin/python" "$tests/dropin_matrix.py" --compare "$work/reference.npz"
   "$env/bin/pip" show opencv-poly4 | grep -E "^(Name|Version|Location):"

@@ -10,7 +10,7 @@ try:
     import cv2
 except ImportError as e:  # poly4 declares no cv2 of its own: a second OpenCV distribution would replace the first
     raise ImportError("poly4 needs OpenCV's Python package cv2: pip install opencv-python-headless "
-                      "(or pip install 'opencv-poly4[headless]')") from e
+                      "(or install opencv-poly4 with its [headless] extra)") from e
 import numpy as np
 
 from . import _poly4
