@@ -56,11 +56,26 @@ TEST(Poly4_BadInput, nan_or_inf)
     }
 }
 
+// cv::solvePnP reads an integer camera matrix (Mat_<double> of it): so does poly4::solvePnP, with the result
+// of the same matrix in CV_64F
+TEST(Poly4_BadInput, integer_camera_matrix_reads_as_cv_solvePnP_reads_it)
+{
+    Good g;
+    Mat Ki;
+    Mat(g.K).convertTo(Ki, CV_32S);
+    Vec3d r64, t64, r32, t32;
+    ASSERT_TRUE(poly4::solvePnP(g.obj, g.img, g.K, noArray(), r64, t64, false, poly4::SOLVEPNP_POLY4));
+    ASSERT_TRUE(poly4::solvePnP(g.obj, g.img, Ki, noArray(), r32, t32, false, poly4::SOLVEPNP_POLY4));
+    EXPECT_EQ(r64, r32);
+    EXPECT_EQ(t64, t32);
+    EXPECT_LT(norm(r64 - Vec3d(0.1, 0.2, 0.3)), 1e-9);
+}
+
 TEST(Poly4_BadInput, invalid_camera_matrix)
 {
     Good g;
     expectCvError([&] { solve(g.obj, g.img, Mat::eye(2, 3, CV_64F), noArray()); }, "cameraMatrix must be a 3x3");
-    expectCvError([&] { solve(g.obj, g.img, Mat::eye(3, 3, CV_32S), noArray()); }, "cameraMatrix must be a 3x3");
+    expectCvError([&] { solve(g.obj, g.img, Mat::eye(3, 3, CV_64FC2), noArray()); }, "cameraMatrix must be a 3x3");
     expectCvError([&] { solve(g.obj, g.img, noArray(), noArray()); }, "cameraMatrix is empty");
     Matx33d K = g.K;
     K(0, 0) = 0;

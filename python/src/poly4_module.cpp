@@ -82,6 +82,15 @@ py::object contiguousArray(const py::handle& obj, const char* func, const char* 
     return contiguous;
 }
 
+// 64-bit integers as cv2 takes them (OpenCV 4 has no 64-bit integer depth): cast to int32
+py::array withoutInt64(py::array a)
+{
+    const char kind = a.dtype().kind();
+    if ((kind == 'i' || kind == 'u') && a.itemsize() == 8)
+        return py::reinterpret_steal<py::array>(a.attr("astype")("int32").release());
+    return a;
+}
+
 // another byte order than the machine's (e.g. '>f8' here): converted, never read as native
 py::array inNativeByteOrder(py::array a)
 {
@@ -126,7 +135,8 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
             return cv::Mat();
         badArgument(func, std::string(name) + " is None");
     }
-    const py::array a = inNativeByteOrder(py::reinterpret_borrow<py::array>(contiguousArray(obj, func, name)));
+    const py::array a =
+        withoutInt64(inNativeByteOrder(py::reinterpret_borrow<py::array>(contiguousArray(obj, func, name))));
     for (py::ssize_t k = 0; k < a.ndim(); k++)
         if (a.shape(k) > INT_MAX)
             badArgument(func, std::string(name) + " has a dimension of " + std::to_string(a.shape(k)) +

@@ -268,8 +268,23 @@ BAD = {
     "wrong shape": (lambda o, i: (o[:, :2], i, K, None), "objectPoints must be an Nx3"),
     "bad camera": (lambda o, i: (o, i, np.eye(2), None), "cameraMatrix must be a 3x3"),
     "bad distortion": (lambda o, i: (o, i, K, np.zeros(3)), "distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14"),
-    "int64 points": (lambda o, i: (o.astype(np.int64), i, K, None), "unsupported dtype int64"),
+    # (cv2 casts 64-bit integers to int32, and refuses integer points)
+    "int64 points": (lambda o, i: (o.astype(np.int64), i, K, None), "must be of type CV_32F or CV_64F"),
+    "float16 points": (lambda o, i: (o.astype(np.float16), i, K, None), "unsupported dtype float16"),
 }
+
+
+@pytest.mark.parametrize("dtype", [np.int64, np.int32, np.uint8, np.float32])
+def test_camera_matrix_of_any_numeric_dtype_as_cv2_reads_it(dtype):
+    # np.array([[800, 0, 320], ...]) is int64: cv2 takes it, and so does poly4, with the float64 result
+    obj, img, rtrue, ttrue = make_case(6, seed=12)
+    Ki = np.array([[800, 0, 200], [0, 800, 240], [0, 0, 1]]).astype(dtype)
+    img = cv2.projectPoints(obj, rtrue, ttrue, Ki.astype(float), None)[0].reshape(-1, 2)
+    ok, r, t = poly4.solvePnP(obj, img, Ki, None, flags=poly4.SOLVEPNP_POLY4)
+    ok64, r64, t64 = poly4.solvePnP(obj, img, Ki.astype(np.float64), None, flags=poly4.SOLVEPNP_POLY4)
+    assert ok and ok64 and np.array_equal(r, r64) and np.array_equal(t, t64)
+    assert pose_error(r, t, rtrue, ttrue) < 1e-6
+    assert cv2.solvePnP(obj, img, Ki, None)[0]  # cv2 takes it too
 
 
 @pytest.mark.parametrize("case", sorted(BAD))

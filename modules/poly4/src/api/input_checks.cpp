@@ -165,7 +165,8 @@ void readPoints(const char* func, const char* name, InputArray arr, std::pmr::ve
     checkFinite<D>(func, name, dst, n);
 }
 
-// a 3x3 CV_32F or CV_64F camera matrix, finite, fx > 0 and fy > 0
+// a 3x3 one-channel camera matrix of any depth up to CV_64F (integers too, as cv::solvePnP takes it),
+// finite, fx > 0 and fy > 0
 void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
 {
     const void* data;
@@ -177,12 +178,14 @@ void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
         if (cameraMatrix.empty())
             fail(Error::StsBadArg, func, "cameraMatrix is empty");
         const Mat m = cameraMatrix.getMat();
-        if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || (m.depth() != CV_32F && m.depth() != CV_64F))
+        if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || m.depth() > CV_64F)
             fail(Error::StsBadArg, func,
-                 format("cameraMatrix must be a 3x3 CV_32F or CV_64F matrix (got %s)", describe(m).c_str()));
+                 format("cameraMatrix must be a 3x3 one-channel matrix (got %s)", describe(m).c_str()));
+        Mat k;
+        m.convertTo(k, CV_64F);
         for (int r = 0; r < 3; r++)
             for (int c = 0; c < 3; c++)
-                K(r, c) = m.depth() == CV_64F ? m.at<double>(r, c) : m.at<float>(r, c);
+                K(r, c) = k.at<double>(r, c);
     }
     if (!allFinite(K.val, 9))
         fail(Error::StsBadArg, func, "cameraMatrix contains NaN or Inf");
