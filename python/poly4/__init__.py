@@ -135,7 +135,23 @@ def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=N
                                   _flag(useExtrinsicGuess, "poly4.solvePnPGeneric", "useExtrinsicGuess"), int(flags))
 
 
-RansacParams = _poly4.RansacParams
+class RansacParams(_poly4.RansacParams):
+    """Parameters of the SOLVEPNP_POLY4 RANSAC (see help(poly4.solvePnPRansac)). Every field can be given
+    by keyword, RansacParams(threshold=3.0, randomSeed=7); the others keep their defaults."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        for name, value in fields.items():
+            if name not in _RANSAC_FIELDS:
+                raise TypeError("RansacParams has no field %r (its fields: %s)" % (name, ", ".join(_RANSAC_FIELDS)))
+            setattr(self, name, value)
+
+    def __repr__(self):
+        return "poly4.RansacParams(%s)" % ", ".join("%s=%r" % (n, getattr(self, n)) for n in _RANSAC_FIELDS)
+
+
+# the fields, in the C++ struct's order (the extension's properties)
+_RANSAC_FIELDS = tuple(n for n, v in vars(_poly4.RansacParams).items() if isinstance(v, property))
 RansacStats = _poly4.RansacStats
 
 
@@ -180,7 +196,7 @@ def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=Non
                                       inliers, flags)
     if params is None:
         params = _ransac_params(iterationsCount, reprojectionError, confidence, flags)
-    elif not isinstance(params, RansacParams):
+    elif not isinstance(params, _poly4.RansacParams):
         raise _error("poly4.solvePnPRansac", "params must be a poly4.RansacParams or a cv2.UsacParams")
     ok, r, t, idx, _ = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                              _flag(useExtrinsicGuess, "poly4.solvePnPRansac", "useExtrinsicGuess"),

@@ -41,7 +41,11 @@ class RansacParams:
     finalLoss: int
     finalLossScale: float
     solver: int
-    def __init__(self) -> None: ...
+    def __init__(self, *, threshold: float = ..., confidence: float = ..., maxIterations: int = ...,
+                 randomSeed: int = ..., seedsPerFamily: int = ..., seedRejection: float = ...,
+                 unitingTolerance: float = ..., localOptimization: bool = ..., useExtrinsicGuess: bool = ...,
+                 finalLoss: int = ..., finalLossScale: float = ..., solver: int = ...) -> None: ...
+    def __repr__(self) -> str: ...
 
 class RansacStats:
     iterations: int

@@ -360,18 +360,27 @@ void registerRansac(py::module_& m)
     using cv::poly4::RansacStats;
     py::class_<RansacParams>(m, "RansacParams", "Parameters of the SOLVEPNP_POLY4 RANSAC (see help(poly4.solvePnPRansac))")
         .def(py::init<>())
-        .def_readwrite("threshold", &RansacParams::threshold)
-        .def_readwrite("confidence", &RansacParams::confidence)
-        .def_readwrite("maxIterations", &RansacParams::maxIterations)
-        .def_readwrite("randomSeed", &RansacParams::randomSeed)
-        .def_readwrite("seedsPerFamily", &RansacParams::seedsPerFamily)
-        .def_readwrite("seedRejection", &RansacParams::seedRejection)
-        .def_readwrite("unitingTolerance", &RansacParams::unitingTolerance)
-        .def_readwrite("localOptimization", &RansacParams::localOptimization)
-        .def_readwrite("useExtrinsicGuess", &RansacParams::useExtrinsicGuess)
-        .def_readwrite("finalLoss", &RansacParams::finalLoss)
-        .def_readwrite("finalLossScale", &RansacParams::finalLossScale)
-        .def_readwrite("solver", &RansacParams::solver);
+        // (each field's text is the C++ header's, opencv2/poly4.hpp)
+        .def_readwrite("threshold", &RansacParams::threshold, "inlier threshold, pixels (reprojection error)")
+        .def_readwrite("confidence", &RansacParams::confidence, "in (0, 1): adaptive termination")
+        .def_readwrite("maxIterations", &RansacParams::maxIterations,
+                       "upper bound on the hypotheses (seeds, or seed families); at most 10^6 run")
+        .def_readwrite("randomSeed", &RansacParams::randomSeed, "the result is a function of the input and this seed")
+        .def_readwrite("seedsPerFamily", &RansacParams::seedsPerFamily,
+                       "fourth correspondences per random triple (1..16; 1: independent seeds)")
+        .def_readwrite("seedRejection", &RansacParams::seedRejection,
+                       "a seed whose residual of equations (4) exceeds seedRejection * (threshold / f) * (depth / size) "
+                       "is dropped before any pose; <= 0: no rejection")
+        .def_readwrite("unitingTolerance", &RansacParams::unitingTolerance,
+                       "seeds of a family whose depths of the shared triple agree within unitingTolerance * "
+                       "(threshold / f) * (depth / size) are united; <= 0: no uniting (each seed its own pose)")
+        .def_readwrite("localOptimization", &RansacParams::localOptimization,
+                       "refine each new best hypothesis on its inliers (LO-RANSAC)")
+        .def_readwrite("useExtrinsicGuess", &RansacParams::useExtrinsicGuess,
+                       "score the pose given in rvec, tvec as the first hypothesis")
+        .def_readwrite("finalLoss", &RansacParams::finalLoss, "a REFINE_LOSS_* for the final refinement on the inliers")
+        .def_readwrite("finalLossScale", &RansacParams::finalLossScale, "its scale, pixels (Huber, Cauchy)")
+        .def_readwrite("solver", &RansacParams::solver, "the seeds' solver: SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG");
     py::class_<RansacStats>(m, "RansacStats", "What one SOLVEPNP_POLY4 RANSAC call did")
         .def(py::init<>())
         .def_readonly("iterations", &RansacStats::iterations)

@@ -72,3 +72,18 @@ def test_other_flags_and_usac_reach_cv2():
     assert ours[0] == theirs[0] and np.array_equal(ours[1], theirs[1])
     usac = poly4.solvePnPRansac(obj, img, K, None, params=cv2.UsacParams())
     assert len(usac) == 5 and usac[0]  # cv2's overload returns the camera matrix too
+
+
+def test_ransac_params_by_keyword_with_a_repr_and_field_docs():
+    p = poly4.RansacParams(threshold=2.5, randomSeed=7, localOptimization=False)
+    assert (p.threshold, p.randomSeed, p.localOptimization) == (2.5, 7, False)
+    assert p.confidence == poly4.RansacParams().confidence  # the others keep their defaults
+    assert repr(p).startswith("poly4.RansacParams(threshold=2.5, confidence=0.99, maxIterations=100, randomSeed=7,")
+    again = eval(repr(p), {"poly4": poly4})
+    assert repr(again) == repr(p)
+    with pytest.raises(TypeError, match="no field 'treshold'"):
+        poly4.RansacParams(treshold=2.0)
+    assert "inlier threshold, pixels" in type(p).threshold.__doc__
+    obj, img, rvec, tvec, _ = scene(seed=6)
+    ok, r, t, inliers = poly4.solvePnPRansac(obj, img, K, None, params=poly4.RansacParams(threshold=3.0))
+    assert ok and np.linalg.norm(r.ravel() - rvec) < 0.02
