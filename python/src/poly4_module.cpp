@@ -82,15 +82,6 @@ py::object contiguousArray(const py::handle& obj, const char* func, const char* 
     return contiguous;
 }
 
-// 64-bit integers as cv2 takes them (OpenCV 4 has no 64-bit integer depth): cast to int32
-py::array withoutInt64(py::array a)
-{
-    const char kind = a.dtype().kind();
-    if ((kind == 'i' || kind == 'u') && a.itemsize() == 8)
-        return py::reinterpret_steal<py::array>(a.attr("astype")("int32").release());
-    return a;
-}
-
 // another byte order than the machine's (e.g. '>f8' here): converted, never read as native
 py::array inNativeByteOrder(py::array a)
 {
@@ -135,13 +126,19 @@ cv::Mat toMat(const py::handle& obj, const char* func, const char* name, bool op
             return cv::Mat();
         badArgument(func, std::string(name) + " is None");
     }
-    const py::array a =
-        withoutInt64(inNativeByteOrder(py::reinterpret_borrow<py::array>(contiguousArray(obj, func, name))));
+    py::array a = inNativeByteOrder(py::reinterpret_borrow<py::array>(contiguousArray(obj, func, name)));
     for (py::ssize_t k = 0; k < a.ndim(); k++)
         if (a.shape(k) > INT_MAX)
             badArgument(func, std::string(name) + " has a dimension of " + std::to_string(a.shape(k)) +
                                   " elements, more than an OpenCV matrix can hold (2^31 - 1)");
-    const int depth = depthOf(a.dtype());
+    int depth = depthOf(a.dtype());
+    // 64-bit integers as cv2 takes them (OpenCV 4 has no 64-bit integer depth): cast to int32; only
+    // dtypes depthOf refuses are looked at again
+    if (depth < 0 && (a.dtype().kind() == 'i' || a.dtype().kind() == 'u') && a.itemsize() == 8)
+    {
+        a = py::reinterpret_steal<py::array>(a.attr("astype")("int32").release());
+        depth = CV_32S;
+    }
     if (depth < 0)
         badArgument(func, std::string(name) + " has unsupported dtype " + std::string(py::str(a.dtype())) +
                               " (expected float32 or float64)");

@@ -22,16 +22,6 @@ Vec3d roundedToFloat(const Vec3d& v)
         f[i] = static_cast<float>(v[i]);
     return Vec3d(f[0], f[1], f[2]);
 }
-
-// every point in front of the camera in the pose r, t
-bool inFront(const PnPInput& input, const Vec3d& r, const Vec3d& t)
-{
-    const Matx33d R = rotationOf(r.val);
-    for (const Vec3d& P : input.objectPoints)
-        if (!(R(2, 0) * P[0] + R(2, 1) * P[1] + R(2, 2) * P[2] + t[2] > 0))
-            return false;
-    return true;
-}
 }  // namespace
 
 void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vector<Vec3d>& r, std::vector<Vec3d>& t,
@@ -41,6 +31,7 @@ void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vec
     camera.set(input.cameraMatrix, input.distCoeffs);
     const int n = static_cast<int>(input.objectPoints.size());
     std::vector<int> order(r.size());
+    std::vector<bool> inFront(r.size());
     for (size_t i = 0; i < r.size(); i++)
     {
         if (floatR)
@@ -53,9 +44,11 @@ void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vec
             checkFitsFloat(t[i].val, 3);
             t[i] = roundedToFloat(t[i]);
         }
+        bool front = false;
         const double squared = reprojectionSquaredError(input.objectPoints.data(), input.imagePoints.data(), n, camera,
-                                                        rotationOf(r[i].val), t[i]);
+                                                        rotationOf(r[i].val), t[i], &front);
         rms[i] = std::sqrt(squared / (2 * n));
+        inFront[i] = front;
         order[i] = static_cast<int>(i);
     }
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rms[a] < rms[b]; });
@@ -63,7 +56,7 @@ void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vec
     std::vector<double> rms2;
     for (int i : order)
     {
-        if (!inFront(input, r[i], t[i]))
+        if (!inFront[i])
             continue;  // the rounding put a point on or behind the camera plane: no pose any more
         r2.push_back(r[i]);
         t2.push_back(t[i]);

@@ -78,18 +78,17 @@ private:
 // each depth, and so of each projection, stays near 1e-4 at worst.
 bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
 {
-    double deepest = 0;
-    bool clear = true;
+    double nearest = HUGE_VAL, deepest = 0;
+    bool clear = true;  // (false for a NaN depth too)
     const double tNorm = cv::norm(t);
     for (int i = 0; i < n; i++)
     {
         const double z = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2];
+        nearest = std::min(nearest, z);
         deepest = std::max(deepest, z);
         clear = clear && z > kPolicy.roundingDepth * (cv::norm(P[i]) + tNorm);
     }
-    for (int i = 0; i < n && clear; i++)
-        clear = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2] > kPolicy.minRelativeDepth * deepest;
-    return clear;
+    return clear && nearest > kPolicy.minRelativeDepth * deepest;
 }
 
 // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
