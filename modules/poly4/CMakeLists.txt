@@ -8,6 +8,7 @@ set(POLY4_SOURCES
   src/api/solvepnp_ransac.cpp
   src/api/batch_api.cpp
   src/api/square_tag.cpp
+  src/api/e3q3_api.cpp
   src/estimator/seed_subsets.cpp
   src/estimator/seed_batch.cpp
   src/estimator/pnp_estimator.cpp
@@ -29,7 +30,12 @@ set(POLY4_SOURCES
   src/solvers/gao_tang/subresultant.cpp
   src/solvers/gao_tang/tuples.cpp
   src/solvers/gao_tang/p3p.cpp
+  src/solvers/e3q3/canonical_form.cpp
+  src/solvers/e3q3/newton_polish.cpp
+  src/solvers/e3q3/solve3q3.cpp
+  src/solvers/e3q3/variable_change.cpp
   src/solvers/polynomial_roots.cpp
+  src/solvers/sturm_roots.cpp
   src/dispatch/kernel_table.cpp
   src/dispatch/refinement.cpp
   src/batch/kernels_scalar.cpp

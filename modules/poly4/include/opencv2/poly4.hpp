@@ -6,6 +6,7 @@
 
 #include "opencv2/poly4/lehavi_osserman.hpp"
 #include "opencv2/poly4/gao_tang.hpp"
+#include "opencv2/poly4/e3q3.hpp"
 #include "opencv2/poly4/batch.hpp"
 
 /**
@@ -230,6 +231,20 @@ reversed-border families (tagStandard41h12, tagCircle21h7, ...) are not refined 
 */
 CV_EXPORTS_W bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
                                       InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec);
+
+/** @brief Every real solution of three quadrics in x, y, z: E3Q3, the complete solver of Kukelova,
+Heller and Fitzgibbon @cite Kukelova2016 (e3q3.hpp).
+@param coefficients 3 x 10 (or any 30 values, CV_64F or CV_32F): row i is c_i of
+q_i = c_i . [x^2, y^2, z^2, xy, xz, yz, x, y, z, 1]. The scale of each row is free.
+@param solutions output K x 3 CV_64F, one solution (x, y, z) per row, in ascending x (or K Vec3d, for
+an output that holds points such as std::vector<Vec3d>).
+@return K, 0..8: 0 also for a quadric that is all zero, and for a system with a curve of solutions.
+NaN or infinite coefficients, or a count other than 30, raise cv::Exception naming coefficients. */
+CV_EXPORTS_W int solve3Q3(InputArray coefficients, OutputArray solutions);
+
+/** @brief The case of E3Q3, 1..8 for I..VIII, that solve3Q3 solves these quadrics by: the form (5) of
+the appendix that Gauss-Jordan elimination leaves A in (0 for a quadric that is all zero). */
+CV_EXPORTS_W int e3q3Case(InputArray coefficients);
 
 //! @}
 
