@@ -32,6 +32,7 @@ set(POLY4_SOURCES
   src/solvers/gao_tang/p3p.cpp
   src/solvers/e3q3/canonical_form.cpp
   src/solvers/e3q3/newton_polish.cpp
+  src/solvers/e3q3/p3p.cpp
   src/solvers/e3q3/solve3q3.cpp
   src/solvers/e3q3/variable_change.cpp
   src/solvers/polynomial_roots.cpp

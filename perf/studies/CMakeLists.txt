@@ -13,3 +13,8 @@ target_link_libraries(poly4_ransac_study PRIVATE opencv_poly4)
 # the experiments of Gao & Tang (§3.2: experiment 1, Table 2) for both P4P solvers
 add_executable(poly4_gao_tang_experiments gao_tang_experiments.cpp)
 target_link_libraries(poly4_gao_tang_experiments PRIVATE opencv_poly4)
+
+# the additions and multiplications of each E3Q3 case, beside the appendix's (the case templates on a
+# counting scalar)
+add_executable(poly4_e3q3_operation_counts e3q3_operation_counts.cpp)
+target_include_directories(poly4_e3q3_operation_counts PRIVATE ${PROJECT_SOURCE_DIR}/modules/poly4/src)

@@ -5,167 +5,169 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const double kNegligibleLead = 1e-14;   // leading coefficients dropped, relative to the largest
-const double kNegligibleRemainder = 1e-13;  // a remainder this small ends the sequence (a common factor)
-const int kMaxBisections = 100;
+const double kNegligibleLead = 1e-14;  // leading coefficients dropped, relative to the largest
+const double kTouching = 1e-13;        // |p| at a critical point below this (relative to its terms): a double root
+const int kMaxSteps = 100;
 
-//! the Sturm sequence: p, p', and the negated remainders, each in ascending coefficients
-struct SturmSequence
+template <class T>
+T evaluate(const T* c, int degree, T x)
 {
-    double p[kMaxSturmDegree + 1][kMaxSturmDegree + 1];
-    int degree[kMaxSturmDegree + 1];
-    int length = 0;
-};
-
-double evaluate(const double* c, int degree, double x)
-{
-    double v = c[degree];
+    T v = c[degree];
     for (int k = degree - 1; k >= 0; k--)
         v = v * x + c[k];
     return v;
 }
 
-double largestMagnitude(const double* c, int degree)
+template <class T>
+T termsSize(const T* c, int degree, T x)
 {
-    double m = 0;
-    for (int k = 0; k <= degree; k++)
-        m = std::max(m, std::abs(c[k]));
-    return m;
+    const T ax = std::abs(x);
+    T v = std::abs(c[degree]);
+    for (int k = degree - 1; k >= 0; k--)
+        v = v * ax + std::abs(c[k]);
+    return v;
 }
 
-// r = -(a mod b), returning its degree (-1 when negligible against a)
-int negatedRemainder(const double* a, int da, const double* b, int db, double* r)
+// The root of p in [lo, hi], an interval on which p is monotone and of one convexity and changes sign:
+// Newton's method from the end where p and p'' share a sign (Fourier's condition), which approaches
+// the root from one side without overshooting, and a bisection wherever a step would not halve the
+// distance moved before (far from the root Newton creeps) or leaves the bracket.
+template <class T>
+T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo)
 {
-    double work[kMaxSturmDegree + 1];
-    std::copy(a, a + da + 1, work);
-    for (int k = da; k >= db; k--)
+    const T curvature = d >= 2 ? evaluate(ddp, d - 2, T(0.5) * (lo + hi)) : T(0);
+    T x = (flo > 0) == (curvature > 0) ? lo : hi;
+    T moved = hi - lo, movedBefore = 2 * moved;
+    for (int it = 0; it < kMaxSteps; it++)
     {
-        const double q = work[k] / b[db];
-        for (int j = 0; j <= db; j++)
-            work[k - db + j] -= q * b[j];
-    }
-    int dr = db - 1;
-    const double scale = largestMagnitude(a, da);
-    while (dr >= 0 && std::abs(work[dr]) <= kNegligibleRemainder * scale)
-        dr--;
-    for (int k = 0; k <= dr; k++)
-        r[k] = -work[k];
-    return dr;
-}
-
-void buildSequence(const double* c, int degree, SturmSequence& s)
-{
-    std::copy(c, c + degree + 1, s.p[0]);
-    s.degree[0] = degree;
-    for (int k = 1; k <= degree; k++)
-        s.p[1][k - 1] = k * c[k];
-    s.degree[1] = degree - 1;
-    s.length = 2;
-    while (s.degree[s.length - 1] > 0)
-    {
-        const int i = s.length;
-        const int d = negatedRemainder(s.p[i - 2], s.degree[i - 2], s.p[i - 1], s.degree[i - 1], s.p[i]);
-        if (d < 0)
-            break;
-        s.degree[i] = d;
-        s.length++;
-    }
-}
-
-int signChanges(const SturmSequence& s, double x)
-{
-    int changes = 0;
-    double last = 0;
-    for (int i = 0; i < s.length; i++)
-    {
-        const double v = evaluate(s.p[i], s.degree[i], x);
-        if (v == 0)
-            continue;
-        if (last != 0 && (v > 0) != (last > 0))
-            changes++;
-        last = v;
-    }
-    return changes;
-}
-
-// the root in [lo, hi]: Newton steps from the midpoint, bisection where a step leaves the bracket
-double rootInBracket(const SturmSequence& s, double lo, double hi)
-{
-    const double* p = s.p[0];
-    const double* dp = s.p[1];
-    const int d = s.degree[0];
-    double flo = evaluate(p, d, lo);
-    double x = 0.5 * (lo + hi);
-    for (int it = 0; it < kMaxBisections; it++)
-    {
-        const double f = evaluate(p, d, x);
+        const T f = evaluate(p, d, x);
         if (f == 0)
             return x;
         if ((f > 0) == (flo > 0))
-        {
             lo = x;
-            flo = f;
-        }
         else
             hi = x;
-        const double df = evaluate(dp, d - 1, x);
-        double next = df != 0 ? x - f / df : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi))
-            next = 0.5 * (lo + hi);
-        if (std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x)))
+        const T df = evaluate(dp, d - 1, x);
+        T next = df != 0 ? x - f / df : lo;
+        if (!(next >= lo && next <= hi) || std::abs(next - x) * 2 > movedBefore)
+            next = T(0.5) * (lo + hi);
+        movedBefore = moved;
+        moved = std::abs(next - x);
+        if (moved <= T(1e-15) * std::max(T(1), std::abs(x)) || hi - lo <= T(1e-15) * std::max(T(1), std::abs(x)))
             return next;
         x = next;
     }
     return x;
 }
 
-// the roots in (lo, hi], whose Sturm counts are given; appended to roots in ascending order
-void isolate(const SturmSequence& s, double lo, double hi, int vlo, int vhi, int depth, double* roots, int& count)
+// The roots of p of degree d within (from, to), ascending; `critical` receives the roots of p' there
+// (its own recursion's roots), ncritical their number.
+template <class T>
+int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int& ncritical)
 {
-    const int inside = vlo - vhi;
-    if (inside <= 0)
-        return;
-    const double width = hi - lo;
-    if (depth >= kMaxBisections || width <= 1e-15 * std::max(1.0, std::abs(lo) + std::abs(hi)))
+    ncritical = 0;
+    if (d == 1)
     {
-        roots[count++] = 0.5 * (lo + hi);  // a cluster that bisection cannot split: one (multiple) root
-        return;
+        roots[0] = -p[0] / p[1];
+        return roots[0] > from && roots[0] < to ? 1 : 0;
     }
-    const double flo = evaluate(s.p[0], s.degree[0], lo), fhi = evaluate(s.p[0], s.degree[0], hi);
-    if (inside == 1 && flo != 0 && fhi != 0 && (flo > 0) != (fhi > 0))
+    T dp[kMaxRootsDegree], ddp[kMaxRootsDegree], inflections[kMaxRootsDegree];
+    for (int k = 1; k <= d; k++)
+        dp[k - 1] = k * p[k];
+    for (int k = 1; k < d; k++)
+        ddp[k - 1] = k * dp[k];
+    int ninflections = 0;
+    ncritical = rootsAndCritical(dp, d - 1, from, to, critical, inflections, ninflections);
+    // the breaks: critical points and inflections, merged; between two, p is monotone and convex or
+    // concave
+    T ends[2 * kMaxRootsDegree + 2];
+    bool isCritical[2 * kMaxRootsDegree + 2];
+    int n = 0;
+    ends[n] = from;
+    isCritical[n++] = false;
+    for (int i = 0, j = 0; i < ncritical || j < ninflections;)
     {
-        roots[count++] = rootInBracket(s, lo, hi);
-        return;
+        const bool takeCritical = j >= ninflections || (i < ncritical && critical[i] <= inflections[j]);
+        ends[n] = takeCritical ? critical[i++] : inflections[j++];
+        isCritical[n++] = takeCritical;
     }
-    const double mid = 0.5 * (lo + hi);
-    const int vmid = signChanges(s, mid);
-    isolate(s, lo, mid, vlo, vmid, depth + 1, roots, count);
-    isolate(s, mid, hi, vmid, vhi, depth + 1, roots, count);
+    ends[n] = to;
+    isCritical[n++] = false;
+    int count = 0;
+    T flo = evaluate(p, d, ends[0]);
+    for (int i = 0; i + 1 < n; i++)
+    {
+        const T lo = ends[i], hi = ends[i + 1];
+        const T fhi = evaluate(p, d, hi);
+        if (flo == 0)
+        {
+            if (count == 0 || roots[count - 1] != lo)
+                roots[count++] = lo;
+        }
+        else if (fhi != 0 && (flo > 0) != (fhi > 0))
+            roots[count++] = rootInBracket(p, dp, ddp, d, lo, hi, flo);
+        else if (isCritical[i + 1] && std::abs(fhi) <= T(kTouching) * termsSize(p, d, hi))
+            roots[count++] = hi;  // p touches zero at the critical point: a double root
+        flo = fhi;
+    }
+    return count;
+}
+
+
+template <class T>
+int realRoots(const T* c, int degree, T* roots, T from, T to)
+{
+    while (degree > 0 && c[degree] == 0)
+        degree--;
+    if (degree <= 0 || !std::isfinite(c[degree]) || !std::isfinite(c[0]))
+        return 0;
+    // x = s u, s a power of two near (|c_0| / |c_n|)^(1/n): the roots' geometric mean is then near 1,
+    // and the coefficients of u balanced; exactly, since s is a power of two
+    int exponent = 0;
+    if (c[0] != 0)
+        std::frexp(double(std::pow(std::abs(c[0] / c[degree]), T(1) / degree)), &exponent);
+    T u[kMaxRootsDegree + 1], scale = 0;
+    for (int k = 0; k <= degree; k++)
+    {
+        u[k] = std::ldexp(c[k], exponent * k);
+        scale = std::max(scale, std::abs(u[k]));
+    }
+    if (!(scale > 0) || !std::isfinite(scale))
+        return 0;
+    while (degree > 0 && std::abs(u[degree]) <= T(kNegligibleLead) * scale)
+        degree--;
+    if (degree <= 0)
+        return 0;
+    T monic[kMaxRootsDegree + 1];
+    for (int k = 0; k <= degree; k++)
+        monic[k] = u[k] / u[degree];
+    // Fujiwara's bound: every root is below 2 max_k |a_{n-k} / a_n|^(1/k) (the last term halved)
+    T bound = 0;
+    for (int k = 1; k <= degree; k++)
+    {
+        const T a = std::abs(monic[degree - k]) / (k == degree ? T(2) : T(1));
+        bound = std::max(bound, k == 1 ? a : std::pow(a, T(1) / k));
+    }
+    bound = 2 * bound * T(1 + 1e-12) + T(1e-300);
+    T critical[kMaxRootsDegree];
+    int ncritical = 0;
+    const T lo = std::max(T(std::ldexp(from, -exponent)), -bound), hi = std::min(T(std::ldexp(to, -exponent)), bound);
+    const int n = rootsAndCritical(monic, degree, lo, hi, roots, critical, ncritical);
+    for (int i = 0; i < n; i++)
+        roots[i] = std::ldexp(roots[i], exponent);
+    return n;
 }
 
 }  // namespace
 
-int sturmRealRoots(const double* c, int degree, double* roots)
+int realPolynomialRoots(const double* c, int degree, double* roots, double from, double to)
 {
-    const double scale = largestMagnitude(c, degree);
-    if (!(scale > 0) || !std::isfinite(scale))
-        return 0;
-    while (degree > 0 && std::abs(c[degree]) <= kNegligibleLead * scale)
-        degree--;
-    if (degree <= 0)
-        return 0;
-    double monic[kMaxSturmDegree + 1];
-    for (int k = 0; k <= degree; k++)
-        monic[k] = c[k] / c[degree];
-    double bound = 0;  // Cauchy: every root is below 1 + max |a_k / a_n|
-    for (int k = 0; k < degree; k++)
-        bound = std::max(bound, std::abs(monic[k]));
-    bound += 1;
-    SturmSequence s;
-    buildSequence(monic, degree, s);
-    int count = 0;
-    isolate(s, -bound, bound, signChanges(s, -bound), signChanges(s, bound), 0, roots, count);
-    return count;
+    return realRoots<double>(c, degree, roots, from, to);
+}
+
+int realPolynomialRoots(const long double* c, int degree, long double* roots, long double from, long double to)
+{
+    return realRoots<long double>(c, degree, roots, from, to);
 }
 
 }}}  // namespace cv::poly4::detail

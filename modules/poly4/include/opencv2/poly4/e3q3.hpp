@@ -38,6 +38,14 @@ zero or not finite). An entry of A below 1e-10 of A's largest (each quadric scal
 coefficient of 1) counts as zero; case VI with a zero entry is case IV after interchanging y and z. */
 CV_EXPORTS int canonicalCase(const double coefficients[30]);
 
+/** @brief P3P as E3Q3 (A.2.1): every pose (R, t), X_cam = R X + t, that puts the three object points on
+their rays, in front of the camera.
+@param objectPoints three points, not collinear.
+@param rays their viewing rays, any non-zero length (normalized image points (x, y, 1), or bearings).
+@param rotations, translations up to four poses.
+@return their number, 0..4 (0 for collinear or coincident points and for zero or non-finite rays). */
+CV_EXPORTS int solveP3P(const Vec3d objectPoints[3], const Vec3d rays[3], Matx33d rotations[4], Vec3d translations[4]);
+
 //! @}
 
 }  // namespace e3q3

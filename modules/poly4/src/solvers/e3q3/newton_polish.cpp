@@ -67,9 +67,9 @@ void newtonPolish(const Quadrics& q, double s[3], int steps)
             J(i, 1) = 2 * c[1] * y + c[3] * x + c[5] * z + c[7];
             J(i, 2) = 2 * c[2] * z + c[4] * x + c[5] * y + c[8];
         }
-        Vec3d step;
-        if (!solve(J, f, step, DECOMP_LU))
+        if (!(std::abs(determinant(J)) > 0))
             return;
+        const Vec3d step = J.inv(DECOMP_LU) * f;  // (Matx33d::inv is Cramer's rule, no allocation)
         const double next[3] = {x - step[0], y - step[1], z - step[2]};
         const double after = sumOfSquares(q, next);
         if (!(after < now))

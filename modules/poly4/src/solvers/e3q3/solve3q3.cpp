@@ -131,8 +131,8 @@ void solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPiv
     }
     HiddenMatrix<double> m;
     buildHiddenMatrix(form, m);
-    double roots[poly4::detail::kMaxSturmDegree];
-    const int k = poly4::detail::sturmRealRoots(m.det, poly4::detail::kMaxSturmDegree, roots);
+    double roots[poly4::detail::kMaxRootsDegree];
+    const int k = poly4::detail::realPolynomialRoots(m.det, poly4::detail::kMaxRootsDegree, roots);
     bool allZero = true;
     for (int i = 0; i < 9; i++)
         allZero = allZero && m.det[i] == 0;
