@@ -256,7 +256,7 @@ TEST(Poly4_GaoTang, ransac_with_the_flag_and_with_params)
     EXPECT_LT(norm(rvec - rvecTrue), 0.01);
     params.solver = cv::SOLVEPNP_AP3P;
     expectCvError([&] { poly4::solvePnPRansac(object, image, K, noArray(), rvec, tvec, inliers, params); },
-                  "solver must be SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG");
+                  "solver must be SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3");
 }
 
 TEST(Poly4_GaoTang, bad_input_raises_as_for_poly4)

@@ -23,6 +23,7 @@ set(POLY4_SOURCES
   src/estimator/ransac/final_refinement.cpp
   src/estimator/solver_family.cpp
   src/estimator/p3p_seeds.cpp
+  src/estimator/p3p_minimal.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp
@@ -34,6 +35,7 @@ set(POLY4_SOURCES
   src/solvers/e3q3/newton_polish.cpp
   src/solvers/e3q3/p3p.cpp
   src/solvers/e3q3/solve3q3.cpp
+  src/solvers/e3q3/tuples.cpp
   src/solvers/e3q3/variable_change.cpp
   src/solvers/polynomial_roots.cpp
   src/solvers/sturm_roots.cpp

@@ -59,7 +59,13 @@ enum
     /** The rational P4P formula of Gao and Tang @cite GaoTang2006 (gao_tang.hpp) in place of the
     Lehavi-Osserman batch core, with the same seed search, ranking and refinement. 101 clashes with
     nothing either. */
-    SOLVEPNP_GAO_TANG = 101
+    SOLVEPNP_GAO_TANG = 101,
+    /** P3P on E3Q3, the three-quadric solver of Kukelova, Heller and Fitzgibbon @cite Kukelova2016
+    (e3q3.hpp), by the law of cosines (A.2.1): solveP3P's method; with solvePnP and solvePnPGeneric,
+    3 points give every solution, 4 points the one that fits the fourth best (refined on all four, as
+    SOLVEPNP_POLY4 refines), more points the seed search of SOLVEPNP_POLY4 with P3P seeds; with
+    solvePnPRansac the seeds of the RANSAC. */
+    SOLVEPNP_P3P_E3Q3 = 102
 };
 
 //! Loss applied to each point's reprojection error in solvePnPRefineCeres.
@@ -139,7 +145,7 @@ struct CV_EXPORTS_W_SIMPLE RansacParams
     CV_PROP_RW bool useExtrinsicGuess = false;  //!< score the pose given in rvec, tvec as the first hypothesis
     CV_PROP_RW int finalLoss = 0;               //!< a RefineLoss for the final refinement on the inliers
     CV_PROP_RW double finalLossScale = 1.0;     //!< its scale, pixels (Huber, Cauchy)
-    CV_PROP_RW int solver = SOLVEPNP_POLY4;     //!< the seeds' solver: SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG
+    CV_PROP_RW int solver = SOLVEPNP_POLY4;     //!< the seeds' solver: SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3
 };
 
 //! What one SOLVEPNP_POLY4 RANSAC call did (solvePnPRansac with RansacParams).
@@ -231,6 +237,17 @@ reversed-border families (tagStandard41h12, tagCircle21h7, ...) are not refined 
 */
 CV_EXPORTS_W bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
                                       InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec);
+
+/** @brief Finds every pose of three points; a drop-in for cv::solveP3P.
+@param objectPoints, imagePoints, cameraMatrix, distCoeffs as for cv::solveP3P: 3 points (every
+solution), or 4 (the one of the first three's solutions whose fourth point reprojects best).
+@param rvecs, tvecs the poses, as cv::solveP3P and cv::solvePnPGeneric write them.
+@param flags SOLVEPNP_P3P_E3Q3 (E3Q3's P3P, e3q3.hpp), or SOLVEPNP_P3P / SOLVEPNP_AP3P (forwarded to
+cv::solveP3P).
+@return the number of poses, 0..4 (0 for collinear points); the poses in front of the camera, by
+ascending reprojection error. Bad input raises cv::Exception as cv::solveP3P does, naming the argument. */
+CV_EXPORTS_W int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                          OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs, int flags);
 
 /** @brief Every real solution of three quadrics in x, y, z: E3Q3, the complete solver of Kukelova,
 Heller and Fitzgibbon @cite Kukelova2016 (e3q3.hpp).

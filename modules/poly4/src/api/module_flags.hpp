@@ -10,13 +10,14 @@ namespace cv { namespace poly4 { namespace detail {
 
 inline bool isModuleFlag(int flags)
 {
-    return flags == SOLVEPNP_POLY4 || flags == SOLVEPNP_GAO_TANG;
+    return flags == SOLVEPNP_POLY4 || flags == SOLVEPNP_GAO_TANG || flags == SOLVEPNP_P3P_E3Q3;
 }
 
 //! the family of a module flag (isModuleFlag(flags))
 inline SolverFamily solverFamilyOf(int flags)
 {
-    return flags == SOLVEPNP_GAO_TANG ? SolverFamily::GaoTang : SolverFamily::LehaviOsserman;
+    return flags == SOLVEPNP_GAO_TANG ? SolverFamily::GaoTang
+                                      : (flags == SOLVEPNP_P3P_E3Q3 ? SolverFamily::E3Q3 : SolverFamily::LehaviOsserman);
 }
 
 }}}  // namespace cv::poly4::detail

@@ -4,6 +4,7 @@
 #include "api/input_checks.hpp"
 #include "api/module_flags.hpp"
 #include "api/output_arrays.hpp"
+#include "estimator/p3p_minimal.hpp"
 #include "estimator/seed_search.hpp"
 #include "dispatch/refinement.hpp"
 
@@ -19,12 +20,39 @@ detail::Poly4Solutions runSeedSearch(const char* func, int flags, InputArray obj
                                 InputArray rvec, InputArray tvec, int maxSolutions, std::pmr::memory_resource* arena,
                                 detail::PnPInput& input)
 {
-    detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
+    // (P3P on E3Q3 takes 3 points, as the minimal problem it is)
+    detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, flags == SOLVEPNP_P3P_E3Q3 ? 3 : 4,
+                         input);
     double guess[6];
     if (useExtrinsicGuess)
         detail::readPose(func, rvec, tvec, guess);
+    if (flags == SOLVEPNP_P3P_E3Q3 && input.objectPoints.size() <= 4 && !useExtrinsicGuess)
+        return detail::solveMinimalP3P(input, true, arena);
     return detail::solveSeedSearch(input, detail::solverFamilyOf(flags), maxSolutions,
                                    useExtrinsicGuess ? guess : nullptr, arena);
+}
+
+// solvePnPGeneric's outputs (and solveP3P's): the poses in the caller's layout and depth, and the RMS
+// errors of errorDepth
+void writeGenericOutputs(const detail::PnPInput& input, const detail::Poly4Solutions& solutions, OutputArrayOfArrays rvecs,
+                         OutputArrayOfArrays tvecs, OutputArray reprojectionError, int errorDepth)
+{
+    std::vector<Vec3d> r, t;
+    std::vector<double> rms;
+    for (const detail::Poly4Solution& s : solutions)
+    {
+        r.push_back(Vec3d(s.params[0], s.params[1], s.params[2]));
+        t.push_back(Vec3d(s.params[3], s.params[4], s.params[5]));
+        rms.push_back(s.rms);
+    }
+    // float poses: each reported error is the rounded pose's own, as the caller will recompute it
+    const bool floatR = detail::vectorsDepth(rvecs) == CV_32F, floatT = detail::vectorsDepth(tvecs) == CV_32F;
+    if (floatR || floatT)
+        detail::roundPosesToFloat(input, floatR, floatT, r, t, rms);
+    detail::writeVectors(rvecs, r);
+    detail::writeVectors(tvecs, t);
+    if (reprojectionError.needed())
+        detail::writeErrors(reprojectionError, rms, errorDepth);
 }
 
 }  // namespace
@@ -59,23 +87,27 @@ int solvePnPGeneric(InputArray objectPoints, InputArray imagePoints, InputArray 
     const detail::Poly4Solutions solutions =
         runSeedSearch("poly4::solvePnPGeneric", flags, objectPoints, imagePoints, cameraMatrix, distCoeffs, useExtrinsicGuess, rvec,
                  tvec, detail::kMaxGenericSolutions, &arena, input);
-    std::vector<Vec3d> r, t;
-    std::vector<double> rms;
-    for (const detail::Poly4Solution& s : solutions)
-    {
-        r.push_back(Vec3d(s.params[0], s.params[1], s.params[2]));
-        t.push_back(Vec3d(s.params[3], s.params[4], s.params[5]));
-        rms.push_back(s.rms);
-    }
-    // float poses: each reported error is the rounded pose's own, as the caller will recompute it
-    const bool floatR = detail::vectorsDepth(rvecs) == CV_32F, floatT = detail::vectorsDepth(tvecs) == CV_32F;
-    if (floatR || floatT)
-        detail::roundPosesToFloat(input, floatR, floatT, r, t, rms);
-    detail::writeVectors(rvecs, r);
-    detail::writeVectors(tvecs, t);
-    if (reprojectionError.needed())
-        detail::writeErrors(reprojectionError, rms,
-                    std::max(imagePoints.depth(), objectPoints.depth()) == CV_64F ? CV_64F : CV_32F);
+    writeGenericOutputs(input, solutions, rvecs, tvecs, reprojectionError,
+                        std::max(imagePoints.depth(), objectPoints.depth()) == CV_64F ? CV_64F : CV_32F);
+    return static_cast<int>(solutions.size());
+}
+
+int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+             OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs, int flags)
+{
+    if (flags != SOLVEPNP_P3P_E3Q3)
+        return cv::solveP3P(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs, tvecs, flags);
+    const char* func = "poly4::solveP3P";
+    alignas(64) unsigned char arenaBytes[kCallArenaBytes];
+    std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
+    detail::PnPInput input(&arena);
+    detail::readPnPInput(func, objectPoints, imagePoints, cameraMatrix, distCoeffs, 3, input);
+    const int n = static_cast<int>(input.objectPoints.size());
+    if (n != 3 && n != 4)
+        CV_Error_(Error::StsBadArg, ("%s: objectPoints and imagePoints must hold 3 or 4 points, as for cv::solveP3P (got %d)",
+                                     func, n));
+    const detail::Poly4Solutions solutions = detail::solveMinimalP3P(input, false, &arena);
+    writeGenericOutputs(input, solutions, rvecs, tvecs, noArray(), CV_64F);
     return static_cast<int>(solutions.size());
 }
 

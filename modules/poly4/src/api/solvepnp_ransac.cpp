@@ -16,7 +16,7 @@ const char* const kFunc = "poly4::solvePnPRansac";
 void checkParams(const RansacParams& p)
 {
     if (!detail::isModuleFlag(p.solver))
-        CV_Error_(Error::StsBadArg, ("%s: solver must be SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG (got %d)", kFunc, p.solver));
+        CV_Error_(Error::StsBadArg, ("%s: solver must be SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3 (got %d)", kFunc, p.solver));
     if (!(p.threshold > 0) || !std::isfinite(p.threshold))
         CV_Error_(Error::StsOutOfRange, ("%s: reprojectionError (threshold) must be a positive number of pixels (got %g)",
                                          kFunc, p.threshold));

@@ -11,13 +11,14 @@ namespace cv { namespace poly4 { namespace detail {
 enum class SolverFamily
 {
     LehaviOsserman,  //!< SOLVEPNP_POLY4: the batch core (runP4PBatch), up to 16 solutions per tuple
-    GaoTang          //!< SOLVEPNP_GAO_TANG: the rational formula (solveGaoTangTuples), one per tuple
+    GaoTang,         //!< SOLVEPNP_GAO_TANG: the rational formula (solveGaoTangTuples), one per tuple
+    E3Q3             //!< SOLVEPNP_P3P_E3Q3: P3P on E3Q3 of three points, the fourth on its ray (solveE3Q3Tuples)
 };
 
 //! the most solutions per tuple the family's kernel gives
 inline int maxSolutionsPerTuple(SolverFamily family)
 {
-    return family == SolverFamily::GaoTang ? 1 : 16;
+    return family == SolverFamily::GaoTang ? 1 : (family == SolverFamily::E3Q3 ? 4 : 16);
 }
 
 //! runs the family's kernel; for GaoTang args.solutions must be 1

@@ -8,6 +8,8 @@ namespace {
 const double kNegligibleLead = 1e-14;  // leading coefficients dropped, relative to the largest
 const double kTouching = 1e-13;        // |p| at a critical point below this (relative to its terms): a double root
 const int kMaxSteps = 100;
+const double kRootPrecision = 1e-15;   // the relative step a root is found to
+const double kBreakPrecision = 1e-9;   // the same for the derivatives' roots, which only split intervals
 
 template <class T>
 T evaluate(const T* c, int degree, T x)
@@ -33,7 +35,7 @@ T termsSize(const T* c, int degree, T x)
 // the root from one side without overshooting, and a bisection wherever a step would not halve the
 // distance moved before (far from the root Newton creeps) or leaves the bracket.
 template <class T>
-T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo)
+T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo, T precision)
 {
     const T curvature = d >= 2 ? evaluate(ddp, d - 2, T(0.5) * (lo + hi)) : T(0);
     T x = (flo > 0) == (curvature > 0) ? lo : hi;
@@ -53,7 +55,7 @@ T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo)
             next = T(0.5) * (lo + hi);
         movedBefore = moved;
         moved = std::abs(next - x);
-        if (moved <= T(1e-15) * std::max(T(1), std::abs(x)) || hi - lo <= T(1e-15) * std::max(T(1), std::abs(x)))
+        if (moved <= precision * std::max(T(1), std::abs(x)) || hi - lo <= precision * std::max(T(1), std::abs(x)))
             return next;
         x = next;
     }
@@ -63,7 +65,7 @@ T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo)
 // The roots of p of degree d within (from, to), ascending; `critical` receives the roots of p' there
 // (its own recursion's roots), ncritical their number.
 template <class T>
-int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int& ncritical)
+int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int& ncritical, T precision)
 {
     ncritical = 0;
     if (d == 1)
@@ -77,7 +79,7 @@ int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int
     for (int k = 1; k < d; k++)
         ddp[k - 1] = k * dp[k];
     int ninflections = 0;
-    ncritical = rootsAndCritical(dp, d - 1, from, to, critical, inflections, ninflections);
+    ncritical = rootsAndCritical(dp, d - 1, from, to, critical, inflections, ninflections, T(kBreakPrecision));
     // the breaks: critical points and inflections, merged; between two, p is monotone and convex or
     // concave
     T ends[2 * kMaxRootsDegree + 2];
@@ -105,7 +107,7 @@ int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int
                 roots[count++] = lo;
         }
         else if (fhi != 0 && (flo > 0) != (fhi > 0))
-            roots[count++] = rootInBracket(p, dp, ddp, d, lo, hi, flo);
+            roots[count++] = rootInBracket(p, dp, ddp, d, lo, hi, flo, precision);
         else if (isCritical[i + 1] && std::abs(fhi) <= T(kTouching) * termsSize(p, d, hi))
             roots[count++] = hi;  // p touches zero at the critical point: a double root
         flo = fhi;
@@ -152,7 +154,7 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
     T critical[kMaxRootsDegree];
     int ncritical = 0;
     const T lo = std::max(T(std::ldexp(from, -exponent)), -bound), hi = std::min(T(std::ldexp(to, -exponent)), bound);
-    const int n = rootsAndCritical(monic, degree, lo, hi, roots, critical, ncritical);
+    const int n = rootsAndCritical(monic, degree, lo, hi, roots, critical, ncritical, T(kRootPrecision));
     for (int i = 0; i < n; i++)
         roots[i] = std::ldexp(roots[i], exponent);
     return n;
