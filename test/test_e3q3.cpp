@@ -212,7 +212,10 @@ TEST(Poly4_E3Q3, solve3Q3_reads_any_layout_and_names_bad_input)
     for (const Vec3d& p : planted)
         EXPECT_TRUE(contains(solveAll(c), p, 1e-8));
     expectCvError([&] { cv::poly4::solve3Q3(Mat(3, 9, CV_64F, Scalar(1)), noArray()); }, "coefficients must hold 30");
-    expectCvError([&] { cv::poly4::solve3Q3(Mat(3, 10, CV_32S, Scalar(1)), noArray()); }, "coefficients must hold 30");
+    expectCvError([&] { cv::poly4::solve3Q3(Mat(3, 10, CV_16F, Scalar(1)), noArray()); }, "coefficients must hold 30");
+    // integers: x^2 - 1, y^2 - 4, z^2 - 9
+    const int integers[30] = {1, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 1, 0, 0, 0, 0, 0, 0, 0, -4, 0, 0, 1, 0, 0, 0, 0, 0, 0, -9};
+    EXPECT_EQ(cv::poly4::solve3Q3(Mat(3, 10, CV_32S, const_cast<int*>(integers)), noArray()), 8);
     Mat withNan = rows.clone();
     withNan.at<double>(1, 4) = std::numeric_limits<double>::quiet_NaN();
     expectCvError([&] { cv::poly4::solve3Q3(withNan, noArray()); }, "coefficients[1][4] is not finite");

@@ -22,14 +22,14 @@ __version__ = _poly4.__version__
 globals().update(_poly4.CONSTANTS)
 
 # the flags solved here; every other flag goes to cv2
-_MODULE_FLAGS = (_poly4.SOLVEPNP_POLY4, _poly4.SOLVEPNP_GAO_TANG)
+_MODULE_FLAGS = (_poly4.SOLVEPNP_POLY4, _poly4.SOLVEPNP_GAO_TANG, _poly4.SOLVEPNP_P3P_E3Q3)
 
 __all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRansacStats", "RansacParams", "RansacStats",
     "solvePnPRefineCeres", "refineSquareTagPose", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
-    "patch_cv2", "unpatch_cv2",
+    "solveP3P", "solve3Q3", "e3q3Case", "patch_cv2", "unpatch_cv2",
 ]
 
 setP4PBatchPath = _poly4.setP4PBatchPath
@@ -40,7 +40,7 @@ p4pBatchPathName = _poly4.p4pBatchPathName
 
 # cv2's functions as they were when poly4 was imported: what every other flag goes to, and what
 # unpatch_cv2 puts back
-_CV2 = {name: getattr(cv2, name) for name in ("solvePnP", "solvePnPGeneric", "solvePnPRansac")}
+_CV2 = {name: getattr(cv2, name) for name in ("solvePnP", "solvePnPGeneric", "solvePnPRansac", "solveP3P")}
 
 
 def _error(func, what):
@@ -133,6 +133,39 @@ def solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvecs=N
                                        useExtrinsicGuess, flags, rvec, tvec, reprojectionError)
     return _poly4.solvePnPGeneric(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                   _flag(useExtrinsicGuess, "poly4.solvePnPGeneric", "useExtrinsicGuess"), int(flags))
+
+
+def solveP3P(objectPoints, imagePoints, cameraMatrix, distCoeffs, flags, rvecs=None, tvecs=None):
+    """solveP3P(objectPoints, imagePoints, cameraMatrix, distCoeffs, flags[, rvecs[, tvecs]]) -> retval, rvecs, tvecs
+.   @brief Finds every pose of 3 points (or the one of the first three that the fourth fits); cv2.solveP3P
+.   plus SOLVEPNP_P3P_E3Q3.
+.
+.   With flags=poly4.SOLVEPNP_P3P_E3Q3: P3P on E3Q3, the three-quadric solver (the law of cosines in
+.   the three depths). Any other flag calls cv2.solveP3P.
+.
+.   @return retval the number of poses (0..4), in front of the camera, by ascending reprojection error;
+.   rvecs, tvecs tuples of (3, 1) float64 arrays.
+    """
+    if flags not in _MODULE_FLAGS:
+        return _CV2["solveP3P"](objectPoints, imagePoints, cameraMatrix, distCoeffs, flags, rvecs, tvecs)
+    return _poly4.solveP3P(objectPoints, imagePoints, cameraMatrix, distCoeffs, int(flags))
+
+
+def solve3Q3(coefficients):
+    """solve3Q3(coefficients) -> solutions
+.   @brief Every real solution of three quadrics (E3Q3, the complete solver).
+.
+.   @param coefficients 3 x 10 (30 values): row i is c_i of q_i = c_i . [x^2, y^2, z^2, xy, xz, yz, x, y, z, 1].
+.   @return solutions a (K, 3) float64 array, K = 0..8, in ascending x.
+    """
+    return _poly4.solve3Q3(coefficients)
+
+
+def e3q3Case(coefficients):
+    """e3q3Case(coefficients) -> case
+.   @brief The case of E3Q3, 1..8 for I..VIII, that solve3Q3 solves these quadrics by (0 for a zero quadric).
+    """
+    return _poly4.e3q3Case(coefficients)
 
 
 class RansacParams(_poly4.RansacParams):
@@ -308,8 +341,8 @@ def _dispatching(name, ours):
 
 def patch_cv2():
     """patch_cv2() -> None
-.   @brief Makes cv2.solvePnP, cv2.solvePnPGeneric and cv2.solvePnPRansac accept cv2.SOLVEPNP_POLY4 and
-.   cv2.SOLVEPNP_GAO_TANG.
+.   @brief Makes cv2.solvePnP, cv2.solvePnPGeneric and cv2.solvePnPRansac accept cv2.SOLVEPNP_POLY4,
+.   cv2.SOLVEPNP_GAO_TANG and cv2.SOLVEPNP_P3P_E3Q3, and cv2.solveP3P cv2.SOLVEPNP_P3P_E3Q3.
 .
 .   Calls with any other flag reach the original cv2 functions untouched. Calling it twice is harmless;
 .   unpatch_cv2() restores cv2 exactly.
@@ -320,6 +353,8 @@ def patch_cv2():
             return
         cv2.SOLVEPNP_POLY4 = SOLVEPNP_POLY4
         cv2.SOLVEPNP_GAO_TANG = SOLVEPNP_GAO_TANG
+        cv2.SOLVEPNP_P3P_E3Q3 = SOLVEPNP_P3P_E3Q3
+        cv2.solveP3P = _dispatching("solveP3P", solveP3P)
         cv2.solvePnP = _dispatching("solvePnP", solvePnP)
         cv2.solvePnPGeneric = _dispatching("solvePnPGeneric", solvePnPGeneric)
         cv2.solvePnPRansac = _dispatching("solvePnPRansac", solvePnPRansac)
@@ -328,8 +363,8 @@ def patch_cv2():
 
 def unpatch_cv2():
     """unpatch_cv2() -> None
-.   @brief Restores the cv2 functions patch_cv2() replaced and removes cv2.SOLVEPNP_POLY4 and
-.   cv2.SOLVEPNP_GAO_TANG.
+.   @brief Restores the cv2 functions patch_cv2() replaced and removes cv2.SOLVEPNP_POLY4,
+.   cv2.SOLVEPNP_GAO_TANG and cv2.SOLVEPNP_P3P_E3Q3.
     """
     global _patched
     with _patch_lock:
@@ -337,7 +372,7 @@ def unpatch_cv2():
             return
         for name, f in _CV2.items():
             setattr(cv2, name, f)
-        for name in ("SOLVEPNP_POLY4", "SOLVEPNP_GAO_TANG"):
+        for name in ("SOLVEPNP_POLY4", "SOLVEPNP_GAO_TANG", "SOLVEPNP_P3P_E3Q3"):
             if hasattr(cv2, name):
                 delattr(cv2, name)
         _patched = False

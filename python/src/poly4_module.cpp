@@ -263,6 +263,7 @@ const struct
 } kConstants[] = {
     {"SOLVEPNP_POLY4", cv::poly4::SOLVEPNP_POLY4},
     {"SOLVEPNP_GAO_TANG", cv::poly4::SOLVEPNP_GAO_TANG},
+    {"SOLVEPNP_P3P_E3Q3", cv::poly4::SOLVEPNP_P3P_E3Q3},
     {"REFINE_LOSS_TRIVIAL", cv::poly4::REFINE_LOSS_TRIVIAL},
     {"REFINE_LOSS_HUBER", cv::poly4::REFINE_LOSS_HUBER},
     {"REFINE_LOSS_CAUCHY", cv::poly4::REFINE_LOSS_CAUCHY},
@@ -349,6 +350,41 @@ void registerPnP(py::module_& m)
         py::arg("rvec"), py::arg("tvec"), py::arg("useExtrinsicGuess"), py::arg("flags"));
 }
 
+// E3Q3: the three-quadric solver and its P3P (cv2.solveP3P's routing of other flags is in poly4/__init__.py)
+void registerE3Q3(py::module_& m)
+{
+    m.def("solve3Q3", [](py::handle c) {
+        py::object keep;
+        const cv::Mat C = toMat(c, "poly4.solve3Q3", "coefficients", false, keep);
+        cv::Mat solutions;
+        const int k = withoutGil([&] { return cv::poly4::solve3Q3(C, solutions); });
+        py::array out = newDoubles(k, 3);
+        if (k > 0)
+            std::memcpy(out.mutable_data(), solutions.ptr<double>(), sizeof(double) * 3 * k);
+        return out;
+    });
+    m.def("e3q3Case", [](py::handle c) {
+        py::object keep;
+        const cv::Mat C = toMat(c, "poly4.e3q3Case", "coefficients", false, keep);
+        return cv::poly4::e3q3Case(C);
+    });
+    m.def(
+        "solveP3P",
+        [](py::handle o, py::handle i, py::handle k, py::handle d, int flags) -> py::tuple {
+            PnPArgs a("poly4.solveP3P", o, i, k, d, py::none(), py::none(), false);
+            std::vector<cv::Mat> rvecs, tvecs;
+            const int n = withoutGil([&] { return cv::poly4::solveP3P(a.obj, a.img, a.K, a.dist, rvecs, tvecs, flags); });
+            py::list rs, ts;
+            for (int s = 0; s < n; s++)
+            {
+                rs.append(matToArray(rvecs[s].reshape(1, 3)));
+                ts.append(matToArray(tvecs[s].reshape(1, 3)));
+            }
+            return py::make_tuple(n, py::tuple(rs), py::tuple(ts));
+        },
+        py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"), py::arg("flags"));
+}
+
 // the POLY4 RANSAC: its parameter and statistics structs, and the call (cv2's flag and overload
 // routing is in poly4/__init__.py)
 void registerRansac(py::module_& m)
@@ -377,7 +413,7 @@ void registerRansac(py::module_& m)
                        "score the pose given in rvec, tvec as the first hypothesis")
         .def_readwrite("finalLoss", &RansacParams::finalLoss, "a REFINE_LOSS_* for the final refinement on the inliers")
         .def_readwrite("finalLossScale", &RansacParams::finalLossScale, "its scale, pixels (Huber, Cauchy)")
-        .def_readwrite("solver", &RansacParams::solver, "the seeds' solver: SOLVEPNP_POLY4 or SOLVEPNP_GAO_TANG");
+        .def_readwrite("solver", &RansacParams::solver, "the seeds' solver: SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3");
     py::class_<RansacStats>(m, "RansacStats", "What one SOLVEPNP_POLY4 RANSAC call did")
         .def(py::init<>())
         .def_readonly("iterations", &RansacStats::iterations)
@@ -517,6 +553,7 @@ PYBIND11_MODULE(_poly4, m)
     registerErrors();
     registerConstants(m);
     registerPnP(m);
+    registerE3Q3(m);
     registerRansac(m);
     registerRefine(m);
     registerTags(m);

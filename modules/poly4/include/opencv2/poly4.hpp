@@ -251,7 +251,7 @@ CV_EXPORTS_W int solveP3P(InputArray objectPoints, InputArray imagePoints, Input
 
 /** @brief Every real solution of three quadrics in x, y, z: E3Q3, the complete solver of Kukelova,
 Heller and Fitzgibbon @cite Kukelova2016 (e3q3.hpp).
-@param coefficients 3 x 10 (or any 30 values, CV_64F or CV_32F): row i is c_i of
+@param coefficients 3 x 10 (or any 30 values, of any depth up to CV_64F): row i is c_i of
 q_i = c_i . [x^2, y^2, z^2, xy, xz, yz, x, y, z, 1]. The scale of each row is free.
 @param solutions output K x 3 CV_64F, one solution (x, y, z) per row, in ascending x (or K Vec3d, for
 an output that holds points such as std::vector<Vec3d>).

@@ -9,10 +9,10 @@ namespace {
 void readCoefficients(InputArray coefficients, const char* func, double c[30])
 {
     const Mat m = coefficients.getMat();
-    if (m.empty() || m.total() * m.channels() != 30 || (m.depth() != CV_64F && m.depth() != CV_32F))
-        CV_Error_(Error::StsBadArg, ("%s: coefficients must hold 30 values (3 quadrics x 10, the order of "
-                                     "[x^2, y^2, z^2, xy, xz, yz, x, y, z, 1]) of type CV_64F or CV_32F; got %d "
-                                     "values of depth %d", func, static_cast<int>(m.total() * m.channels()), m.depth()));
+    if (m.empty() || m.total() * m.channels() != 30 || m.depth() > CV_64F)
+        CV_Error_(Error::StsBadArg, ("%s: coefficients must hold 30 numbers (3 quadrics x 10, the order of "
+                                     "[x^2, y^2, z^2, xy, xz, yz, x, y, z, 1]); got %d values of depth %d", func,
+                                     static_cast<int>(m.total() * m.channels()), m.depth()));
     Mat values;
     m.reshape(1, 1).convertTo(values, CV_64F);
     for (int k = 0; k < 30; k++)
