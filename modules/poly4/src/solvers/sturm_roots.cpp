@@ -5,11 +5,10 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const double kNegligibleLead = 1e-14;  // leading coefficients dropped, relative to the largest
-const double kTouching = 1e-13;        // |p| at a critical point below this (relative to its terms): a double root
+const double kNegligibleLead = 1e-14;   // leading coefficients dropped, relative to the largest
+const double kNegligibleRemainder = 1e-14;  // a remainder this small (relative) ends the sequence
+const double kRootPrecision = 1e-15;    // the relative step a root is found to
 const int kMaxSteps = 100;
-const double kRootPrecision = 1e-15;   // the relative step a root is found to
-const double kBreakPrecision = 1e-9;   // the same for the derivatives' roots, which only split intervals
 
 template <class T>
 T evaluate(const T* c, int degree, T x)
@@ -21,25 +20,86 @@ T evaluate(const T* c, int degree, T x)
 }
 
 template <class T>
-T termsSize(const T* c, int degree, T x)
+T largestMagnitude(const T* c, int degree)
 {
-    const T ax = std::abs(x);
-    T v = std::abs(c[degree]);
-    for (int k = degree - 1; k >= 0; k--)
-        v = v * ax + std::abs(c[k]);
-    return v;
+    T m = 0;
+    for (int k = 0; k <= degree; k++)
+        m = std::max(m, std::abs(c[k]));
+    return m;
 }
 
-// The root of p in [lo, hi], an interval on which p is monotone and of one convexity and changes sign:
-// Newton's method from the end where p and p'' share a sign (Fourier's condition), which approaches
-// the root from one side without overshooting, and a bisection wherever a step would not halve the
-// distance moved before (far from the root Newton creeps) or leaves the bracket.
+/** The Sturm sequence p_0 = p, p_1 = p', p_{k+1} = -(p_{k-1} mod p_k), each member evaluated on its
+own (the three-term recurrence p_{k+1} = q_k p_k - p_{k-1} is cheaper, but loses the signs where its
+two terms cancel). */
 template <class T>
-T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo, T precision)
+struct SturmSequence
 {
-    const T curvature = d >= 2 ? evaluate(ddp, d - 2, T(0.5) * (lo + hi)) : T(0);
-    T x = (flo > 0) == (curvature > 0) ? lo : hi;
-    T moved = hi - lo, movedBefore = 2 * moved;
+    T p[kMaxRootsDegree + 1][kMaxRootsDegree + 1];
+    int degree[kMaxRootsDegree + 1];
+    int length = 0;
+
+    void build(const T* monic, int d)
+    {
+        std::copy(monic, monic + d + 1, p[0]);
+        degree[0] = d;
+        for (int k = 1; k <= d; k++)
+            p[1][k - 1] = k * monic[k];
+        degree[1] = d - 1;
+        length = 2;
+        while (degree[length - 1] > 0)
+        {
+            const int i = length;
+            T* r = p[i];
+            const T *u = p[i - 2], *v = p[i - 1];
+            const int du = degree[i - 2], dv = degree[i - 1];
+            T work[kMaxRootsDegree + 1];
+            std::copy(u, u + du + 1, work);
+            for (int k = du; k >= dv; k--)
+            {
+                const T q = work[k] / v[dv];
+                for (int j = 0; j <= dv; j++)
+                    work[k - dv + j] -= q * v[j];
+            }
+            int dr = dv - 1;
+            const T scale = largestMagnitude(u, du);
+            while (dr >= 0 && std::abs(work[dr]) <= T(kNegligibleRemainder) * scale)
+                dr--;
+            if (dr < 0)
+                break;  // a common factor of p and p': the sequence ends (multiple roots count once)
+            for (int k = 0; k <= dr; k++)
+                r[k] = -work[k];
+            degree[i] = dr;
+            length++;
+        }
+    }
+
+    int signChanges(T x) const
+    {
+        int changes = 0;
+        T previous = 0;
+        for (int i = 0; i < length; i++)
+        {
+            const T v = evaluate(p[i], degree[i], x);
+            if (v == 0)
+                continue;
+            if (previous != 0 && (v > 0) != (previous > 0))
+                changes++;
+            previous = v;
+        }
+        return changes;
+    }
+};
+
+// the root of p in [lo, hi] where p changes sign: Newton steps, bisection where a step leaves the
+// bracket or does not halve the one before
+template <class T>
+T rootInBracket(const SturmSequence<T>& s, T lo, T hi)
+{
+    const T* p = s.p[0];
+    const T* dp = s.p[1];
+    const int d = s.degree[0];
+    T flo = evaluate(p, d, lo);
+    T x = T(0.5) * (lo + hi), moved = hi - lo, movedBefore = 2 * moved;
     for (int it = 0; it < kMaxSteps; it++)
     {
         const T f = evaluate(p, d, x);
@@ -50,71 +110,44 @@ T rootInBracket(const T* p, const T* dp, const T* ddp, int d, T lo, T hi, T flo,
         else
             hi = x;
         const T df = evaluate(dp, d - 1, x);
-        T next = df != 0 ? x - f / df : lo;
-        if (!(next >= lo && next <= hi) || std::abs(next - x) * 2 > movedBefore)
+        T next = df != 0 ? x - f / df : T(0.5) * (lo + hi);
+        if (!(next > lo && next < hi) || 2 * std::abs(next - x) > movedBefore)
             next = T(0.5) * (lo + hi);
         movedBefore = moved;
         moved = std::abs(next - x);
-        if (moved <= precision * std::max(T(1), std::abs(x)) || hi - lo <= precision * std::max(T(1), std::abs(x)))
+        if (moved <= T(kRootPrecision) * std::max(T(1), std::abs(x)))
             return next;
         x = next;
     }
     return x;
 }
 
-// The roots of p of degree d within (from, to), ascending; `critical` receives the roots of p' there
-// (its own recursion's roots), ncritical their number.
+// the roots in (lo, hi], whose sign-change counts are vlo and vhi, appended in ascending order
 template <class T>
-int rootsAndCritical(const T* p, int d, T from, T to, T* roots, T* critical, int& ncritical, T precision)
+void isolate(const SturmSequence<T>& s, T lo, T hi, int vlo, int vhi, int depth, T* roots, int& count)
 {
-    ncritical = 0;
-    if (d == 1)
+    const int inside = vlo - vhi;
+    if (inside <= 0)
+        return;
+    if (inside == 1)
     {
-        roots[0] = -p[0] / p[1];
-        return roots[0] > from && roots[0] < to ? 1 : 0;
-    }
-    T dp[kMaxRootsDegree], ddp[kMaxRootsDegree], inflections[kMaxRootsDegree];
-    for (int k = 1; k <= d; k++)
-        dp[k - 1] = k * p[k];
-    for (int k = 1; k < d; k++)
-        ddp[k - 1] = k * dp[k];
-    int ninflections = 0;
-    ncritical = rootsAndCritical(dp, d - 1, from, to, critical, inflections, ninflections, T(kBreakPrecision));
-    // the breaks: critical points and inflections, merged; between two, p is monotone and convex or
-    // concave
-    T ends[2 * kMaxRootsDegree + 2];
-    bool isCritical[2 * kMaxRootsDegree + 2];
-    int n = 0;
-    ends[n] = from;
-    isCritical[n++] = false;
-    for (int i = 0, j = 0; i < ncritical || j < ninflections;)
-    {
-        const bool takeCritical = j >= ninflections || (i < ncritical && critical[i] <= inflections[j]);
-        ends[n] = takeCritical ? critical[i++] : inflections[j++];
-        isCritical[n++] = takeCritical;
-    }
-    ends[n] = to;
-    isCritical[n++] = false;
-    int count = 0;
-    T flo = evaluate(p, d, ends[0]);
-    for (int i = 0; i + 1 < n; i++)
-    {
-        const T lo = ends[i], hi = ends[i + 1];
-        const T fhi = evaluate(p, d, hi);
-        if (flo == 0)
+        const T flo = evaluate(s.p[0], s.degree[0], lo), fhi = evaluate(s.p[0], s.degree[0], hi);
+        if (flo != 0 && fhi != 0 && (flo > 0) != (fhi > 0))
         {
-            if (count == 0 || roots[count - 1] != lo)
-                roots[count++] = lo;
+            roots[count++] = rootInBracket(s, lo, hi);
+            return;
         }
-        else if (fhi != 0 && (flo > 0) != (fhi > 0))
-            roots[count++] = rootInBracket(p, dp, ddp, d, lo, hi, flo, precision);
-        else if (isCritical[i + 1] && std::abs(fhi) <= T(kTouching) * termsSize(p, d, hi))
-            roots[count++] = hi;  // p touches zero at the critical point: a double root
-        flo = fhi;
     }
-    return count;
+    if (depth >= kMaxSteps || hi - lo <= T(kRootPrecision) * std::max(T(1), std::abs(lo) + std::abs(hi)))
+    {
+        roots[count++] = T(0.5) * (lo + hi);  // roots that bisection cannot split: one (multiple) root
+        return;
+    }
+    const T mid = T(0.5) * (lo + hi);
+    const int vmid = s.signChanges(mid);
+    isolate(s, lo, mid, vlo, vmid, depth + 1, roots, count);
+    isolate(s, mid, hi, vmid, vhi, depth + 1, roots, count);
 }
-
 
 template <class T>
 int realRoots(const T* c, int degree, T* roots, T from, T to)
@@ -127,13 +160,17 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
     // and the coefficients of u balanced; exactly, since s is a power of two
     int exponent = 0;
     if (c[0] != 0)
-        std::frexp(double(std::pow(std::abs(c[0] / c[degree]), T(1) / degree)), &exponent);
-    T u[kMaxRootsDegree + 1], scale = 0;
-    for (int k = 0; k <= degree; k++)
     {
-        u[k] = std::ldexp(c[k], exponent * k);
-        scale = std::max(scale, std::abs(u[k]));
+        std::frexp(double(c[0] / c[degree]), &exponent);  // |c_0 / c_n| is near 2^exponent
+        exponent = exponent / degree;
     }
+    exponent = std::max(-120, std::min(120, exponent));  // (2^(8 exponent) stays finite)
+    T u[kMaxRootsDegree + 1];
+    const T step = std::ldexp(T(1), exponent);
+    T power = 1;
+    for (int k = 0; k <= degree; k++, power *= step)
+        u[k] = c[k] * power;
+    const T scale = largestMagnitude(u, degree);
     if (!(scale > 0) || !std::isfinite(scale))
         return 0;
     while (degree > 0 && std::abs(u[degree]) <= T(kNegligibleLead) * scale)
@@ -143,21 +180,29 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
     T monic[kMaxRootsDegree + 1];
     for (int k = 0; k <= degree; k++)
         monic[k] = u[k] / u[degree];
-    // Fujiwara's bound: every root is below 2 max_k |a_{n-k} / a_n|^(1/k) (the last term halved)
+    // Fujiwara's bound, every root below 2 max_k |a_{n-k}|^(1/k), with each k-th root rounded up to a
+    // power of two (within a factor 2, without pow)
     T bound = 0;
     for (int k = 1; k <= degree; k++)
     {
-        const T a = std::abs(monic[degree - k]) / (k == degree ? T(2) : T(1));
-        bound = std::max(bound, k == 1 ? a : std::pow(a, T(1) / k));
+        const T a = std::abs(monic[degree - k]) / (k == degree ? 2 : 1);
+        if (!(a > 0))
+            continue;
+        int e = 0;
+        std::frexp(double(a), &e);
+        bound = std::max(bound, T(std::ldexp(1.0, (e + k - 1 + (e < 0 ? -(k - 1) : 0)) / k + 1)));
     }
-    bound = 2 * bound * T(1 + 1e-12) + T(1e-300);
-    T critical[kMaxRootsDegree];
-    int ncritical = 0;
-    const T lo = std::max(T(std::ldexp(from, -exponent)), -bound), hi = std::min(T(std::ldexp(to, -exponent)), bound);
-    const int n = rootsAndCritical(monic, degree, lo, hi, roots, critical, ncritical, T(kRootPrecision));
-    for (int i = 0; i < n; i++)
-        roots[i] = std::ldexp(roots[i], exponent);
-    return n;
+    bound = 2 * bound + T(1e-300);
+    const T lo = std::max(from / step, -bound), hi = std::min(to / step, bound);
+    if (!(lo < hi))
+        return 0;
+    SturmSequence<T> s;
+    s.build(monic, degree);
+    int count = 0;
+    isolate(s, lo, hi, s.signChanges(lo), s.signChanges(hi), 0, roots, count);
+    for (int i = 0; i < count; i++)
+        roots[i] *= step;
+    return count;
 }
 
 }  // namespace
@@ -165,11 +210,6 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
 int realPolynomialRoots(const double* c, int degree, double* roots, double from, double to)
 {
     return realRoots<double>(c, degree, roots, from, to);
-}
-
-int realPolynomialRoots(const long double* c, int degree, long double* roots, long double from, long double to)
-{
-    return realRoots<long double>(c, degree, roots, from, to);
 }
 
 }}}  // namespace cv::poly4::detail

@@ -103,8 +103,9 @@ bool normalizedQuadrics(const double coefficients[30], Quadrics& q)
         // (by a power of two: exactly, so that the solutions do not depend on the scale at all)
         int exponent = 0;
         std::frexp(largest, &exponent);
+        const double half = std::ldexp(1.0, -exponent / 2), rest = std::ldexp(1.0, -exponent - (-exponent / 2));
         for (int k = 0; k < 10; k++)
-            q.c[i][k] = std::ldexp(coefficients[10 * i + k], -exponent);
+            q.c[i][k] = coefficients[10 * i + k] * half * rest;  // (in two factors: 2^-exponent may overflow)
     }
     return true;
 }
@@ -119,19 +120,11 @@ Quadrics swappedYZ(const Quadrics& q)
     return r;
 }
 
-void canonicalForm(const Quadrics& q, ReducedSystem<double>& s, bool& swapped, double zeroPivot)
+double canonicalForm(const Quadrics& q, ReducedSystem<double>& s, bool& swapped, double zeroPivot)
 {
-    canonicalFormOnce(q, s, zeroPivot);
+    double weakest = canonicalFormOnce(q, s, zeroPivot);
     swapped = s.caseId == 6 && !(std::abs(s.alpha) > zeroPivot);
     if (swapped)
-        canonicalFormOnce(swappedYZ(q), s, zeroPivot);
-}
-
-double weakestPivot(const Quadrics& q, double zeroPivot)
-{
-    ReducedSystem<double> s;
-    double weakest = canonicalFormOnce(q, s, zeroPivot);
-    if (s.caseId == 6 && !(std::abs(s.alpha) > zeroPivot))
         weakest = canonicalFormOnce(swappedYZ(q), s, zeroPivot);
     return weakest;
 }

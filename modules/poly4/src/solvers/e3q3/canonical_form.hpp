@@ -30,12 +30,10 @@ Quadrics swappedYZ(const Quadrics& q);
 
 /** The system in canonical form: row reduction of [A | P] (Eq. 3) with row interchanges, the pivots
 scaled to 1 and cleared above and below. Case VI with a zero bullet is case IV with y and z interchanged:
-then `swapped` is set and the form is that of the interchanged quadrics. */
-void canonicalForm(const Quadrics& q, ReducedSystem<double>& s, bool& swapped, double zeroPivot = kZeroPivot);
-
-/** The smallest pivot of the form, relative to A's largest entry (with case VI's |alpha| and case VII's
-|1 - alpha beta|): 1 for case I. */
-double weakestPivot(const Quadrics& q, double zeroPivot = kZeroPivot);
+then `swapped` is set and the form is that of the interchanged quadrics. Returns the smallest pivot of
+the form, relative to A's largest entry (with case VI's |alpha| and case VII's |1 - alpha beta|; 1
+for case I). */
+double canonicalForm(const Quadrics& q, ReducedSystem<double>& s, bool& swapped, double zeroPivot = kZeroPivot);
 
 }}}}  // namespace cv::poly4::e3q3::detail
 

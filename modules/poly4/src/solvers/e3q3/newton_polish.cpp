@@ -76,6 +76,9 @@ void newtonPolish(const Quadrics& q, double s[3], int steps)
             return;
         std::copy(next, next + 3, s);
         now = after;
+        // (a step this small has reached rounding: another would not move s)
+        if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) <= 1e-13 * (1 + std::abs(x) + std::abs(y) + std::abs(z)))
+            return;
     }
 }
 

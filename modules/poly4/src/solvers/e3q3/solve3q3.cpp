@@ -118,16 +118,16 @@ bool solutionAt(const HiddenMatrix<double>& m, double x, double s[3], bool& ambi
     return std::isfinite(s[1]) && std::isfinite(s[2]);
 }
 
-// every solution that M(x) of the system's case gives, unpolished
-void solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPivot)
+// every solution that M(x) of the system's case gives, unpolished; returns the form's weakest pivot
+double solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPivot)
 {
     ReducedSystem<double> form;
     bool swapped = false;
-    canonicalForm(q, form, swapped, zeroPivot);
+    const double weakest = canonicalForm(q, form, swapped, zeroPivot);
     if (form.caseId == 7 && !(std::abs(1 - form.alpha * form.beta) > zeroPivot))
     {
         out.ambiguous = true;  // the conics share a point at infinity: not one of the eight forms
-        return;
+        return weakest;
     }
     HiddenMatrix<double> m;
     buildHiddenMatrix(form, m);
@@ -149,6 +149,7 @@ void solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPiv
             std::swap(s[1], s[2]);
         out.count++;
     }
+    return weakest;
 }
 
 bool sameSolution(const double a[3], const double b[3])
@@ -209,10 +210,10 @@ int writeSolutions(Accepted& a, double* solutions)
 int solveQuadrics(const Quadrics& q, double* solutions)
 {
     Candidates first;
-    solveInCase(q, first);
+    const double weakest = solveInCase(q, first);
     Accepted accepted;
     accept(q, first.s, first.count, nullptr, accepted);
-    if (weakestPivot(q) < kNearlyZeroPivot)
+    if (weakest < kNearlyZeroPivot)
     {
         Candidates nearby;
         solveInCase(q, nearby, kNearlyZeroPivot);
