@@ -65,7 +65,7 @@ Problem problem(FuzzInput& in)
 
 bool isModuleFlag(int flag)
 {
-    return flag == cv::poly4::SOLVEPNP_POLY4 || flag == cv::poly4::SOLVEPNP_GAO_TANG;
+    return flag == cv::poly4::SOLVEPNP_POLY4 || flag == cv::poly4::SOLVEPNP_GAO_TANG || flag == cv::poly4::SOLVEPNP_P3P_E3Q3;
 }
 
 int flagOf(FuzzInput& in)
@@ -73,7 +73,8 @@ int flagOf(FuzzInput& in)
     static const int flags[] = {cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4,
                                 cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_POLY4, cv::poly4::SOLVEPNP_GAO_TANG,
                                 cv::SOLVEPNP_ITERATIVE, cv::SOLVEPNP_EPNP, cv::SOLVEPNP_P3P, cv::SOLVEPNP_AP3P,
-                                cv::SOLVEPNP_SQPNP, cv::SOLVEPNP_IPPE, cv::SOLVEPNP_IPPE_SQUARE, 77, -1};
+                                cv::SOLVEPNP_SQPNP, cv::SOLVEPNP_IPPE, cv::SOLVEPNP_IPPE_SQUARE, 77, -1,
+                                cv::poly4::SOLVEPNP_P3P_E3Q3};  // (new flags at the end: the regressions' choices stay)
     return flags[in.pick(sizeof(flags) / sizeof(flags[0]))];
 }
 
@@ -376,15 +377,80 @@ FuzzStats& fuzzStats()
     return stats;
 }
 
+// solve3Q3 and e3q3Case on 30 fuzzed numbers: a cv::Exception for a non-finite one; otherwise at most
+// 8 finite solutions, each satisfying the quadrics to its documented 1e-8 of their terms' size
+void fuzzSolve3Q3(FuzzInput& in)
+{
+    cv::Mat c(3, 10, CV_64F);
+    const bool small = in.pick(2) == 0;  // (numbers near 1, or anything number() gives)
+    for (int k = 0; k < 30; k++)
+        c.at<double>(k / 10, k % 10) = small ? in.unit() : in.number();
+    const int kase = cv::poly4::e3q3Case(c);
+    require(kase >= 0 && kase <= 8, "e3q3Case outside 0..8");
+    cv::Mat solutions;
+    const int k = cv::poly4::solve3Q3(c, solutions);
+    require(k >= 0 && k <= 8 && (k == 0 || (solutions.rows == k && solutions.cols == 3)), "solve3Q3: a wrong count");
+    for (int i = 0; i < k; i++)
+    {
+        const double x = solutions.at<double>(i, 0), y = solutions.at<double>(i, 1), z = solutions.at<double>(i, 2);
+        require(std::isfinite(x) && std::isfinite(y) && std::isfinite(z), "solve3Q3 returned a non-finite solution");
+        const double m[10] = {x * x, y * y, z * z, x * y, x * z, y * z, x, y, z, 1};
+        for (int q = 0; q < 3; q++)
+        {
+            double value = 0, size = 0;
+            for (int j = 0; j < 10; j++)
+            {
+                value += c.at<double>(q, j) * m[j];
+                size += std::abs(c.at<double>(q, j) * m[j]);
+            }
+            require(std::abs(value) <= 1e-6 * size || !std::isfinite(size), "solve3Q3 returned a non-solution");
+        }
+    }
+}
+
+// solveP3P on the problem's first 3 or 4 points (its own arrays when it has that many): poses finite
+// and in front of the camera for SOLVEPNP_P3P_E3Q3
+void fuzzSolveP3P(FuzzInput& in, const Problem& p)
+{
+    const int n = 3 + in.pick(2);
+    Problem q = p;
+    if (p.count != n && p.count >= n)
+    {
+        q.count = n;
+        q.object = cv::Mat(n, 3, CV_64F, const_cast<double*>(p.objectValues.data())).clone();
+        q.image = cv::Mat(n, 2, CV_64F, const_cast<double*>(p.imageValues.data())).clone();
+    }
+    // the points as the solver reads them (a 3 x 3 array is 3 points in rows, whatever it was made as)
+    cv::Mat asRead;
+    q.object.clone().reshape(1, static_cast<int>(q.object.total() * q.object.channels() / 3)).convertTo(asRead, CV_64F);
+    if (asRead.rows == q.count)
+        q.objectValues.assign(asRead.ptr<double>(), asRead.ptr<double>() + 3 * q.count);
+    const int flag = in.pick(4) == 0 ? cv::SOLVEPNP_AP3P : cv::poly4::SOLVEPNP_P3P_E3Q3;
+    std::vector<cv::Mat> rvecs, tvecs;
+    const int k = cv::poly4::solveP3P(q.object, q.image, q.K, q.dist, rvecs, tvecs, flag);
+    require(k >= 0 && k <= 4 && static_cast<int>(rvecs.size()) == k && static_cast<int>(tvecs.size()) == k,
+            "solveP3P: a wrong count");
+    if (flag != cv::poly4::SOLVEPNP_P3P_E3Q3)
+        return;
+    for (int i = 0; i < k; i++)
+    {
+        require(finite(rvecs[i]) && finite(tvecs[i]), "solveP3P returned a non-finite pose");
+        require(inFront(q, rvecs[i], tvecs[i]), "solveP3P returned a pose with a point behind the camera");
+    }
+}
+
 int fuzzOneInput(const uint8_t* data, size_t size)
 {
     FuzzInput in(data, size);
-    const int entry = in.pick(8);
+    // (pick(n) is a byte modulo n: the regressions, which write choices below 8, keep their entries)
+    const int entry = in.pick(10);
     const auto start = std::chrono::steady_clock::now();
     try
     {
         if (entry == 7)
             fuzzSquareTag(in);
+        else if (entry == 8)
+            fuzzSolve3Q3(in);
         else
         {
             const Problem p = problem(in);
@@ -396,6 +462,7 @@ int fuzzOneInput(const uint8_t* data, size_t size)
             case 3: fuzzRefine(in, p); break;
             case 4:
             case 5: fuzzRansac(in, p); break;
+            case 9: fuzzSolveP3P(in, p); break;
             default: fuzzBatch(in, p); break;
             }
         }

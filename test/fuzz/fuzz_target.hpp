@@ -9,10 +9,10 @@
 namespace poly4_fuzz {
 
 //! What the calls did: per entry point (solvePnP, Generic x2, RefineCeres, RANSAC x2, batch, square
-//! tag), and how many raised cv::Exception.
+//! tag, solve3Q3, solveP3P), and how many raised cv::Exception.
 struct FuzzStats
 {
-    long long calls[8] = {};
+    long long calls[10] = {};
     long long refused = 0;
 };
 FuzzStats& fuzzStats();

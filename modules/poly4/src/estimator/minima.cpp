@@ -1,5 +1,6 @@
 #include "precomp.hpp"
 #include "estimator/minima.hpp"
+#include "estimator/search_policy.hpp"
 #include "geometry/rotation.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
@@ -52,6 +53,26 @@ void keepPlausible(Poly4Solutions& solutions, int maxSolutions, const CameraMode
     while (kept < solutions.size() && static_cast<int>(kept) < maxSolutions && solutions[kept].rms <= keep)
         kept++;
     solutions.resize(kept);
+}
+
+// Every point in front of the camera by more than kPolicy.minRelativeDepth of the deepest one (a float output
+// cannot put it behind), and by more than kPolicy.roundingDepth of its depth's own terms (|P| + |t|): the
+// returned rvec, R's Rodrigues round trip, cannot put it behind either, and the relative error of
+// each depth, and so of each projection, stays near 1e-4 at worst.
+bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
+{
+    const SearchPolicy kPolicy;  // (the search's own policy, its defaults)
+    double nearest = HUGE_VAL, deepest = 0;
+    bool clear = true;  // (false for a NaN depth too)
+    const double tNorm = cv::norm(t);
+    for (int i = 0; i < n; i++)
+    {
+        const double z = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2];
+        nearest = std::min(nearest, z);
+        deepest = std::max(deepest, z);
+        clear = clear && z > kPolicy.roundingDepth * (cv::norm(P[i]) + tNorm);
+    }
+    return clear && nearest > kPolicy.minRelativeDepth * deepest;
 }
 
 }}}  // namespace cv::poly4::detail

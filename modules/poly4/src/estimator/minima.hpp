@@ -30,6 +30,11 @@ the pose halfway between them costs no more than the higher of the two (by 1%): 
 a ridge between them. The lower is kept. `solutions` must be sorted by rms. */
 void mergeFlatValleys(const PnPEstimator& problem, Poly4Solutions& solutions, std::pmr::memory_resource* arena);
 
+/** Every point in front of the camera by more than kPolicy.minRelativeDepth of the deepest one, and by
+more than kPolicy.roundingDepth of its depth's own terms (|P| + |t|): a pose returned in float, or
+through rvec's Rodrigues round trip, keeps every point in front. */
+bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n);
+
 /** solvePnPGeneric's rule: the best, and at most maxSolutions - 1 others whose RMS error is at most
 twice the best plus 0.1% of the mean focal length (pixels). `solutions` must be sorted by rms. */
 void keepPlausible(Poly4Solutions& solutions, int maxSolutions, const CameraModel& camera);

@@ -43,7 +43,7 @@ Poly4Solutions solveMinimalP3P(const PnPInput& input, bool refine, std::pmr::mem
         sol.R = R[s];
         sol.t = t[s];
         const double err = problem.squaredError(sol.R, sol.t, &inFront);
-        if (!inFront || !std::isfinite(err))
+        if (!inFront || !std::isfinite(err) || !clearlyInFront(sol.R, sol.t, problem.objectPoints(), n))
             continue;
         sol.rms = std::sqrt(err / (2 * n));
         if (n == 3)
@@ -65,7 +65,7 @@ Poly4Solutions solveMinimalP3P(const PnPInput& input, bool refine, std::pmr::mem
             problem.refine(sol.R, sol.t, minimalRefineSettings(), &err);
             bool inFront = false;
             err = problem.squaredError(sol.R, sol.t, &inFront);
-            if (!inFront || !(err <= bestError))
+            if (!inFront || !(err <= bestError) || !clearlyInFront(sol.R, sol.t, problem.objectPoints(), n))
             {
                 sol.R = R[best];  // (a refinement that does not help is not kept)
                 sol.t = t[best];

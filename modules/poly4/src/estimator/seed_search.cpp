@@ -72,24 +72,6 @@ private:
     const RefineSettings refine_;
 };
 
-// Every point in front of the camera by more than kPolicy.minRelativeDepth of the deepest one (a float output
-// cannot put it behind), and by more than kPolicy.roundingDepth of its depth's own terms (|P| + |t|): the
-// returned rvec, R's Rodrigues round trip, cannot put it behind either, and the relative error of
-// each depth, and so of each projection, stays near 1e-4 at worst.
-bool clearlyInFront(const Matx33d& R, const Vec3d& t, const Vec3d* P, int n)
-{
-    double nearest = HUGE_VAL, deepest = 0;
-    bool clear = true;  // (false for a NaN depth too)
-    const double tNorm = cv::norm(t);
-    for (int i = 0; i < n; i++)
-    {
-        const double z = R(2, 0) * P[i][0] + R(2, 1) * P[i][1] + R(2, 2) * P[i][2] + t[2];
-        nearest = std::min(nearest, z);
-        deepest = std::max(deepest, z);
-        clear = clear && z > kPolicy.roundingDepth * (cv::norm(P[i]) + tNorm);
-    }
-    return clear && nearest > kPolicy.minRelativeDepth * deepest;
-}
 
 // refine a start on the pixel reprojection error with the full camera model; keep distinct minima
 // (`refinedError`: R, t are refined already, with this final squared error)
