@@ -18,3 +18,13 @@ target_link_libraries(poly4_gao_tang_experiments PRIVATE opencv_poly4)
 # counting scalar)
 add_executable(poly4_e3q3_operation_counts e3q3_operation_counts.cpp)
 target_include_directories(poly4_e3q3_operation_counts PRIVATE ${PROJECT_SOURCE_DIR}/modules/poly4/src)
+
+# P3P on noise-free scenes: how often each solver finds the true pose, and its error histogram
+# (E3Q3, OpenCV's P3P and AP3P; PoseLib's p3p and p3p_lambdatwist where perf/ builds them)
+add_executable(poly4_p3p_study p3p_study.cpp)
+target_include_directories(poly4_p3p_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_p3p_study PRIVATE opencv_poly4)
+if(TARGET poly4_poselib_peer)
+  target_link_libraries(poly4_p3p_study PRIVATE poly4_poselib_peer)
+  target_compile_definitions(poly4_p3p_study PRIVATE POLY4_HAVE_POSELIB)
+endif()
