@@ -28,3 +28,13 @@ if(TARGET poly4_poselib_peer)
   target_link_libraries(poly4_p3p_study PRIVATE poly4_poselib_peer)
   target_compile_definitions(poly4_p3p_study PRIVATE POLY4_HAVE_POSELIB)
 endif()
+
+# E3Q3's completeness case by case (planted solutions, multi-start Newton), beside PoseLib's re3q3 where
+# perf/ builds it
+add_executable(poly4_e3q3_study e3q3_study.cpp)
+target_include_directories(poly4_e3q3_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_e3q3_study PRIVATE opencv_poly4)
+if(TARGET poly4_poselib_peer)
+  target_link_libraries(poly4_e3q3_study PRIVATE poly4_poselib_peer)
+  target_compile_definitions(poly4_e3q3_study PRIVATE POLY4_HAVE_POSELIB)
+endif()
