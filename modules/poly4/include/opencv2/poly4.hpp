@@ -60,7 +60,7 @@ enum
     Lehavi-Osserman batch core, with the same seed search, ranking and refinement. 101 clashes with
     nothing either. */
     SOLVEPNP_GAO_TANG = 101,
-    /** P3P on E3Q3, the three-quadric solver of Kukelova, Heller and Fitzgibbon @cite Kukelova2016
+    /** P3P on E3Q3, the three-quadric solver of Kukelova, Heller and Fitzgibbon @cite KukelovaHellerFitzgibbon2016
     (e3q3.hpp), by the law of cosines (A.2.1): solveP3P's method; with solvePnP and solvePnPGeneric,
     3 points give every solution, 4 points the one that fits the fourth best (refined on all four, as
     SOLVEPNP_POLY4 refines), more points the seed search of SOLVEPNP_POLY4 with P3P seeds; with
@@ -250,7 +250,7 @@ CV_EXPORTS_W int solveP3P(InputArray objectPoints, InputArray imagePoints, Input
                           OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs, int flags);
 
 /** @brief Every real solution of three quadrics in x, y, z: E3Q3, the complete solver of Kukelova,
-Heller and Fitzgibbon @cite Kukelova2016 (e3q3.hpp).
+Heller and Fitzgibbon @cite KukelovaHellerFitzgibbon2016 (e3q3.hpp).
 @param coefficients 3 x 10 (or any 30 values, of any depth up to CV_64F): row i is c_i of
 q_i = c_i . [x^2, y^2, z^2, xy, xz, yz, x, y, z, 1]. The scale of each row is free.
 @param solutions output K x 3 CV_64F, one solution (x, y, z) per row, in ascending x (or K Vec3d, for

@@ -16,7 +16,7 @@
 
 namespace cv { namespace poly4 {
 
-//! The complete three-quadric solver of Kukelova, Heller and Fitzgibbon (E3Q3) @cite Kukelova2016
+//! The complete three-quadric solver of Kukelova, Heller and Fitzgibbon (E3Q3) @cite KukelovaHellerFitzgibbon2016
 namespace e3q3 {
 
 //! @addtogroup poly4
