@@ -115,6 +115,39 @@ void minimalP3PRows(benchmark::State& state)
     }
 }
 
+// the batch, per system (state's range: the number of systems per call)
+void solve3Q3BatchRows(benchmark::State& state)
+{
+    const auto systems = systemsOfCase(0);
+    Mat c(static_cast<int>(systems.size()), 30, CV_64F);
+    for (int r = 0; r < c.rows; r++)
+        std::copy(systems[r].begin(), systems[r].end(), c.ptr<double>(r));
+    Mat solutions, counts;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(poly4::solve3Q3Batch(c, solutions, counts));
+    state.counters["ns_per_system"] =
+        benchmark::Counter(static_cast<double>(c.rows), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void solveP3PBatchRows(benchmark::State& state)
+{
+    const P3PData& d = sharedP3PData();
+    const int n = static_cast<int>(d.X.size());
+    Mat X(n, 9, CV_64F), L(n, 9, CV_64F);
+    for (int r = 0; r < n; r++)
+        for (int i = 0; i < 3; i++)
+            for (int k = 0; k < 3; k++)
+            {
+                X.at<double>(r, 3 * i + k) = d.X[r][i][k];
+                L.at<double>(r, 3 * i + k) = d.rays[r][i][k];
+            }
+    Mat poses, counts;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(poly4::solveP3PBatch(X, L, poses, counts));
+    state.counters["ns_per_triple"] =
+        benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 #ifdef POLY4_HAVE_POSELIB
 // PoseLib's coefficient order: x^2, xy, xz, y^2, yz, z^2, x, y, z, 1
 void re3q3Rows(benchmark::State& state, int k)
@@ -167,6 +200,8 @@ const int registered = [] {
         asMedian(benchmark::RegisterBenchmark((base + "/algo:PoseLib_re3q3").c_str(), re3q3Rows, k));
 #endif
     }
+    asMedian(benchmark::RegisterBenchmark("E3Q3/solve3Q3Batch/random:256/algo:E3Q3", solve3Q3BatchRows));
+    asMedian(benchmark::RegisterBenchmark("P3P/solveP3PBatch/triples:256/algo:E3Q3", solveP3PBatchRows));
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:E3Q3", solveP3PRows, int(poly4::SOLVEPNP_P3P_E3Q3)));
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:AP3P", solveP3PRows, int(SOLVEPNP_AP3P)));
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:P3P", solveP3PRows, int(SOLVEPNP_P3P)));

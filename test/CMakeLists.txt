@@ -17,6 +17,7 @@ add_executable(opencv_poly4_test
   test_gao_tang.cpp
   test_e3q3.cpp
   test_e3q3_p3p.cpp
+  test_e3q3_batch.cpp
   test_multiple_poses.cpp
   test_peer_accuracy.cpp
   noise_study.cpp

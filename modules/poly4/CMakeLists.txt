@@ -9,6 +9,7 @@ set(POLY4_SOURCES
   src/api/batch_api.cpp
   src/api/square_tag.cpp
   src/api/e3q3_api.cpp
+  src/api/e3q3_batch_api.cpp
   src/estimator/seed_subsets.cpp
   src/estimator/seed_batch.cpp
   src/estimator/pnp_estimator.cpp
@@ -40,6 +41,7 @@ set(POLY4_SOURCES
   src/solvers/polynomial_roots.cpp
   src/solvers/sturm_roots.cpp
   src/dispatch/kernel_table.cpp
+  src/dispatch/e3q3_batch.cpp
   src/dispatch/refinement.cpp
   src/batch/kernels_scalar.cpp
   src/geometry/camera_model.cpp

@@ -29,7 +29,7 @@ __all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnPRefineCeres", "refineSquareTagPose", "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
-    "solveP3P", "solve3Q3", "e3q3Case", "patch_cv2", "unpatch_cv2",
+    "solveP3P", "solve3Q3", "e3q3Case", "solve3Q3Batch", "solveP3PBatch", "patch_cv2", "unpatch_cv2",
 ]
 
 setP4PBatchPath = _poly4.setP4PBatchPath
@@ -159,6 +159,23 @@ def solve3Q3(coefficients):
 .   @return solutions a (K, 3) float64 array, K = 0..8, in ascending x.
     """
     return _poly4.solve3Q3(coefficients)
+
+
+def solve3Q3Batch(coefficients):
+    """solve3Q3Batch(coefficients) -> total, solutions, counts
+.   @brief solve3Q3 for N systems at once: coefficients (N, 30); solutions (N, 24) float64, row r holding
+.   (x, y, z) of its counts[r] solutions then zeros; counts (N, 1) int32. The general case's elimination
+.   runs in SIMD on the batch path (setP4PBatchPath).
+    """
+    return _poly4.solve3Q3Batch(coefficients)
+
+
+def solveP3PBatch(objectTriples, rayTriples):
+    """solveP3PBatch(objectTriples, rayTriples) -> total, poses, counts
+.   @brief P3P on E3Q3 for N triples: objectTriples and rayTriples (N, 9); poses (N, 48) float64, up to
+.   four of (R row-major, t) per row then zeros; counts (N, 1) int32.
+    """
+    return _poly4.solveP3PBatch(objectTriples, rayTriples)
 
 
 def e3q3Case(coefficients):

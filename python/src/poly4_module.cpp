@@ -363,6 +363,21 @@ void registerE3Q3(py::module_& m)
             std::memcpy(out.mutable_data(), solutions.ptr<double>(), sizeof(double) * 3 * k);
         return out;
     });
+    m.def("solve3Q3Batch", [](py::handle c) -> py::tuple {
+        py::object keep;
+        const cv::Mat C = toMat(c, "poly4.solve3Q3Batch", "coefficients", false, keep);
+        cv::Mat solutions, counts;
+        const int total = withoutGil([&] { return cv::poly4::solve3Q3Batch(C, solutions, counts); });
+        return py::make_tuple(total, matToArray(solutions), matToArray(counts));
+    });
+    m.def("solveP3PBatch", [](py::handle o, py::handle r) -> py::tuple {
+        py::object keep[2];
+        const cv::Mat X = toMat(o, "poly4.solveP3PBatch", "objectTriples", false, keep[0]);
+        const cv::Mat L = toMat(r, "poly4.solveP3PBatch", "rayTriples", false, keep[1]);
+        cv::Mat poses, counts;
+        const int total = withoutGil([&] { return cv::poly4::solveP3PBatch(X, L, poses, counts); });
+        return py::make_tuple(total, matToArray(poses), matToArray(counts));
+    });
     m.def("e3q3Case", [](py::handle c) {
         py::object keep;
         const cv::Mat C = toMat(c, "poly4.e3q3Case", "coefficients", false, keep);

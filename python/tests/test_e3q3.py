@@ -112,3 +112,24 @@ def test_solveP3P_errors_and_degenerate_input_as_cv2():
     bad[1, 1] = np.inf
     with pytest.raises(cv2.error, match="objectPoints"):
         poly4.solveP3P(bad, img, K, None, poly4.SOLVEPNP_P3P_E3Q3)
+
+
+def test_the_batches_agree_with_the_single_calls():
+    rng = np.random.default_rng(3)
+    c = rng.uniform(-1, 1, (50, 30))
+    total, solutions, counts = poly4.solve3Q3Batch(c)
+    assert solutions.shape == (50, 24) and counts.shape == (50, 1) and counts.dtype == np.int32
+    assert total == counts.sum()
+    for r in range(50):
+        single = poly4.solve3Q3(c[r].reshape(3, 10))
+        assert counts[r, 0] == len(single)
+        assert np.allclose(solutions[r, :3 * len(single)].reshape(-1, 3), single, rtol=1e-9, atol=1e-12)
+    objects, rays = [], []
+    for seed in range(20):
+        obj, img, _, _ = scene(3, seed)
+        objects.append(obj.ravel())
+        rays.append(np.hstack([np.linalg.solve(K, np.append(p, 1)) for p in img]))
+    total, poses, counts = poly4.solveP3PBatch(np.array(objects), np.array(rays))
+    assert poses.shape == (20, 48) and total == counts.sum() and (counts >= 1).all()
+    with pytest.raises(cv2.error, match="30 numbers per row"):
+        poly4.solve3Q3Batch(np.zeros((2, 29)))

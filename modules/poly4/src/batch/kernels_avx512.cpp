@@ -9,6 +9,8 @@
 #include "batch/horn_kernel.simd.hpp"
 #define POLY4_SCORE_KERNEL_NAME msacKernelAvx512
 #include "batch/score_kernel.simd.hpp"
+#define POLY4_E3Q3_KERNEL_NAME e3q3EliminationAvx512
+#include "batch/e3q3_kernel.simd.hpp"
 #else
 #error "kernels_avx512.cpp needs its instruction set: check the flags CMake gives it"
 #endif

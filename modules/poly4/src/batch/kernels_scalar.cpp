@@ -3,10 +3,12 @@
 // absolute orientation row by row (also the fallback for rows a vector kernel leaves unsolved), and
 // the MSAC score point by point (also the tail of the vector score kernels).
 #include "precomp.hpp"
+#include "batch/e3q3_kernel.hpp"
 #include "batch/horn_kernel.hpp"
 #include "batch/p4p_kernel.hpp"
 #include "batch/score_kernel.hpp"
 #include "geometry/absolute_orientation.hpp"
+#include "solvers/e3q3/particular_solvers.impl.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -104,6 +106,25 @@ void msacKernelScalar(MsacKernelArgs& a)
     }
     a.cost = cost;
     a.inliers = inliers;
+}
+
+void e3q3EliminationScalar(const E3Q3EliminationArgs& a)
+{
+    using namespace e3q3::detail;
+    for (int r = 0; r < a.count; r++)
+    {
+        const double* src = a.reduced + kE3Q3ReducedValues * r;
+        ReducedSystem<double> s;
+        s.caseId = 8;
+        for (int i = 0; i < 3; i++, src += 7)
+            s.L[i] = {{{src[0], src[1]}}, {{src[2], src[3]}}, {{src[4], src[5], src[6]}}};
+        HiddenMatrix<double> m;
+        caseVIII(s, m);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                std::copy(m.entry[i][j], m.entry[i][j] + 9, a.matrix + kE3Q3MatrixValues * r + 27 * i + 9 * j);
+        std::copy(m.det, m.det + 9, a.det + 9 * r);
+    }
 }
 
 }}}  // namespace cv::poly4::detail

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "batch/e3q3_kernel.hpp"
 #include "batch/horn_kernel.hpp"
 #include "batch/p4p_kernel.hpp"
 #include "batch/score_kernel.hpp"
@@ -18,6 +19,7 @@ namespace cv { namespace poly4 { namespace detail {
 typedef void (*P4PBatchKernel)(const P4PBatchKernelArgs&);
 typedef void (*HornBatchKernel)(const HornBatchKernelArgs&);
 typedef void (*MsacKernel)(MsacKernelArgs&);
+typedef void (*E3Q3EliminationKernel)(const E3Q3EliminationArgs&);
 typedef int (*RefineTinyKernel)(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t,
                                 const RefineSettings& s, double* squaredError, bool* stopped);
 
@@ -29,6 +31,7 @@ struct InstructionSetKernels
     HornBatchKernel horn;     //!< Horn's batch kernel; null: every row goes to the scalar Horn
     RefineTinyKernel refine;  //!< the TinySolver refinement (its AVX2 + FMA build on the AVX2 and AVX-512 rows)
     MsacKernel msac;          //!< the RANSAC's truncated score of one pose over many points
+    E3Q3EliminationKernel e3q3;  //!< E3Q3's case VIII elimination to M(x) and det M(x)
 };
 
 //! The row of the path a batch of `count` rows runs on now (AUTO resolved; see P4P_BATCH_AUTO).
@@ -37,6 +40,9 @@ const InstructionSetKernels& kernelsFor(int count);
 //! Runs the P4P kernel of the current path on one contiguous range, then sorts the solutions of each
 //! tuple best first. Single-threaded; the caller splits large batches.
 void runP4PBatch(const P4PBatchKernelArgs& args);
+
+//! E3Q3's case VIII elimination of a range on the current path. Single-threaded.
+void runE3Q3Elimination(const E3Q3EliminationArgs& args);
 
 //! Horn's poses of a range on the current path; rows the kernel leaves unsolved go to the scalar
 //! absoluteOrientationHorn (a row it cannot solve either, or whose object or camera points coincide,

@@ -70,6 +70,26 @@ Memory: the outputs, and S bytes per tuple; the kernels work on blocks of at mos
 CV_EXPORTS int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray poses,
                              OutputArray valid = noArray());
 
+/** @brief solve3Q3 for N systems at once (E3Q3, e3q3.hpp).
+@param coefficients N x 30 (or any N * 30 values, CV_64F or CV_32F): each row solve3Q3's coefficients.
+@param solutions output N x 24 CV_64F: row r holds (x, y, z) of its counts[r] solutions, in ascending
+x, then zeros.
+@param counts output N x 1 CV_32S.
+@return the total number of solutions. The rows in case VIII (the general case) are eliminated to det
+M(x) together, in universal intrinsics on the current batch path (setP4PBatchPath); everything else,
+the roots included, row by row. The results are solve3Q3's, row for row, on every path. NaN or Inf
+raises cv::Exception naming the row. Batches over 4096 rows run in parallel (cv::parallel_for_). */
+CV_EXPORTS int solve3Q3Batch(InputArray coefficients, OutputArray solutions, OutputArray counts);
+
+/** @brief P3P on E3Q3 for N triples at once (e3q3::solveP3P row by row).
+@param objectTriples N x 9 (X0, X1, X2), CV_64F or CV_32F.
+@param rayTriples N x 9 (their rays, any non-zero length).
+@param poses output N x 48 CV_64F: up to four poses of 12 numbers (R row-major, then t; X_cam = R X + t),
+then zeros.
+@param counts output N x 1 CV_32S.
+@return the total number of poses. */
+CV_EXPORTS int solveP3PBatch(InputArray objectTriples, InputArray rayTriples, OutputArray poses, OutputArray counts);
+
 /** @brief Forces a path of the batch core for this process (for tests and benchmarks);
 P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
 avx2, avx512, avx512_256 or auto), read once at the first call, sets the initial choice. The choice covers the

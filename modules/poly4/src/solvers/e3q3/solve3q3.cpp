@@ -6,6 +6,7 @@
 #include "opencv2/poly4/e3q3.hpp"
 #include "solvers/e3q3/canonical_form.hpp"
 #include "solvers/e3q3/newton_polish.hpp"
+#include "solvers/e3q3/solve3q3.hpp"
 #include "solvers/e3q3/particular_solvers.impl.hpp"
 #include "solvers/e3q3/variable_change.hpp"
 #include "solvers/sturm_roots.hpp"
@@ -118,19 +119,9 @@ bool solutionAt(const HiddenMatrix<double>& m, double x, double s[3], bool& ambi
     return std::isfinite(s[1]) && std::isfinite(s[2]);
 }
 
-// every solution that M(x) of the system's case gives, unpolished; returns the form's weakest pivot
-double solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPivot)
+// the candidates that M(x) of the form gives, unpolished
+void candidatesFrom(const HiddenMatrix<double>& m, bool swapped, Candidates& out)
 {
-    ReducedSystem<double> form;
-    bool swapped = false;
-    const double weakest = canonicalForm(q, form, swapped, zeroPivot);
-    if (form.caseId == 7 && !(std::abs(1 - form.alpha * form.beta) > zeroPivot))
-    {
-        out.ambiguous = true;  // the conics share a point at infinity: not one of the eight forms
-        return weakest;
-    }
-    HiddenMatrix<double> m;
-    buildHiddenMatrix(form, m);
     double roots[poly4::detail::kMaxRootsDegree];
     const int k = poly4::detail::realPolynomialRoots(m.det, poly4::detail::kMaxRootsDegree, roots);
     bool allZero = true;
@@ -149,6 +140,22 @@ double solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroP
             std::swap(s[1], s[2]);
         out.count++;
     }
+}
+
+// every solution that M(x) of the system's case gives, unpolished; returns the form's weakest pivot
+double solveInCase(const Quadrics& q, Candidates& out, double zeroPivot = kZeroPivot)
+{
+    ReducedSystem<double> form;
+    bool swapped = false;
+    const double weakest = canonicalForm(q, form, swapped, zeroPivot);
+    if (form.caseId == 7 && !(std::abs(1 - form.alpha * form.beta) > zeroPivot))
+    {
+        out.ambiguous = true;  // the conics share a point at infinity: not one of the eight forms
+        return weakest;
+    }
+    HiddenMatrix<double> m;
+    buildHiddenMatrix(form, m);
+    candidatesFrom(m, swapped, out);
     return weakest;
 }
 
@@ -205,12 +212,10 @@ int writeSolutions(Accepted& a, double* solutions)
     return n;
 }
 
-}  // namespace
-
-int solveQuadrics(const Quadrics& q, double* solutions)
+// steps 5 and 6 from the first candidates: polish and accept, the second pass of a nearly degenerate
+// form, the changes of unknowns where a solution may be missing
+int finishQuadrics(const Quadrics& q, const Candidates& first, double weakest, double* solutions)
 {
-    Candidates first;
-    const double weakest = solveInCase(q, first);
     Accepted accepted;
     accept(q, first.s, first.count, nullptr, accepted);
     if (weakest < kNearlyZeroPivot)
@@ -228,6 +233,30 @@ int solveQuadrics(const Quadrics& q, double* solutions)
             break;
     }
     return writeSolutions(accepted, solutions);
+}
+
+}  // namespace
+
+int solveQuadrics(const Quadrics& q, double* solutions)
+{
+    Candidates first;
+    const double weakest = solveInCase(q, first);
+    return finishQuadrics(q, first, weakest, solutions);
+}
+
+bool prepareSystem(const double coefficients[30], PreparedSystem& p)
+{
+    if (!normalizedQuadrics(coefficients, p.q))
+        return false;
+    p.weakest = canonicalForm(p.q, p.form, p.swapped);
+    return true;
+}
+
+int finishSystem(const PreparedSystem& p, const HiddenMatrix<double>& m, double* solutions)
+{
+    Candidates first;
+    candidatesFrom(m, p.swapped, first);
+    return finishQuadrics(p.q, first, p.weakest, solutions);
 }
 
 }  // namespace detail

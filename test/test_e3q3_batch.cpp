@@ -1,0 +1,131 @@
+// solve3Q3Batch and solveP3PBatch: row for row the scalar solvers' results, on every instruction-set
+// path the machine runs (the case VIII elimination is the dispatch table's kernel), with bad input named.
+#include "test_precomp.hpp"
+#include "e3q3_systems.hpp"
+#include "random_quads.hpp"
+
+namespace opencv_test { namespace {
+
+using namespace e3q3_systems;
+
+const int kPaths[] = {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2,
+                      poly4::P4P_BATCH_AVX512, poly4::P4P_BATCH_AVX512_256};
+
+// systems of every case and random ones, interleaved
+Mat mixedSystems(int n)
+{
+    RNG rng(77);
+    Mat c(n, 30, CV_64F);
+    for (int r = 0; r < n; r++)
+    {
+        double* row = c.ptr<double>(r);
+        const int k = r % 9;
+        if (k == 0)
+            for (int j = 0; j < 30; j++)
+                row[j] = rng.uniform(-1.0, 1.0);
+        else
+            plantedSystem(rng, canonicalForm(k, 0.8, -1.2), randomPoints(rng, 1 + r % 3, 2.0), row);
+    }
+    return c;
+}
+
+struct RestorePath
+{
+    ~RestorePath() { poly4::setP4PBatchPath(poly4::P4P_BATCH_AUTO); }
+};
+
+TEST(Poly4_E3Q3_Batch, solve3Q3Batch_is_solve3Q3_row_for_row_on_every_path)
+{
+    RestorePath restore;
+    const Mat c = mixedSystems(301);  // (not a multiple of any lane count: the tails)
+    for (int path : kPaths)
+    {
+        if (!poly4::isP4PBatchPathSupported(path))
+            continue;
+        poly4::setP4PBatchPath(path);
+        Mat solutions, counts;
+        const int total = poly4::solve3Q3Batch(c, solutions, counts);
+        ASSERT_EQ(solutions.size(), Size(24, c.rows));
+        ASSERT_EQ(counts.type(), CV_32S);
+        int sum = 0;
+        for (int r = 0; r < c.rows; r++)
+        {
+            double s[24];
+            const int k = poly4::e3q3::solve(c.ptr<double>(r), s);
+            ASSERT_EQ(counts.at<int>(r), k) << "row " << r << " on " << poly4::p4pBatchPathName(path);
+            sum += k;
+            for (int i = 0; i < 3 * k; i++)
+                EXPECT_NEAR(solutions.at<double>(r, i), s[i], 1e-9 * std::max(1.0, std::abs(s[i]))) << r;
+            for (int i = 3 * k; i < 24; i++)
+                EXPECT_EQ(solutions.at<double>(r, i), 0.0);
+        }
+        EXPECT_EQ(total, sum);
+    }
+}
+
+TEST(Poly4_E3Q3_Batch, solveP3PBatch_is_solveP3P_row_for_row)
+{
+    RNG rng(78);
+    const int n = 200;
+    Mat X(n, 9, CV_64F), L(n, 9, CV_64F);
+    for (int r = 0; r < n; r++)
+    {
+        Matx33d R;
+        Vec3d t;
+        poly4_data::randomPose(rng, R, t);
+        for (int i = 0; i < 3; i++)
+        {
+            const Vec3d p = poly4_data::randomPoint(rng), c = R * p + t;
+            for (int k = 0; k < 3; k++)
+            {
+                X.at<double>(r, 3 * i + k) = p[k];
+                L.at<double>(r, 3 * i + k) = c[k] / c[2];
+            }
+        }
+    }
+    Mat poses, counts;
+    const int total = poly4::solveP3PBatch(X, L, poses, counts);
+    ASSERT_EQ(poses.size(), Size(48, n));
+    int sum = 0;
+    for (int r = 0; r < n; r++)
+    {
+        Matx33d R[4];
+        Vec3d t[4];
+        const Vec3d Xr[3] = {Vec3d(X.ptr<double>(r)), Vec3d(X.ptr<double>(r) + 3), Vec3d(X.ptr<double>(r) + 6)};
+        const Vec3d Lr[3] = {Vec3d(L.ptr<double>(r)), Vec3d(L.ptr<double>(r) + 3), Vec3d(L.ptr<double>(r) + 6)};
+        const int k = poly4::e3q3::solveP3P(Xr, Lr, R, t);
+        ASSERT_EQ(counts.at<int>(r), k);
+        sum += k;
+        for (int s = 0; s < k; s++)
+        {
+            for (int i = 0; i < 9; i++)
+                EXPECT_EQ(poses.at<double>(r, 12 * s + i), R[s].val[i]);
+            for (int i = 0; i < 3; i++)
+                EXPECT_EQ(poses.at<double>(r, 12 * s + 9 + i), t[s][i]);
+        }
+    }
+    EXPECT_EQ(total, sum);
+    // float input, and a 3-channel layout
+    Mat Xf, Lf;
+    X.convertTo(Xf, CV_32F);
+    L.convertTo(Lf, CV_32F);
+    EXPECT_GT(poly4::solveP3PBatch(Xf.reshape(3, n * 3), Lf, poses, counts), 0);
+}
+
+TEST(Poly4_E3Q3_Batch, bad_input_is_named)
+{
+    Mat poses, counts, solutions;
+    expectCvError([&] { poly4::solve3Q3Batch(Mat(2, 29, CV_64F, Scalar(1)), solutions, counts); }, "30 numbers per row");
+    Mat c = mixedSystems(3);
+    c.at<double>(2, 5) = std::numeric_limits<double>::quiet_NaN();
+    expectCvError([&] { poly4::solve3Q3Batch(c, solutions, counts); }, "NaN or Inf in row 2 of coefficients");
+    expectCvError([&] { poly4::solveP3PBatch(Mat(3, 9, CV_64F, Scalar(1)), Mat(2, 9, CV_64F, Scalar(1)), poses, counts); },
+                  "3 object triples but 2 ray triples");
+    expectCvError([&] { poly4::solveP3PBatch(Mat(3, 9, CV_32S, Scalar(1)), Mat(3, 9, CV_64F, Scalar(1)), poses, counts); },
+                  "objectTriples must be CV_64F or CV_32F");
+    // empty batches are empty, not errors
+    EXPECT_EQ(poly4::solve3Q3Batch(Mat(), solutions, counts), 0);
+    EXPECT_EQ(solutions.rows, 0);
+}
+
+}}  // namespace opencv_test
