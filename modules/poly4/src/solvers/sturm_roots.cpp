@@ -149,15 +149,11 @@ void isolate(const SturmSequence<T>& s, T lo, T hi, int vlo, int vhi, int depth,
     isolate(s, mid, hi, vmid, vhi, depth + 1, roots, count);
 }
 
+// x = s u, s a power of two near (|c_0| / |c_n|)^(1/n): the roots' geometric mean is then near 1,
+// and the coefficients of u balanced; exactly, since s is a power of two. Returns s.
 template <class T>
-int realRoots(const T* c, int degree, T* roots, T from, T to)
+T scaledToUnitRoots(const T* c, int degree, T* u)
 {
-    while (degree > 0 && c[degree] == 0)
-        degree--;
-    if (degree <= 0 || !std::isfinite(c[degree]) || !std::isfinite(c[0]))
-        return 0;
-    // x = s u, s a power of two near (|c_0| / |c_n|)^(1/n): the roots' geometric mean is then near 1,
-    // and the coefficients of u balanced; exactly, since s is a power of two
     int exponent = 0;
     if (c[0] != 0)
     {
@@ -165,11 +161,41 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
         exponent = exponent / degree;
     }
     exponent = std::max(-120, std::min(120, exponent));  // (2^(8 exponent) stays finite)
-    T u[kMaxRootsDegree + 1];
     const T step = std::ldexp(T(1), exponent);
     T power = 1;
     for (int k = 0; k <= degree; k++, power *= step)
         u[k] = c[k] * power;
+    return step;
+}
+
+// Fujiwara's bound on the roots of a monic polynomial, 2 max_k |a_{n-k}|^(1/k) (the last term halved),
+// each k-th root rounded up to a power of two (within a factor 2 of the bound, without pow)
+template <class T>
+T rootBound(const T* monic, int degree)
+{
+    T bound = 0;
+    for (int k = 1; k <= degree; k++)
+    {
+        const T a = std::abs(monic[degree - k]) / (k == degree ? 2 : 1);
+        if (!(a > 0))
+            continue;
+        int e = 0;
+        std::frexp(double(a), &e);  // a < 2^e, so a^(1/k) < 2^ceil(e / k)
+        const int ceiling = e >= 0 ? (e + k - 1) / k : e / k;  // (integer division truncates toward 0)
+        bound = std::max(bound, T(std::ldexp(1.0, ceiling)));
+    }
+    return 2 * bound * 2 + T(1e-300);  // (and a factor 2 of margin)
+}
+
+template <class T>
+int realRoots(const T* c, int degree, T* roots, T from, T to)
+{
+    while (degree > 0 && c[degree] == 0)
+        degree--;
+    if (degree <= 0 || !std::isfinite(c[degree]) || !std::isfinite(c[0]))
+        return 0;
+    T u[kMaxRootsDegree + 1];
+    const T step = scaledToUnitRoots(c, degree, u);
     const T scale = largestMagnitude(u, degree);
     if (!(scale > 0) || !std::isfinite(scale))
         return 0;
@@ -180,19 +206,7 @@ int realRoots(const T* c, int degree, T* roots, T from, T to)
     T monic[kMaxRootsDegree + 1];
     for (int k = 0; k <= degree; k++)
         monic[k] = u[k] / u[degree];
-    // Fujiwara's bound, every root below 2 max_k |a_{n-k}|^(1/k), with each k-th root rounded up to a
-    // power of two (within a factor 2, without pow)
-    T bound = 0;
-    for (int k = 1; k <= degree; k++)
-    {
-        const T a = std::abs(monic[degree - k]) / (k == degree ? 2 : 1);
-        if (!(a > 0))
-            continue;
-        int e = 0;
-        std::frexp(double(a), &e);
-        bound = std::max(bound, T(std::ldexp(1.0, (e + k - 1 + (e < 0 ? -(k - 1) : 0)) / k + 1)));
-    }
-    bound = 2 * bound + T(1e-300);
+    const T bound = rootBound(monic, degree);
     const T lo = std::max(from / step, -bound), hi = std::min(to / step, bound);
     if (!(lo < hi))
         return 0;
