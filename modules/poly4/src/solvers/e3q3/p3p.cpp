@@ -12,7 +12,6 @@ namespace detail {
 namespace {
 
 const double kAccepted = 1e-9;     // the relative residual of a returned solution
-const double kTinyLead = 1e-12;    // a leading coefficient of the quartic this small: the complete solver
 const int kNewtonSteps = 6;
 const double kNearlyReal = 1e-8;    // a discriminant this short of zero (relative) is a double root
 const double kCandidate = 1e-3;     // the third equation's residual (relative) of a candidate worth polishing
@@ -119,7 +118,6 @@ ReducedSystem<double> reducedOf(const Triangle& t, double x0)
     return s;
 }
 
-
 // the three equations at l, each relative to its squared distance
 Vec3d equations(const Triangle& t, const double l[3])
 {
@@ -158,7 +156,7 @@ double newton(const Triangle& t, double l[3])
     return now;
 }
 
-// the positive solutions of the complete solver, where the quartic cannot be trusted
+// the positive solutions of the complete solver, where no hidden depth can be used
 int depthsByCompleteSolver(const Triangle& t, double out[4][3])
 {
     // x0: the depth that makes the triangle's pairs isosceles, on average
@@ -224,7 +222,7 @@ void solutionsFrom(const Triangle& t, double x, double depths[4][3], int& count)
         }
 }
 
-// the solutions with depth a hidden; false where the quartic cannot be trusted
+// the solutions with depth a hidden; false where its opposite cosine is too small for case VIII's A
 bool depthsHiding(const Triangle& t, double depths[4][3], int& count)
 {
     count = 0;
