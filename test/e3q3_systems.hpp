@@ -4,6 +4,7 @@
 #define OPENCV_POLY4_TEST_E3Q3_SYSTEMS_HPP
 
 #include <opencv2/core.hpp>
+#include <opencv2/poly4/e3q3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -162,6 +163,26 @@ inline std::vector<Vec3d> randomPoints(RNG& rng, int n, double scale)
     for (auto& s : p)
         s = Vec3d(rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale));
     return p;
+}
+
+//! the solutions e3q3::solve returns, as points
+inline std::vector<Vec3d> solveAll(const double c[30])
+{
+    double s[3 * cv::poly4::e3q3::kMaxSolutions];
+    const int k = cv::poly4::e3q3::solve(c, s);
+    std::vector<Vec3d> out;
+    for (int i = 0; i < k; i++)
+        out.push_back(Vec3d(s[3 * i], s[3 * i + 1], s[3 * i + 2]));
+    return out;
+}
+
+//! whether a solution lies within `tolerance` (relative, relativeDistance) of p
+inline bool contains(const std::vector<Vec3d>& solutions, const Vec3d& p, double tolerance)
+{
+    for (const Vec3d& s : solutions)
+        if (relativeDistance(s, p) <= tolerance)
+            return true;
+    return false;
 }
 
 /** The real solutions Newton's method reaches from `starts` random points in [-scale, scale]^3

@@ -7,24 +7,6 @@ namespace opencv_test { namespace {
 
 using namespace e3q3_systems;
 
-std::vector<Vec3d> solveAll(const double c[30])
-{
-    double s[24];
-    const int k = cv::poly4::e3q3::solve(c, s);
-    std::vector<Vec3d> out;
-    for (int i = 0; i < k; i++)
-        out.push_back(Vec3d(s[3 * i], s[3 * i + 1], s[3 * i + 2]));
-    return out;
-}
-
-bool contains(const std::vector<Vec3d>& solutions, const Vec3d& p, double tolerance)
-{
-    for (const Vec3d& s : solutions)
-        if (relativeDistance(s, p) <= tolerance)
-            return true;
-    return false;
-}
-
 struct CaseTally
 {
     int systems = 0, wrongCase = 0, plantedMissed = 0, newtonMissed = 0, badSolutions = 0;

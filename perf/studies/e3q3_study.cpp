@@ -25,16 +25,6 @@ using namespace e3q3_systems;
 
 typedef std::function<std::vector<Vec3d>(const double c[30])> Solver;
 
-std::vector<Vec3d> e3q3(const double c[30])
-{
-    double s[24];
-    const int k = cv::poly4::e3q3::solve(c, s);
-    std::vector<Vec3d> out;
-    for (int i = 0; i < k; i++)
-        out.push_back(Vec3d(s[3 * i], s[3 * i + 1], s[3 * i + 2]));
-    return out;
-}
-
 #ifdef POLY4_HAVE_POSELIB
 std::vector<Vec3d> re3q3(const double c[30])
 {
@@ -52,14 +42,6 @@ std::vector<Vec3d> re3q3(const double c[30])
 }
 #endif
 
-bool contains(const std::vector<Vec3d>& solutions, const Vec3d& p, double tolerance)
-{
-    for (const Vec3d& s : solutions)
-        if (relativeDistance(s, p) <= tolerance)
-            return true;
-    return false;
-}
-
 struct Tally
 {
     long planted = 0, plantedFound = 0, newton = 0, newtonFound = 0, returned = 0, wrong = 0;
@@ -70,7 +52,7 @@ struct Tally
 int main(int argc, char** argv)
 {
     const int systems = argc > 1 ? std::atoi(argv[1]) : 1000;
-    std::vector<std::pair<std::string, Solver>> solvers = {{"E3Q3", e3q3}};
+    std::vector<std::pair<std::string, Solver>> solvers = {{"E3Q3", solveAll}};
 #ifdef POLY4_HAVE_POSELIB
     solvers.push_back({"PoseLib re3q3", re3q3});
 #endif

@@ -1,6 +1,7 @@
 // The public batch API: solveP4PBatch and p4pBatchPoses, their argument checks, and the split of
 // large batches over cv::parallel_for_.
 #include "precomp.hpp"
+#include "api/batch_ranges.hpp"
 #include "api/input_checks.hpp"
 #include "dispatch/kernel_table.hpp"
 
@@ -34,17 +35,6 @@ Mat batchQuadsOf(InputArray a, const char* func, const char* what)
 }
 
 
-// Calls run(begin, end) on [0, n): in chunks of 1024 tuples over cv::parallel_for_ when n is over
-// 4096, in one call otherwise (the results do not depend on the split).
-void forEachBatchRange(int n, const std::function<void(int, int)>& run)
-{
-    const int chunk = 1024;
-    if (n > 4 * chunk)
-        parallel_for_(Range(0, (n + chunk - 1) / chunk),
-                      [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
-    else if (n > 0)
-        run(0, n);
-}
 
 
 }  // namespace
@@ -83,7 +73,7 @@ int solveP4PBatch(InputArray objectQuads, InputArray rayQuads, OutputArray camer
         a.valid = ok.ptr<uchar>(begin);
         detail::runP4PBatch(a);
     };
-    forEachBatchRange(n, run);
+    detail::forEachBatchRange(n, run);
     // the valid solutions (a loop of its own, which the compiler vectorizes); the kernels mark a tuple
     // with NaN or Inf invalid: only when some solution is invalid are the tuples whose first solution
     // is looked at for the culprit
@@ -173,7 +163,7 @@ int p4pBatchPoses(InputArray objectQuads, InputArray cameraPoints, OutputArray p
         a.solved = solved.ptr<uchar>(begin);
         detail::runHornBatch(a);
     };
-    forEachBatchRange(n, run);
+    detail::forEachBatchRange(n, run);
     const int found = countSolvedPoses(P, X, solved, func);
     if (valid.needed())
         solved.copyTo(valid);

@@ -1,6 +1,7 @@
-// solve3Q3Batch and solveP3PBatch: the batch API of E3Q3, its argument checks, and the split of large
-// batches over cv::parallel_for_ (as solveP4PBatch's).
+// solve3Q3Batch and solveP3PBatch: the batch API of E3Q3 and its argument checks (batches split as
+// solveP4PBatch's, api/batch_ranges.hpp).
 #include "precomp.hpp"
+#include "api/batch_ranges.hpp"
 #include "dispatch/e3q3_batch.hpp"
 
 #include <functional>
@@ -35,16 +36,6 @@ Mat rowsOf(InputArray a, int width, const char* func, const char* what)
     return d;
 }
 
-void forEachRange(int n, const std::function<void(int, int)>& run)
-{
-    const int chunk = 1024;
-    if (n > 4 * chunk)
-        parallel_for_(Range(0, (n + chunk - 1) / chunk),
-                      [&](const Range& r) { run(r.start * chunk, std::min(n, r.end * chunk)); });
-    else if (n > 0)
-        run(0, n);
-}
-
 // the outputs, continuous CV_64F N x width and CV_32S N x 1
 void createOutputs(OutputArray values, OutputArray counts, int n, int width, const char* func, Mat& V, Mat& C)
 {
@@ -67,9 +58,9 @@ int solve3Q3Batch(InputArray coefficients, OutputArray solutions, OutputArray co
     const int n = c.rows;
     Mat S, C;
     createOutputs(solutions, counts, n, 24, func, S, C);
-    std::vector<int> totals((n + 1023) / 1024 + 1, 0);
-    forEachRange(n, [&](int begin, int end) {
-        totals[begin / 1024] =
+    std::vector<int> totals(n / detail::kBatchChunk + 1, 0);
+    detail::forEachBatchRange(n, [&](int begin, int end) {
+        totals[begin / detail::kBatchChunk] =
             detail::solve3Q3Rows(c.ptr<double>(begin), end - begin, S.ptr<double>(begin), C.ptr<int>(begin));
     });
     int total = 0;
@@ -87,9 +78,9 @@ int solveP3PBatch(InputArray objectTriples, InputArray rayTriples, OutputArray p
     const int n = X.rows;
     Mat T, C;
     createOutputs(poses, counts, n, 48, func, T, C);
-    std::vector<int> totals((n + 1023) / 1024 + 1, 0);
-    forEachRange(n, [&](int begin, int end) {
-        totals[begin / 1024] = detail::solveP3PRows(X.ptr<double>(begin), L.ptr<double>(begin), end - begin,
+    std::vector<int> totals(n / detail::kBatchChunk + 1, 0);
+    detail::forEachBatchRange(n, [&](int begin, int end) {
+        totals[begin / detail::kBatchChunk] = detail::solveP3PRows(X.ptr<double>(begin), L.ptr<double>(begin), end - begin,
                                                     T.ptr<double>(begin), C.ptr<int>(begin));
     });
     int total = 0;

@@ -64,6 +64,20 @@ void caseIV(const ReducedSystem<T>& s, HiddenMatrix<T>& m)
     storePoly(det3(r, zr, identity), m.det);
 }
 
+//! M'(x) = [n r; y r; z r; r] over [n, y, z, 1] (Eqs. 70 and 91) and its determinant
+template <class T, int NE, int DE, int NY, int DY, int NZ, int DZ>
+void storeFourByFour(const NRow<T, NE, DE>& nr, const NRow<T, NY, DY>& yr, const NRow<T, NZ, DZ>& zr,
+                     const LinRow<T, 1>& r, HiddenMatrix<T>& m)
+{
+    storeRow(nr, m.entry[0]);
+    storeRow(yr, m.entry[1]);
+    storeRow(zr, m.entry[2]);
+    storePoly(XPoly<T, 0>{{T(0.0)}}, m.entry[3][0]);
+    storeRow(r, m.entry[3] + 1);
+    m.size = 4;
+    storePoly(det4(nr, yr, zr, r), m.det);
+}
+
 /** Case VI (A.1.6): y^2 = -alpha n + R_0, yz = R_1, with n = z^2, and the linear row r. M'(x) of Eq. 70
 holds the products of r with 1, y, z and n, reduced to [n, y, z, 1]: with n y = z R_1, and alpha n z =
 z R_0 - y R_1 from the identity y (yz) = z y^2, its rows are alpha n r, y r, z r and r. */
@@ -80,13 +94,7 @@ void caseVI(const ReducedSystem<T>& s, HiddenMatrix<T>& m)
                               plusY(plusZ(R0.y * R1 - R1.y * R0 - R1.z * R1, R0.one), -R1.one)};
     NRow<T, 2, 3> nr = (a * r.y) * ny + r.z * nz;
     nr.n = nr.n + a * r.one;
-    storeRow(nr, m.entry[0]);
-    storeRow(yr, m.entry[1]);
-    storeRow(zr, m.entry[2]);
-    storePoly(XPoly<T, 0>{{T(0.0)}}, m.entry[3][0]);
-    storeRow(r, m.entry[3] + 1);
-    m.size = 4;
-    storePoly(det4(nr, yr, zr, r), m.det);
+    storeFourByFour(nr, yr, zr, r, m);
 }
 
 /** Case VII (A.1.7): y^2 = -alpha n + R_0, z^2 = -beta n + R_1, with n = yz, and the linear row r. The
@@ -104,13 +112,7 @@ void caseVII(const ReducedSystem<T>& s, HiddenMatrix<T>& m)
     const NRow<T, 1, 2> yR1 = {R1.z - a * R1.y, plusY(R1.y * R0, R1.one)};
     NRow<T, 2, 3> nr = zr.n * zR0 + yr.n * yR1;
     nr.n = nr.n + (T(1.0) - a * b) * r.one;
-    storeRow(nr, m.entry[0]);
-    storeRow(yr, m.entry[1]);
-    storeRow(zr, m.entry[2]);
-    storePoly(XPoly<T, 0>{{T(0.0)}}, m.entry[3][0]);
-    storeRow(r, m.entry[3] + 1);
-    m.size = 4;
-    storePoly(det4(nr, yr, zr, r), m.det);
+    storeFourByFour(nr, yr, zr, r, m);
 }
 
 //! a b reduced by y^2 = R_0, z^2 = R_1, yz = R_2: a row linear in y and z
