@@ -1,4 +1,5 @@
-# opencv_poly4: standalone build against the system OpenCV (Debian 12: OpenCV 4.6, Eigen 3.4, Ceres 2.1).
+# opencv_poly4: standalone build against an installed OpenCV 4 or 5 (Debian 12: OpenCV 4.6, Eigen 3.4,
+# Ceres 2.1). For the build inside OpenCV's own CMake, see modules/poly4/cmake/inside_opencv.cmake.
 cmake_minimum_required(VERSION 3.16)
 project(opencv_poly4 VERSION 0.1.0 LANGUAGES CXX)
 
@@ -16,7 +17,18 @@ option(POLY4_BUILD_PERF "Build the benchmarks (perf/)" ON)
 option(POLY4_BUILD_PYTHON "Build the Python package (python/)" ON)
 
 include(GNUInstallDirs)
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+# solvePnP and its kin live in calib3d in OpenCV 4 and in geometry in OpenCV 5
+# (opencv2/poly4/pose_module.hpp has the C++ side of the move)
+find_package(OpenCV REQUIRED COMPONENTS core)
+if(OpenCV_VERSION VERSION_LESS 4)
+  message(FATAL_ERROR "opencv_poly4 needs OpenCV 4 or 5, found ${OpenCV_VERSION}")
+elseif(OpenCV_VERSION VERSION_LESS 5)
+  set(POLY4_POSE_MODULE calib3d)
+else()
+  set(POLY4_POSE_MODULE geometry)
+endif()
+find_package(OpenCV REQUIRED COMPONENTS core ${POLY4_POSE_MODULE})
+set(POLY4_OPENCV_MODULES opencv_core opencv_${POLY4_POSE_MODULE})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2 REQUIRED)
 

@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <opencv2/poly4.hpp>
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/core.hpp>
 
 #include "random_quads.hpp"

@@ -22,7 +22,7 @@ endif()
 message(STATUS "pybind11 ${pybind11_VERSION} (${pybind11_DIR})")
 
 pybind11_add_module(_poly4 src/poly4_module.cpp)
-target_link_libraries(_poly4 PRIVATE opencv_poly4_objects Ceres::ceres opencv_core opencv_calib3d)
+target_link_libraries(_poly4 PRIVATE opencv_poly4_objects Ceres::ceres ${POLY4_OPENCV_MODULES})
 target_compile_definitions(_poly4 PRIVATE POLY4_VERSION="${PROJECT_VERSION}")
 set(POLY4_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python/poly4)
 set_target_properties(_poly4 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${POLY4_PYTHON_BUILD_DIR})

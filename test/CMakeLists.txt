@@ -1,28 +1,7 @@
 find_package(GTest REQUIRED)
 
-add_executable(opencv_poly4_test
-  test_main.cpp
-  test_example38.cpp
-  test_p4p_core.cpp
-  test_p4p_batch.cpp
-  test_horn_batch.cpp
-  test_solvepnp_accuracy.cpp
-  test_solvepnp_inputs.cpp
-  test_bad_input.cpp
-  test_degenerate.cpp
-  test_refine_ceres.cpp
-  test_solvepnp_ransac.cpp
-  test_noise_comparison.cpp
-  test_square_tag.cpp
-  test_gao_tang.cpp
-  test_e3q3.cpp
-  test_e3q3_p3p.cpp
-  test_e3q3_batch.cpp
-  test_multiple_poses.cpp
-  test_peer_accuracy.cpp
-  noise_study.cpp
-  fuzz/pose_layouts.cpp
-)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+add_executable(opencv_poly4_test ${POLY4_TEST_SOURCES})
 target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
 include(GoogleTest)
 gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60)

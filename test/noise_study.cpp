@@ -16,7 +16,7 @@ Matx33d randomRotation(RNG& rng)
 {
     // a uniform unit quaternion
     Vec4d q(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1), rng.gaussian(1));
-    q *= 1.0 / norm(q);
+    q *= 1.0 / cv::norm(q);
     const double w = q[0], x = q[1], y = q[2], z = q[3];
     return Matx33d(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
                    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
@@ -104,7 +104,7 @@ std::vector<MethodStats> runNoiseStudy(Scene scene, double noisePx, int cases, u
             }
             std::vector<Point2d> proj;
             projectPoints(obj, rvec, tvec, K, noArray(), proj);
-            m.rms.push_back(norm(proj, img, NORM_L2) / std::sqrt(2.0 * obj.size()));
+            m.rms.push_back(cv::norm(proj, img, NORM_L2) / std::sqrt(2.0 * obj.size()));
             Matx33d Rest;
             Rodrigues(rvec, Rest);
             m.rotation.push_back(rotationErrorDeg(Rest, R));

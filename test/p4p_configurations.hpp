@@ -12,7 +12,7 @@
 #ifndef OPENCV_POLY4_TEST_P4P_CONFIGURATIONS_HPP
 #define OPENCV_POLY4_TEST_P4P_CONFIGURATIONS_HPP
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/core.hpp>
 
 #include <cmath>
@@ -79,7 +79,7 @@ inline bool exactP3PPose(const std::vector<cv::Point3d>& tri, const std::vector<
     solvePnPRefineLM(tri, triImage, K, noArray(), r2, t2m, TermCriteria(TermCriteria::COUNT, 50, 0));
     std::vector<Point2d> reprojected;
     projectPoints(tri, r2, t2m, K, noArray(), reprojected);
-    if (!(norm(reprojected, triImage, NORM_INF) < 1e-10))
+    if (!(cv::norm(reprojected, triImage, NORM_INF) < 1e-10))
         return false;
     Rodrigues(r2, R);
     t = Vec3d(t2m);
@@ -104,7 +104,7 @@ inline bool fourthPoint(cv::RNG& rng, const cv::Matx33d& K, const std::vector<cv
                         const cv::Vec3d& t1, const cv::Matx33d& R2, const cv::Vec3d& t2, double minHeight, TwoPoses& out)
 {
     using namespace cv;
-    const double size = norm(tri[1] - tri[0]) + norm(tri[2] - tri[1]) + norm(tri[0] - tri[2]);
+    const double size = cv::norm(tri[1] - tri[0]) + cv::norm(tri[2] - tri[1]) + cv::norm(tri[0] - tri[2]);
     const Vec3d normal = normalize(Vec3d(tri[1] - tri[0]).cross(Vec3d(tri[2] - tri[0])));
     // camera 2 from camera 1: X2 = R X1 + t
     const Matx33d R = R2 * R1.t();
@@ -128,7 +128,7 @@ inline bool fourthPoint(cv::RNG& rng, const cv::Matx33d& K, const std::vector<cv
         if (!(lambda > 0.5 && mu > 0.5))
             continue;
         const Vec3d D = R1.t() * (lambda * d - t1);
-        if (std::abs((D - Vec3d(tri[0])).dot(normal)) < minHeight * size || norm(D - Vec3d(tri[0])) > 3 * size)
+        if (std::abs((D - Vec3d(tri[0])).dot(normal)) < minHeight * size || cv::norm(D - Vec3d(tri[0])) > 3 * size)
             continue;
         out.object = tri;
         out.object.push_back(Point3d(D));
@@ -160,7 +160,7 @@ inline bool twoPoseConfiguration(cv::RNG& rng, const cv::Matx33d& K, TwoPoses& o
     {
         Matx33d R2;
         Vec3d t2;
-        if (!exactP3PPose(tri, triImage, K, rvecs[s], tvecs[s], R2, t2) || norm(R2 - R1) < 1e-3)
+        if (!exactP3PPose(tri, triImage, K, rvecs[s], tvecs[s], R2, t2) || cv::norm(R2 - R1) < 1e-3)
             continue;  // not exact, or the first pose itself
         if (fourthPoint(rng, K, tri, R1, t1, R2, t2, minHeight, out))
         {

@@ -3,7 +3,7 @@
 #ifndef OPENCV_POLY4_TEST_RANDOM_QUADS_HPP
 #define OPENCV_POLY4_TEST_RANDOM_QUADS_HPP
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/core.hpp>
 
 namespace poly4_data {

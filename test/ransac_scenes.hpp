@@ -8,7 +8,7 @@
 #ifndef OPENCV_POLY4_TEST_RANSAC_SCENES_HPP
 #define OPENCV_POLY4_TEST_RANSAC_SCENES_HPP
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 
 #include <vector>
 

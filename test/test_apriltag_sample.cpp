@@ -5,7 +5,7 @@
 
 #include <apriltag/apriltag.h>
 #include <gtest/gtest.h>
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 
 namespace {
 

@@ -68,7 +68,7 @@ TEST(Poly4_BadInput, integer_camera_matrix_reads_as_cv_solvePnP_reads_it)
     ASSERT_TRUE(poly4::solvePnP(g.obj, g.img, Ki, noArray(), r32, t32, false, poly4::SOLVEPNP_POLY4));
     EXPECT_EQ(r64, r32);
     EXPECT_EQ(t64, t32);
-    EXPECT_LT(norm(r64 - Vec3d(0.1, 0.2, 0.3)), 1e-9);
+    EXPECT_LT(cv::norm(r64 - Vec3d(0.1, 0.2, 0.3)), 1e-9);
 }
 
 TEST(Poly4_BadInput, invalid_camera_matrix)
@@ -119,7 +119,7 @@ TEST(Poly4_BadInput, extrinsic_guess_missing_or_malformed)
 TEST(Poly4_BadInput, refine_arguments)
 {
     Good g;
-    Mat r = Mat::zeros(3, 1, CV_64F), t = (Mat_<double>(3, 1) << 0, 0, 5);
+    Mat r = Mat::zeros(3, 1, CV_64F), t = Mat(Vec3d(0, 0, 5));
     expectCvError([&] { poly4::solvePnPRefineCeres(g.obj, g.img, g.K, noArray(), r, t, TermCriteria(), 7); },
                   "loss must be");
     expectCvError([&] {

@@ -3,23 +3,23 @@
 
 namespace opencv_test { namespace {
 
-const Matx33d K(500, 0, 320, 0, 500, 240, 0, 0, 1);
+const Matx33d kCamera(500, 0, 320, 0, 500, 240, 0, 0, 1);
 
 bool solveKeeps(const vector<Point3d>& obj, const vector<Point2d>& img)
 {
     Mat r = Mat::ones(3, 1, CV_64F), t = Mat::ones(3, 1, CV_64F);
-    const bool ok = poly4::solvePnP(obj, img, K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4);
+    const bool ok = poly4::solvePnP(obj, img, kCamera, noArray(), r, t, false, poly4::SOLVEPNP_POLY4);
     if (!ok)
     {
-        EXPECT_EQ(norm(r, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "rvec changed on failure";
-        EXPECT_EQ(norm(t, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "tvec changed on failure";
+        EXPECT_EQ(cv::norm(r, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "rvec changed on failure";
+        EXPECT_EQ(cv::norm(t, Mat::ones(3, 1, CV_64F), NORM_INF), 0) << "tvec changed on failure";
     }
     else
     {
         EXPECT_TRUE(cv::checkRange(r) && cv::checkRange(t)) << "NaN pose reported as success";
     }
     vector<Mat> rs, ts;
-    EXPECT_EQ(poly4::solvePnPGeneric(obj, img, K, noArray(), rs, ts, false, poly4::SOLVEPNP_POLY4) > 0, ok);
+    EXPECT_EQ(poly4::solvePnPGeneric(obj, img, kCamera, noArray(), rs, ts, false, poly4::SOLVEPNP_POLY4) > 0, ok);
     return ok;
 }
 
@@ -27,7 +27,7 @@ vector<Point2d> project(const vector<Point3d>& obj, const Vec3d& r = Vec3d(0.1, 
                         const Vec3d& t = Vec3d(0, 0, 5))
 {
     vector<Point2d> img;
-    projectPoints(obj, r, t, K, noArray(), img);
+    projectPoints(obj, r, t, kCamera, noArray(), img);
     return img;
 }
 
@@ -64,7 +64,7 @@ TEST(Poly4_Degenerate, points_behind_the_camera)
         const vector<Point3d> sub(obj.begin(), obj.begin() + 4 + c % 2);
         const vector<Point2d> img = project(sub, r, t);
         Mat rvec, tvec;
-        if (!poly4::solvePnP(sub, img, K, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4))
+        if (!poly4::solvePnP(sub, img, kCamera, noArray(), rvec, tvec, false, poly4::SOLVEPNP_POLY4))
         {
             returnedFalse++;
             continue;

@@ -188,7 +188,7 @@ TEST(Poly4_E3Q3, solve3Q3_reads_any_layout_and_names_bad_input)
     EXPECT_EQ(sol1.type(), CV_64F);
     EXPECT_EQ(sol1.rows, k);
     EXPECT_EQ(sol1.cols, 3);
-    EXPECT_EQ(norm(sol1, sol2, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(sol1, sol2, NORM_INF), 0);
     std::vector<Vec3d> fromFloat;
     EXPECT_GE(cv::poly4::solve3Q3(asFloat, fromFloat), 1);
     for (const Vec3d& p : planted)

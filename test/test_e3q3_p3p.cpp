@@ -32,7 +32,7 @@ Scene randomScene(RNG& rng, int n = 3)
 
 double poseError(const Matx33d& R, const Vec3d& t, const Scene& s)
 {
-    return std::max(norm(R - s.R, NORM_INF), norm(t - s.t) / norm(s.t));
+    return std::max(cv::norm(R - s.R, NORM_INF), cv::norm(t - s.t) / cv::norm(s.t));
 }
 
 TEST(Poly4_E3Q3_P3P, the_true_pose_is_among_the_solutions_on_noise_free_scenes)
@@ -52,13 +52,13 @@ TEST(Poly4_E3Q3_P3P, the_true_pose_is_among_the_solutions_on_noise_free_scenes)
         {
             best = std::min(best, poseError(R[i], t[i], s));
             // every solution puts each point on its ray, in front, with a rotation
-            EXPECT_LE(norm(R[i] * R[i].t() - Matx33d::eye(), NORM_INF), 1e-12);
+            EXPECT_LE(cv::norm(R[i] * R[i].t() - Matx33d::eye(), NORM_INF), 1e-12);
             EXPECT_GT(determinant(R[i]), 0);
             for (int j = 0; j < 3; j++)
             {
                 const Vec3d c = R[i] * s.X[j] + t[i];
                 EXPECT_GT(c[2], 0);
-                EXPECT_LE(norm(c / norm(c) - s.rays[j] / norm(s.rays[j])), 1e-9);
+                EXPECT_LE(cv::norm(c / cv::norm(c) - s.rays[j] / cv::norm(s.rays[j])), 1e-9);
             }
         }
         missed += !(best <= 1e-6);
@@ -90,7 +90,7 @@ TEST(Poly4_E3Q3_P3P, solveP3P_finds_what_cv_solveP3P_AP3P_finds)
             for (int i = 0; i < 3; i++)
             {
                 const Vec3d c = Rcv * s.X[i] + Vec3d(tvCv[j]);
-                exact = exact && c[2] > 0 && norm(Vec2d(c[0] / c[2] - s.rays[i][0], c[1] / c[2] - s.rays[i][1])) < 1e-8;
+                exact = exact && c[2] > 0 && cv::norm(Vec2d(c[0] / c[2] - s.rays[i][0], c[1] / c[2] - s.rays[i][1])) < 1e-8;
             }
             if (!exact)
                 continue;
@@ -101,7 +101,7 @@ TEST(Poly4_E3Q3_P3P, solveP3P_finds_what_cv_solveP3P_AP3P_finds)
                 Rodrigues(rv[i], Ri);
                 EXPECT_EQ(rv[i].type(), CV_64F);
                 EXPECT_EQ(rv[i].size(), Size(1, 3));
-                best = std::min(best, std::max(norm(Ri - Rcv, NORM_INF), norm(tv[i] - tvCv[j]) / norm(tvCv[j])));
+                best = std::min(best, std::max(cv::norm(Ri - Rcv, NORM_INF), cv::norm(tv[i] - tvCv[j]) / cv::norm(tvCv[j])));
             }
             EXPECT_LE(best, 1e-6) << n;  // (AP3P's own solutions are accurate to about 1e-8)
         }
@@ -156,8 +156,8 @@ TEST(Poly4_E3Q3_P3P, the_flag_in_solvePnPGeneric_solvePnP_and_the_ransac)
     Vec3d rE3Q3, tE3Q3, rPoly4, tPoly4;
     ASSERT_TRUE(poly4::solvePnP(many.X, image, K, noArray(), rE3Q3, tE3Q3, false, poly4::SOLVEPNP_P3P_E3Q3));
     ASSERT_TRUE(poly4::solvePnP(many.X, image, K, noArray(), rPoly4, tPoly4, false, poly4::SOLVEPNP_POLY4));
-    EXPECT_LE(norm(rE3Q3 - rPoly4), 1e-6);  // the same minimum of the reprojection error
-    EXPECT_LE(norm(tE3Q3 - tPoly4), 1e-6 * norm(tPoly4));
+    EXPECT_LE(cv::norm(rE3Q3 - rPoly4), 1e-6);  // the same minimum of the reprojection error
+    EXPECT_LE(cv::norm(tE3Q3 - tPoly4), 1e-6 * cv::norm(tPoly4));
     // with 40% outliers: the RANSAC on P3P seeds finds the inliers
     std::vector<Point2d> withOutliers = image;
     for (int i = 0; i < 8; i++)
@@ -169,10 +169,10 @@ TEST(Poly4_E3Q3_P3P, the_flag_in_solvePnPGeneric_solvePnP_and_the_ransac)
     Vec3d r, t;
     ASSERT_TRUE(poly4::solvePnPRansac(many.X, withOutliers, K, noArray(), r, t, inliers, params));
     EXPECT_GE(inliers.size(), 12u);
-    EXPECT_LE(norm(r - rPoly4), 0.01);
+    EXPECT_LE(cv::norm(r - rPoly4), 0.01);
     ASSERT_TRUE(poly4::solvePnPRansac(many.X, withOutliers, K, noArray(), r, t, false, 100, 3.0f, 0.99, inliers,
                                       poly4::SOLVEPNP_P3P_E3Q3));
-    EXPECT_LE(norm(r - rPoly4), 0.01);
+    EXPECT_LE(cv::norm(r - rPoly4), 0.01);
 }
 
 TEST(Poly4_E3Q3_P3P, other_flags_are_cv_solveP3P_and_bad_input_is_named)
@@ -187,7 +187,7 @@ TEST(Poly4_E3Q3_P3P, other_flags_are_cv_solveP3P_and_bad_input_is_named)
     EXPECT_EQ(poly4::solveP3P(s.X, image, K, noArray(), rv, tv, SOLVEPNP_AP3P),
               cv::solveP3P(s.X, image, K, noArray(), rvCv, tvCv, SOLVEPNP_AP3P));
     for (size_t i = 0; i < rv.size(); i++)
-        EXPECT_EQ(norm(rv[i], rvCv[i], NORM_INF), 0);
+        EXPECT_EQ(cv::norm(rv[i], rvCv[i], NORM_INF), 0);
     // collinear object points: no pose, and nothing written
     std::vector<Vec3d> collinear = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(2, 0, 0)};
     EXPECT_EQ(poly4::solveP3P(collinear, image, K, noArray(), rv, tv, poly4::SOLVEPNP_P3P_E3Q3), 0);
@@ -196,7 +196,7 @@ TEST(Poly4_E3Q3_P3P, other_flags_are_cv_solveP3P_and_bad_input_is_named)
     std::vector<Point2d> coincident = {image[0], image[0], image[2]};
     const int k = poly4::solveP3P(s.X, coincident, K, noArray(), rv, tv, poly4::SOLVEPNP_P3P_E3Q3);
     for (int i = 0; i < k; i++)
-        EXPECT_TRUE(std::isfinite(norm(rv[i])) && std::isfinite(norm(tv[i])));
+        EXPECT_TRUE(std::isfinite(cv::norm(rv[i])) && std::isfinite(cv::norm(tv[i])));
     std::vector<Vec3d> five(5, Vec3d(1, 2, 3));
     std::vector<Point2d> image5(5, Point2d(1, 2));
     expectCvError([&] { poly4::solveP3P(five, image5, K, noArray(), rv, tv, poly4::SOLVEPNP_P3P_E3Q3); },

@@ -79,13 +79,13 @@ TEST(Poly4_Example38, pose_reproduces_the_canvas_points)
     vector<Point2d> proj;
     projectPoints(obj, rvec, tvec, Matx33d::eye(), noArray(), proj);
     for (int i = 0; i < 4; i++)
-        EXPECT_LT(norm(proj[i] - img[i]), 1e-12) << i;
+        EXPECT_LT(cv::norm(proj[i] - img[i]), 1e-12) << i;
     // the camera-frame points are z_i * p~_i of the example: (2,1,1), (17,9,13)/7, (11,12,15)/7, (8,-11,16)/7
     Matx33d R;
     Rodrigues(rvec, R);
     const Vec3d X0 = R * ex.P[0] + Vec3d(tvec), X3 = R * ex.P[3] + Vec3d(tvec);
-    EXPECT_LT(norm(X0 - Vec3d(2, 1, 1)), 1e-12);
-    EXPECT_LT(norm(X3 - Vec3d(8, -11, 16) / 7), 1e-12);
+    EXPECT_LT(cv::norm(X0 - Vec3d(2, 1, 1)), 1e-12);
+    EXPECT_LT(cv::norm(X3 - Vec3d(8, -11, 16) / 7), 1e-12);
 }
 
 }}  // namespace opencv_test

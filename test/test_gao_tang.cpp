@@ -172,7 +172,7 @@ TEST(Poly4_GaoTang, solvePnP_on_table_1_is_false_or_an_exact_pose)
     {
         vector<Point2d> projected;
         projectPoints(t1.object(), rvec, tvec, Matx33d::eye(), noArray(), projected);
-        EXPECT_LT(norm(projected, t1.image(), NORM_L2) / 2, 1e-9);
+        EXPECT_LT(cv::norm(projected, t1.image(), NORM_L2) / 2, 1e-9);
     }
     std::cout << (found ? "an exact pose" : "false") << std::endl;
 }
@@ -208,8 +208,10 @@ TEST_P(Poly4_GaoTang_Exact, solvePnP_recovers_exact_poses)
             for (Point3d& p : object)
                 p = Point3d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), planar ? 0.0 : rng.uniform(-1.0, 1.0));
             // every point in front: depth 4..8 for points within sqrt(3) of the origin
-            Mat rvecTrue = (Mat_<double>(3, 1) << rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
-            Mat tvecTrue = (Mat_<double>(3, 1) << rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(4.0, 8.0));
+            // (one draw per declarator: in this order)
+            const double r0 = rng.uniform(-2.0, 2.0), r1 = rng.uniform(-2.0, 2.0), r2 = rng.uniform(-2.0, 2.0);
+            const double t0 = rng.uniform(-1.0, 1.0), t1 = rng.uniform(-1.0, 1.0), t2 = rng.uniform(4.0, 8.0);
+            Mat rvecTrue = Mat(Vec3d(r0, r1, r2)), tvecTrue = Mat(Vec3d(t0, t1, t2));
             vector<Point2d> image;
             projectPoints(object, rvecTrue, tvecTrue, K, noArray(), image);
             Mat rvec, tvec;
@@ -218,8 +220,8 @@ TEST_P(Poly4_GaoTang_Exact, solvePnP_recovers_exact_poses)
             Matx33d R, Rtrue;
             Rodrigues(rvec, R);
             Rodrigues(rvecTrue, Rtrue);
-            EXPECT_LT(norm(R - Rtrue), 1e-8) << n << " " << trial;
-            EXPECT_LT(norm(tvec, tvecTrue), 1e-8 * norm(tvecTrue)) << n << " " << trial;
+            EXPECT_LT(cv::norm(R - Rtrue), 1e-8) << n << " " << trial;
+            EXPECT_LT(cv::norm(tvec, tvecTrue), 1e-8 * cv::norm(tvecTrue)) << n << " " << trial;
         }
 }
 
@@ -245,7 +247,7 @@ TEST(Poly4_GaoTang, ransac_with_the_flag_and_with_params)
     vector<int> inliers;
     ASSERT_TRUE(poly4::solvePnPRansac(object, image, K, noArray(), rvec, tvec, false, 10000, 3.0f, 0.999, inliers,
                                       poly4::SOLVEPNP_GAO_TANG));
-    EXPECT_LT(norm(rvec - rvecTrue), 0.01);
+    EXPECT_LT(cv::norm(rvec - rvecTrue), 0.01);
     EXPECT_GE(inliers.size(), 0.9 * n / 2);
     poly4::RansacParams params;
     params.solver = poly4::SOLVEPNP_GAO_TANG;
@@ -253,7 +255,7 @@ TEST(Poly4_GaoTang, ransac_with_the_flag_and_with_params)
     poly4::RansacStats stats;
     ASSERT_TRUE(poly4::solvePnPRansac(object, image, K, noArray(), rvec, tvec, inliers, params, &stats));
     EXPECT_GT(stats.seedsDrawn, 0);
-    EXPECT_LT(norm(rvec - rvecTrue), 0.01);
+    EXPECT_LT(cv::norm(rvec - rvecTrue), 0.01);
     params.solver = cv::SOLVEPNP_AP3P;
     expectCvError([&] { poly4::solvePnPRansac(object, image, K, noArray(), rvec, tvec, inliers, params); },
                   "solver must be SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3");

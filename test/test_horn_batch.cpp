@@ -76,7 +76,7 @@ TEST(Poly4_BatchPoses, noise_free_camera_points_give_the_true_pose_on_every_path
         const PoseResult r = posesOn(path, P, X);
         EXPECT_EQ(r.count, P.rows) << poly4::p4pBatchPathName(path);
         ASSERT_EQ(r.poses.size(), Size(12, P.rows));
-        EXPECT_LT(norm(r.poses, truth, NORM_INF), 1e-12) << poly4::p4pBatchPathName(path);
+        EXPECT_LT(cv::norm(r.poses, truth, NORM_INF), 1e-12) << poly4::p4pBatchPathName(path);
     }
 }
 
@@ -89,14 +89,14 @@ TEST(Poly4_BatchPoses, every_path_matches_the_scalar_path_on_noisy_solutions)
     poly4::solveP4PBatch(P, L, X, E, ok, 3);
     const PoseResult ref = posesOn(poly4::P4P_BATCH_SCALAR, P, X);
     EXPECT_EQ(ref.count, countNonZero(ok));
-    EXPECT_EQ(norm(ref.valid, ok, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(ref.valid, ok, NORM_INF), 0);
     for (int t = 0; t < P.rows; t++)
         for (int s = 0; s < 3; s++)
         {
             if (!ref.valid.at<uchar>(t, s))
                 continue;
             const Matx33d R(ref.poses.ptr<double>(t) + 12 * s);
-            EXPECT_LT(norm(R * R.t() - Matx33d::eye(), NORM_INF), 1e-12);
+            EXPECT_LT(cv::norm(R * R.t() - Matx33d::eye(), NORM_INF), 1e-12);
             EXPECT_NEAR(determinant(R), 1.0, 1e-12);
         }
     // as in the batch tests: most rows agree to rounding; the few where the largest eigenvalue of
@@ -107,12 +107,12 @@ TEST(Poly4_BatchPoses, every_path_matches_the_scalar_path_on_noisy_solutions)
         const PoseResult r = posesOn(path, P, X);
         const std::string name = poly4::p4pBatchPathName(path);
         EXPECT_EQ(r.count, ref.count) << name;
-        EXPECT_EQ(norm(r.valid, ref.valid, NORM_INF), 0) << name;
+        EXPECT_EQ(cv::norm(r.valid, ref.valid, NORM_INF), 0) << name;
         std::vector<double> diff;
         for (int t = 0; t < P.rows; t++)
             for (int s = 0; s < 3; s++)
                 if (ref.valid.at<uchar>(t, s))
-                    diff.push_back(norm(r.poses.row(t).colRange(12 * s, 12 * s + 12),
+                    diff.push_back(cv::norm(r.poses.row(t).colRange(12 * s, 12 * s + 12),
                                         ref.poses.row(t).colRange(12 * s, 12 * s + 12), NORM_INF));
         ASSERT_GT(diff.size(), 600u) << name;
         std::sort(diff.begin(), diff.end());
@@ -134,7 +134,9 @@ TEST(Poly4_BatchPoses, sizes_around_the_lane_counts_and_threads)
             const PoseResult r = posesOn(path, P.rowRange(0, n), X.rowRange(0, n));
             EXPECT_EQ(r.count, n);
             if (n > 0)
-                EXPECT_LT(norm(r.poses, truth.rowRange(0, n), NORM_INF), 1e-12) << n << " " << poly4::p4pBatchPathName(path);
+            {
+                EXPECT_LT(cv::norm(r.poses, truth.rowRange(0, n), NORM_INF), 1e-12) << n << " " << poly4::p4pBatchPathName(path);
+            }
         }
     const int threads = getNumThreads();
     Mat one, many;
@@ -143,7 +145,7 @@ TEST(Poly4_BatchPoses, sizes_around_the_lane_counts_and_threads)
     setNumThreads(std::max(2, threads));
     poly4::p4pBatchPoses(P, X, many);
     setNumThreads(threads);
-    EXPECT_EQ(norm(one, many, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(one, many, NORM_INF), 0);
 }
 
 TEST(Poly4_BatchPoses, invalid_and_degenerate_rows)
@@ -165,11 +167,11 @@ TEST(Poly4_BatchPoses, invalid_and_degenerate_rows)
             EXPECT_EQ(countNonZero(r.poses.row(t)), 0) << t;
         }
         for (int t : {0, 2, 4, 5})
-            EXPECT_LT(norm(r.poses.row(t), truth.row(t), NORM_INF), 1e-12) << t;
+            EXPECT_LT(cv::norm(r.poses.row(t), truth.row(t), NORM_INF), 1e-12) << t;
         // float object points are converted; the poses are then exact to float precision
         const PoseResult f = posesOn(path, Pf, X);
         EXPECT_EQ(f.count, 4);
-        EXPECT_LT(norm(f.poses.row(0), truth.row(0), NORM_INF), 1e-5);
+        EXPECT_LT(cv::norm(f.poses.row(0), truth.row(0), NORM_INF), 1e-5);
     }
 }
 

@@ -15,7 +15,7 @@ Vec4d cameraDistances(const vector<Point3d>& object, const Mat& rvec, const Mat&
     Rodrigues(rvec, R);
     Vec4d d;
     for (int i = 0; i < 4; i++)
-        d[i] = norm(R * Vec3d(object[i]) + Vec3d(tvec));
+        d[i] = cv::norm(R * Vec3d(object[i]) + Vec3d(tvec));
     return d;
 }
 
@@ -23,7 +23,7 @@ bool samePose(const Mat& rvec, const Mat& tvec, const Matx33d& R, const Vec3d& t
 {
     Matx33d Rs;
     Rodrigues(rvec, Rs);
-    return norm(Rs - R) < tol && norm(Vec3d(tvec) - t) < tol * norm(t);
+    return cv::norm(Rs - R) < tol && cv::norm(Vec3d(tvec) - t) < tol * cv::norm(t);
 }
 
 TEST(Poly4_MultiplePoses, generic_returns_the_four_poses_of_table_1)
@@ -39,7 +39,7 @@ TEST(Poly4_MultiplePoses, generic_returns_the_four_poses_of_table_1)
         const Vec4d d = cameraDistances(t1.object(), rvecs[s], tvecs[s]);
         std::cout << "solution " << s << ": distances " << d << ", RMS " << errors.at<double>(s) << std::endl;
         for (size_t k = 0; k < found.size(); k++)
-            if (norm(d - t1.poseDistances[k]) < 1e-6)
+            if (cv::norm(d - t1.poseDistances[k]) < 1e-6)
             {
                 found[k] = true;
                 EXPECT_LT(errors.at<double>(s), 1e-9) << "pose " << k;
@@ -83,7 +83,7 @@ TEST(Poly4_MultiplePoses, generic_returns_both_poses_of_two_pose_configurations)
         {
             vector<Point2d> projected;
             projectPoints(c.object, rvec, tvec, K, noArray(), projected);
-            const double rms = norm(projected, c.image, NORM_L2) / std::sqrt(8.0);
+            const double rms = cv::norm(projected, c.image, NORM_L2) / std::sqrt(8.0);
             const bool exact = samePose(rvec, tvec, c.R[0], c.t[0], 1e-6) || samePose(rvec, tvec, c.R[1], c.t[1], 1e-6);
             gaoTangWrong += (!exact && rms < 1e-6) ? 1 : 0;
         }
@@ -170,10 +170,10 @@ TEST(Poly4_MultiplePoses, batch_core_on_table_1)
                 continue;
             Vec4d d;
             for (int i = 0; i < 4; i++)
-                d[(axis + 1 + i) % 4] = norm(Vec3d(X.ptr<double>(axis) + 12 * s + 3 * i));
+                d[(axis + 1 + i) % 4] = cv::norm(Vec3d(X.ptr<double>(axis) + 12 * s + 3 * i));
             int match = -1;
             for (size_t k = 0; k < solutions.size(); k++)
-                match = norm(d - solutions[k]) < 1e-6 ? static_cast<int>(k) : match;
+                match = cv::norm(d - solutions[k]) < 1e-6 ? static_cast<int>(k) : match;
             if (match >= 0)
                 std::cout << " solution " << match << " (residual " << residuals.at<double>(axis, s) << ")";
             if (residuals.at<double>(axis, s) < 1e-9)

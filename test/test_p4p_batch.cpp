@@ -60,11 +60,13 @@ void expectSameAsScalar(const BatchResult& ref, const BatchResult& got, const st
             if (!ref.ok.at<uchar>(t, s))
                 continue;
             const Mat a = ref.X.row(t).colRange(12 * s, 12 * s + 12), b = got.X.row(t).colRange(12 * s, 12 * s + 12);
-            worst = std::max(worst, norm(a, b, NORM_INF) / norm(a, NORM_INF));
+            worst = std::max(worst, cv::norm(a, b, NORM_INF) / cv::norm(a, NORM_INF));
             worst = std::max(worst, std::abs(ref.E.at<double>(t, s) - got.E.at<double>(t, s)));
         }
     if (consistent == HUGE_VAL)
+    {
         EXPECT_EQ(got.count, ref.count) << what;
+    }
     EXPECT_GT(compared, ref.X.rows * S / 2) << what;
     EXPECT_EQ(mismatches, 0) << what;
     EXPECT_LE(worst, tol) << what;
@@ -110,7 +112,7 @@ TEST(Poly4_Batch, every_path_matches_the_scalar_reference_under_noise)
             {
                 ASSERT_EQ(ref.ok.at<uchar>(t), got.ok.at<uchar>(t)) << "tuple " << t;
                 if (ref.ok.at<uchar>(t))
-                    diff.push_back(norm(ref.X.row(t), got.X.row(t), NORM_INF) / norm(ref.X.row(t), NORM_INF));
+                    diff.push_back(cv::norm(ref.X.row(t), got.X.row(t), NORM_INF) / cv::norm(ref.X.row(t), NORM_INF));
             }
         ASSERT_GT(diff.size(), 1000u);
         std::sort(diff.begin(), diff.end());
@@ -136,7 +138,7 @@ TEST(Poly4_Batch, the_polish_finishes_noise_free_tuples)
         double worst = 0;
         for (int t = 0; t < P.rows; t++)
             if (four.ok.at<uchar>(t) && eight.ok.at<uchar>(t))
-                worst = std::max(worst, norm(four.X.row(t), eight.X.row(t), NORM_INF) / norm(eight.X.row(t), NORM_INF));
+                worst = std::max(worst, cv::norm(four.X.row(t), eight.X.row(t), NORM_INF) / cv::norm(eight.X.row(t), NORM_INF));
         EXPECT_EQ(four.count, eight.count) << poly4::p4pBatchPathName(path);
         EXPECT_LE(worst, 1e-12) << poly4::p4pBatchPathName(path);
     }
@@ -196,8 +198,8 @@ TEST(Poly4_Batch, threads_do_not_change_the_result)
     const BatchResult many = runBatch(poly4::P4P_BATCH_AUTO, P, L);
     setNumThreads(threads);
     EXPECT_EQ(one.count, many.count);
-    EXPECT_EQ(norm(one.X, many.X, NORM_INF), 0);
-    EXPECT_EQ(norm(one.ok, many.ok, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(one.X, many.X, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(one.ok, many.ok, NORM_INF), 0);
     // +inf residuals compare equal to themselves
     EXPECT_TRUE(std::equal(one.E.begin<double>(), one.E.end<double>(), many.E.begin<double>()));
 }
@@ -207,7 +209,7 @@ TEST(Poly4_Batch, example38_on_every_path)
     // P = (0,0,0) (1,0,0) (1,1,0) (0,0,3); the paper's depths along L_3 are 1, 5/3, 4/3, 3
     const double P[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 3};
     const double L[12] = {2, 1, 1, 17, 9, 13, 11, 12, 15, 8, -11, 16};
-    const Vec3d l3(8, -11, 16), u3 = l3 / norm(l3);
+    const Vec3d l3(8, -11, 16), u3 = l3 / cv::norm(l3);
     const double z[4] = {1, 5.0 / 3, 4.0 / 3, 3};
     std::vector<int> paths = supportedSimdPaths();
     paths.push_back(poly4::P4P_BATCH_SCALAR);
@@ -220,7 +222,7 @@ TEST(Poly4_Batch, example38_on_every_path)
             const Vec3d X(r.X.ptr<double>(0) + 3 * i);
             EXPECT_NEAR(X.dot(u3), z[i], 1e-12) << poly4::p4pBatchPathName(path) << " point " << i;
             const Vec3d l(L + 3 * i);
-            EXPECT_NEAR(norm(X.cross(l)) / norm(l), 0, 1e-12) << "point " << i << " is off its ray";
+            EXPECT_NEAR(cv::norm(X.cross(l)) / cv::norm(l), 0, 1e-12) << "point " << i << " is off its ray";
         }
         EXPECT_LT(r.E.at<double>(0), 1e-14);
     }
@@ -235,18 +237,18 @@ TEST(Poly4_Batch, layouts_and_float_input)
     // N x 4 3-channel, and vector<Point3d> of 4N points
     Mat X1, E1;
     poly4::solveP4PBatch(P.reshape(3, 10), L.reshape(3, 10), X1, E1);
-    EXPECT_EQ(norm(X0, X1, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(X0, X1, NORM_INF), 0);
     const Mat P3 = P.reshape(3, 40), L3 = L.reshape(3, 40);
     std::vector<Point3d> Pv(P3.begin<Point3d>(), P3.end<Point3d>()), Lv(L3.begin<Point3d>(), L3.end<Point3d>());
     Mat X2, E2;
     poly4::solveP4PBatch(Pv, Lv, X2, E2);
-    EXPECT_EQ(norm(X0, X2, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(X0, X2, NORM_INF), 0);
     // float input is converted: the points still agree to float precision
     Mat Pf, Lf, X3, E3;
     P.convertTo(Pf, CV_32F);
     L.convertTo(Lf, CV_32F);
     EXPECT_EQ(poly4::solveP4PBatch(Pf, Lf, X3, E3), 10);
-    EXPECT_LT(norm(X0, X3, NORM_INF), 1e-3);
+    EXPECT_LT(cv::norm(X0, X3, NORM_INF), 1e-3);
 }
 
 TEST(Poly4_Batch, degenerate_tuples_are_invalid)
@@ -267,7 +269,7 @@ TEST(Poly4_Batch, degenerate_tuples_are_invalid)
         EXPECT_EQ(r.ok.at<uchar>(1), 0);
         EXPECT_EQ(r.ok.at<uchar>(2), 1);
         EXPECT_TRUE(std::isinf(r.E.at<double>(0)) && std::isinf(r.E.at<double>(1)));
-        EXPECT_EQ(norm(r.X.row(0), NORM_INF), 0);
+        EXPECT_EQ(cv::norm(r.X.row(0), NORM_INF), 0);
     }
 }
 
@@ -330,9 +332,13 @@ TEST(Poly4_Batch, auto_picks_the_widest_supported_path)
     for (int p = chosen + 1; p <= poly4::P4P_BATCH_AVX512; p++)
         EXPECT_FALSE(poly4::isP4PBatchPathSupported(p)) << poly4::p4pBatchPathName(p);
     if (checkHardwareSupport(CV_CPU_AVX512_SKX))
+    {
         EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX512);
+    }
     else if (checkHardwareSupport(CV_CPU_AVX2) && checkHardwareSupport(CV_CPU_FMA3))
+    {
         EXPECT_EQ(chosen, poly4::P4P_BATCH_AVX2);
+    }
 }
 
 // up to 4 tuples (solvePnP's 4 choices of L_3) AUTO runs a 4-lane path: on an AVX-512 CPU the
@@ -349,7 +355,9 @@ TEST(Poly4_Batch, auto_takes_the_4_lane_path_for_up_to_4_tuples)
         EXPECT_EQ(poly4::getP4PBatchPath(5), poly4::P4P_BATCH_AVX512);
     }
     else if (poly4::isP4PBatchPathSupported(poly4::P4P_BATCH_AVX2))
+    {
         EXPECT_EQ(poly4::getP4PBatchPath(4), poly4::P4P_BATCH_AVX2);
+    }
     EXPECT_EQ(poly4::getP4PBatchPath(), poly4::getP4PBatchPath(1 << 20));
     expectCvError([] { poly4::getP4PBatchPath(-1); }, "batchSize must be >= 0");
     // a forced path is every size's
@@ -365,8 +373,8 @@ TEST(Poly4_Batch, auto_takes_the_4_lane_path_for_up_to_4_tuples)
         const BatchResult automatic = runBatch(poly4::P4P_BATCH_AUTO, Pn, Ln);
         const int expected = n <= 4 ? poly4::P4P_BATCH_AVX512_256 : poly4::P4P_BATCH_AVX512;
         const BatchResult forced = runBatch(expected, Pn, Ln);
-        EXPECT_EQ(norm(automatic.X, forced.X, NORM_INF), 0) << "n = " << n;
-        EXPECT_EQ(norm(automatic.E, forced.E, NORM_INF), 0) << "n = " << n;
+        EXPECT_EQ(cv::norm(automatic.X, forced.X, NORM_INF), 0) << "n = " << n;
+        EXPECT_EQ(cv::norm(automatic.E, forced.E, NORM_INF), 0) << "n = " << n;
     }
 }
 

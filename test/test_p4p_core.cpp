@@ -27,7 +27,7 @@ Tuple randomTuple(RNG& rng, bool planar)
 // the true z_i: camera-frame point . unit L_3, in units of sqrt(scale2)
 void trueDepths(const Tuple& t, const poly4::lehavi_osserman::Invariants& inv, double z[4])
 {
-    const Vec3d u3 = t.L[3] * (1.0 / norm(t.L[3]));
+    const Vec3d u3 = t.L[3] * (1.0 / cv::norm(t.L[3]));
     for (int i = 0; i < 4; i++)
         z[i] = t.L[i].dot(u3) / std::sqrt(inv.scale2);
 }

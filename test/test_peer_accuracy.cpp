@@ -29,7 +29,7 @@ double rmsError(const PeerScene& s, const Matx33d& K, const Mat& rvec, const Mat
 {
     vector<Point2d> projected;
     projectPoints(s.object, rvec, tvec, K, noArray(), projected);
-    return norm(projected, s.image, NORM_L2) / std::sqrt(2.0 * s.object.size());
+    return cv::norm(projected, s.image, NORM_L2) / std::sqrt(2.0 * s.object.size());
 }
 
 bool inFront(const PeerScene& s, const Mat& rvec, const Mat& tvec)

@@ -1,10 +1,35 @@
 #ifndef OPENCV_POLY4_TEST_PRECOMP_HPP
 #define OPENCV_POLY4_TEST_PRECOMP_HPP
 
+// GoogleTest: the system's in the standalone build, OpenCV's ts (which bundles its own) inside
+// OpenCV's build (modules/poly4/cmake/inside_opencv_tests.cmake defines POLY4_OPENCV_TS)
+#ifdef POLY4_OPENCV_TS
+#include <opencv2/ts.hpp>
+#include <sstream>
+#ifndef GTEST_SKIP
+// ts's GoogleTest has no GTEST_SKIP; its test bodies report a cvtest::SkipTestException as skipped.
+// `GTEST_SKIP() << why;` throws one, with the message, at the end of the statement.
+namespace opencv_test {
+struct SkipWithMessage
+{
+    std::ostringstream why;
+    template <typename T>
+    SkipWithMessage& operator<<(const T& v)
+    {
+        why << v;
+        return *this;
+    }
+    ~SkipWithMessage() noexcept(false) { throw cvtest::SkipTestException(why.str()); }
+};
+}  // namespace opencv_test
+#define GTEST_SKIP() ::opencv_test::SkipWithMessage()
+#endif
+#else
 #include <gtest/gtest.h>
+#endif
 
 #include <opencv2/poly4.hpp>
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/core.hpp>
 
 #include <algorithm>

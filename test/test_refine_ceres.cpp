@@ -25,7 +25,7 @@ double rmsError(const NoisyScene& s, const vector<double>& dist, InputArray r, I
 {
     vector<Point2d> proj;
     projectPoints(s.obj, r, t, s.K, dist, proj);
-    return norm(proj, s.img, NORM_L2) / std::sqrt(2.0 * s.obj.size());
+    return cv::norm(proj, s.img, NORM_L2) / std::sqrt(2.0 * s.obj.size());
 }
 
 TEST(Poly4_RefineCeres, agrees_with_solvePnPRefineLM)
@@ -40,15 +40,15 @@ TEST(Poly4_RefineCeres, agrees_with_solvePnPRefineLM)
         for (const vector<double>& d : models)
         {
             const NoisyScene s(n, d, 0.7, 100 + n);
-            Mat r0 = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t0 = (Mat_<double>(3, 1) << 0.3, 0.0, 6.5);
+            Mat r0 = Mat(Vec3d(-0.25, 0.45, 0.15)), t0 = Mat(Vec3d(0.3, 0.0, 6.5));
             Mat rC = r0.clone(), tC = t0.clone(), rL = r0.clone(), tL = t0.clone();
             const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12);
             poly4::solvePnPRefineCeres(s.obj, s.img, s.K, d, rC, tC, crit);
             solvePnPRefineLM(s.obj, s.img, s.K, d, rL, tL, crit);
             const std::string what = format("n = %d, %d coefficients", n, int(d.size()));
             // the same least-squares minimum
-            EXPECT_LT(norm(rC, rL), 1e-6) << what;
-            EXPECT_LT(norm(tC, tL), 1e-6 * norm(tL)) << what;
+            EXPECT_LT(cv::norm(rC, rL), 1e-6) << what;
+            EXPECT_LT(cv::norm(tC, tL), 1e-6 * cv::norm(tL)) << what;
             EXPECT_LE(rmsError(s, d, rC, tC), rmsError(s, d, rL, tL) + 1e-9) << what;
             EXPECT_LT(rmsError(s, d, rC, tC), rmsError(s, d, r0, t0)) << what;
         }
@@ -57,13 +57,13 @@ TEST(Poly4_RefineCeres, agrees_with_solvePnPRefineLM)
 TEST(Poly4_RefineCeres, keeps_the_callers_layout_and_depth)
 {
     const NoisyScene s(8, {}, 0.5, 1);
-    Mat r = (Mat_<float>(1, 3) << -0.25f, 0.45f, 0.15f), t = (Mat_<float>(1, 3) << 0.3f, 0.f, 6.5f);
+    Mat r = Mat(Matx13f(-0.25f, 0.45f, 0.15f)), t = Mat(Matx13f(0.3f, 0.f, 6.5f));
     const float* rData = r.ptr<float>();
     poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t);
     EXPECT_EQ(r.type(), CV_32FC1);
     EXPECT_EQ(r.size(), Size(3, 1));
     EXPECT_EQ(r.ptr<float>(), rData) << "refined in place";
-    EXPECT_LT(norm(Vec3d(r.at<float>(0), r.at<float>(1), r.at<float>(2)) - s.rvec), 0.02);
+    EXPECT_LT(cv::norm(Vec3d(r.at<float>(0), r.at<float>(1), r.at<float>(2)) - s.rvec), 0.02);
 }
 
 TEST(Poly4_RefineCeres, robust_losses_resist_outliers)
@@ -74,10 +74,10 @@ TEST(Poly4_RefineCeres, robust_losses_resist_outliers)
     double errTrivial = 0;
     for (int loss : {poly4::REFINE_LOSS_TRIVIAL, poly4::REFINE_LOSS_HUBER, poly4::REFINE_LOSS_CAUCHY})
     {
-        Mat r = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t = (Mat_<double>(3, 1) << 0.3, 0.0, 6.5);
+        Mat r = Mat(Vec3d(-0.25, 0.45, 0.15)), t = Mat(Vec3d(0.3, 0.0, 6.5));
         poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
                                    TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-10), loss, 2.0);
-        const double err = norm(r, Mat(s.rvec)) + norm(t, Mat(s.tvec)) / norm(s.tvec);
+        const double err = cv::norm(r, Mat(s.rvec)) + cv::norm(t, Mat(s.tvec)) / cv::norm(s.tvec);
         if (loss == poly4::REFINE_LOSS_TRIVIAL)
             errTrivial = err;
         else
@@ -113,7 +113,7 @@ TEST(Poly4_RefineCeres, results_do_not_depend_on_earlier_calls_or_other_threads)
     // scenes 0 and 4 are the same problem, solved before and after other sizes
     vector<Mat> first;
     solveAll(first);
-    EXPECT_EQ(norm(first[0], first[4], NORM_INF), 0);
+    EXPECT_EQ(cv::norm(first[0], first[4], NORM_INF), 0);
     vector<Mat> perThread[4];
     std::vector<std::thread> threads;
     for (int k = 0; k < 4; k++)
@@ -124,7 +124,7 @@ TEST(Poly4_RefineCeres, results_do_not_depend_on_earlier_calls_or_other_threads)
     {
         ASSERT_EQ(perThread[k].size(), first.size());
         for (size_t i = 0; i < first.size(); i++)
-            EXPECT_EQ(norm(first[i], perThread[k][i], NORM_INF), 0) << "thread " << k << ", scene " << i;
+            EXPECT_EQ(cv::norm(first[i], perThread[k][i], NORM_INF), 0) << "thread " << k << ", scene " << i;
     }
 }
 
@@ -153,7 +153,7 @@ TEST(Poly4_RefineCeres, baseline_and_avx2_builds_reach_the_same_minimum)
                 out[build][0] = r;
                 out[build][1] = t;
             }
-            const double dr = norm(out[0][0], out[1][0], NORM_INF), dt = norm(out[0][1], out[1][1], NORM_INF) / norm(s.tvec);
+            const double dr = cv::norm(out[0][0], out[1][0], NORM_INF), dt = cv::norm(out[0][1], out[1][1], NORM_INF) / cv::norm(s.tvec);
             worst = std::max(worst, std::max(dr, dt));
             EXPECT_LT(dr, 1e-9) << "n = " << n << ", distortion " << d.size();
             EXPECT_LT(dt, 1e-9) << "n = " << n << ", distortion " << d.size();
@@ -194,7 +194,7 @@ TEST(Poly4_RefineCeres, int_max_iterations_still_refine)
 {
     const vector<double> noDist;
     const NoisyScene s(10, noDist, 0.5, 31);
-    Mat r = (Mat_<double>(3, 1) << -0.25, 0.45, 0.15), t = (Mat_<double>(3, 1) << 0.25, 0.05, 7.3);
+    Mat r = Mat(Vec3d(-0.25, 0.45, 0.15)), t = Mat(Vec3d(0.25, 0.05, 7.3));
     const double before = rmsError(s, noDist, r, t);
     poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t,
                                TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, INT_MAX, 1e-12));
@@ -213,8 +213,8 @@ TEST(Poly4_RefineCeres, one_by_one_three_channel_poses_are_written_back)
     poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r2, tv);
     const Vec3d rv = r.at<Vec3d>(0), tvec = t.at<Vec3d>(0);
     EXPECT_LT(rmsError(s, noDist, rv, tvec), 0.1 * before);
-    EXPECT_LT(norm(Vec3d(tv[0]) - tvec), 1e-9);  // the vector<Point3d> layout too
-    EXPECT_LT(norm(r2.at<Vec3d>(0) - rv), 1e-9);
+    EXPECT_LT(cv::norm(Vec3d(tv[0]) - tvec), 1e-9);  // the vector<Point3d> layout too
+    EXPECT_LT(cv::norm(r2.at<Vec3d>(0) - rv), 1e-9);
 }
 
 // Every pair of the layouts a pose may have (test/fuzz/pose_layouts.hpp: Mat 3x1, 1x3, 1x1 three-channel,
@@ -258,12 +258,12 @@ TEST(Poly4_RefineCeres, overflowing_rotation_leaves_the_pose_unchanged)
 {
     const vector<double> noDist;
     const NoisyScene s(10, noDist, 0.5, 33);
-    Mat r = (Mat_<double>(3, 1) << 1e155, 0, 0), t = (Mat_<double>(3, 1) << 0.2, 0.1, 7);
+    Mat r = Mat(Vec3d(1e155, 0, 0)), t = Mat(Vec3d(0.2, 0.1, 7));
     const Mat r0 = r.clone(), t0 = t.clone();
     poly4::solvePnPRefineCeres(s.obj, s.img, s.K, noArray(), r, t);
     EXPECT_TRUE(checkRange(r) && checkRange(t));
-    EXPECT_EQ(norm(r, r0, NORM_INF), 0);
-    EXPECT_EQ(norm(t, t0, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(r, r0, NORM_INF), 0);
+    EXPECT_EQ(cv::norm(t, t0, NORM_INF), 0);
 }
 
 }}  // namespace opencv_test

@@ -60,7 +60,7 @@ ProtocolResult runProtocol(int kind, bool distortion, int flag, int cases, doubl
             transErr.push_back(DBL_MAX);
             continue;
         }
-        const double dr = norm(rvec, rvecTrue, NORM_L2), dt = norm(tvec, tvecTrue, NORM_L2);
+        const double dr = cv::norm(rvec, rvecTrue, NORM_L2), dt = cv::norm(tvec, tvecTrue, NORM_L2);
         rotErr.push_back(dr);
         transErr.push_back(dt);
         res.passed += (dr < eps && dt < eps) ? 1 : 0;

@@ -24,8 +24,8 @@ void expectPose(InputArray rvec, InputArray tvec, const Scene& s, double tol, co
     Mat r, t;
     rvec.getMat().convertTo(r, CV_64F);
     tvec.getMat().convertTo(t, CV_64F);
-    EXPECT_LT(norm(r.reshape(1, 3), Mat(s.rvec)), tol) << what;
-    EXPECT_LT(norm(t.reshape(1, 3), Mat(s.tvec)), tol) << what;
+    EXPECT_LT(cv::norm(r.reshape(1, 3), Mat(s.rvec)), tol) << what;
+    EXPECT_LT(cv::norm(t.reshape(1, 3), Mat(s.tvec)), tol) << what;
 }
 
 TEST(Poly4_SolvePnP, input_type)
@@ -104,7 +104,7 @@ TEST(Poly4_SolvePnP, rotation_vector_at_every_angle)
 {
     const std::vector<Point3d> obj = {{-0.5, -0.4, 0.1}, {0.6, -0.3, -0.2}, {0.1, 0.7, 0.3}, {-0.2, 0.1, -0.6}};
     const Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
-    const Vec3d axis = Vec3d(0.3, -0.8, 0.5) * (1 / norm(Vec3d(0.3, -0.8, 0.5)));
+    const Vec3d axis = Vec3d(0.3, -0.8, 0.5) * (1 / cv::norm(Vec3d(0.3, -0.8, 0.5)));
     for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.58, 2.5867, 2.5869, 2.6, 3.0, CV_PI - 1e-4})
     {
         const Vec3d rTrue = axis * angle, tTrue(0.1, -0.2, 6);
@@ -112,8 +112,8 @@ TEST(Poly4_SolvePnP, rotation_vector_at_every_angle)
         projectPoints(obj, rTrue, tTrue, K, noArray(), img);
         Vec3d r, t;
         ASSERT_TRUE(poly4::solvePnP(obj, img, K, noArray(), r, t, false, poly4::SOLVEPNP_POLY4)) << angle;
-        EXPECT_LT(norm(r - rTrue), 1e-9) << "angle " << angle << ": " << r;
-        EXPECT_LT(norm(t - tTrue), 1e-9) << "angle " << angle;
+        EXPECT_LT(cv::norm(r - rTrue), 1e-9) << "angle " << angle << ": " << r;
+        EXPECT_LT(cv::norm(t - tTrue), 1e-9) << "angle " << angle;
     }
 }
 
@@ -132,8 +132,8 @@ TEST(Poly4_SolvePnP, preallocated_outputs_as_cv_solvePnP)
         EXPECT_EQ(_InputArray(tA).getMat().size(), _InputArray(tP).getMat().size()) << what;
         if (a.depth() == CV_32S)  // rounded: the same integers as OpenCV's
         {
-            EXPECT_EQ(norm(a, p, NORM_INF), 0) << what;
-            EXPECT_EQ(norm(_InputArray(tA).getMat(), _InputArray(tP).getMat(), NORM_INF), 0) << what;
+            EXPECT_EQ(cv::norm(a, p, NORM_INF), 0) << what;
+            EXPECT_EQ(cv::norm(_InputArray(tA).getMat(), _InputArray(tP).getMat(), NORM_INF), 0) << what;
             return;
         }
         Mat r, t;
@@ -175,7 +175,7 @@ TEST(Poly4_SolvePnPGeneric, outputs_and_errors)
     // the RMS is the one cv::solvePnPGeneric reports
     vector<Point2d> proj;
     projectPoints(s.obj, rvecs[0], tvecs[0], s.K, noArray(), proj);
-    EXPECT_NEAR(err.at<double>(0), norm(proj, s.img, NORM_L2) / std::sqrt(8.0), 1e-9);
+    EXPECT_NEAR(err.at<double>(0), cv::norm(proj, s.img, NORM_L2) / std::sqrt(8.0), 1e-9);
     // fixed-type vector<Vec3f> outputs and float errors
     vector<Vec3f> rv3, tv3;
     vector<float> errf;
@@ -183,7 +183,7 @@ TEST(Poly4_SolvePnPGeneric, outputs_and_errors)
                                          noArray(), noArray(), errf);
     ASSERT_EQ(m, n);
     ASSERT_EQ(rv3.size(), size_t(n));
-    EXPECT_LT(norm(Vec3d(rv3[0]) - s.rvec), 1e-5);
+    EXPECT_LT(cv::norm(Vec3d(rv3[0]) - s.rvec), 1e-5);
     EXPECT_EQ(errf.size(), size_t(n));
 }
 
@@ -215,11 +215,11 @@ TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
                                        TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-12));
             vector<Point2d> proj;
             projectPoints(obj, rI[i], tI[i], K, noArray(), proj);
-            const double rms = norm(proj, img, NORM_L2) / std::sqrt(8.0);
+            const double rms = cv::norm(proj, img, NORM_L2) / std::sqrt(8.0);
             // (the refinement stops once a step lowers the squared error by less than 1e-6 of it: the
             // best RMS may sit up to about that fraction above its minimum's)
             EXPECT_LE(err[0], rms * (1 + 1e-6)) << "POLY4's best is the best minimum";
-            const bool distinct = minima.empty() || norm(rI[i], minima[0]) > 1e-4;
+            const bool distinct = minima.empty() || cv::norm(rI[i], minima[0]) > 1e-4;
             if (distinct && rms <= 2 * err[0] + 0.8)  // the keep rule: 2 x best + 0.1% of f
                 minima.push_back(rI[i]);
         }
@@ -229,7 +229,7 @@ TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
         {
             double closest = DBL_MAX;
             for (const Mat& r : rvecs)
-                closest = std::min(closest, norm(r, m));
+                closest = std::min(closest, cv::norm(r, m));
             // head-on the cost is flat along the tilt: minima agree to ~1e-4 rad, not to 1e-9
             all = all && closest < 1e-3;
         }
@@ -293,10 +293,10 @@ TEST(Poly4_SolvePnPGeneric, planar_targets_in_any_plane)
                 // (each refinement stops once a step lowers the squared error by less than 1e-6 of it:
                 // the two runs, from starts apart by rounding, stop up to ~1e-4 apart along a flat
                 // direction, at errors equal to ~1e-7)
-                EXPECT_LT(norm(Rm - Rf * Q.t(), NORM_INF), 1e-3) << n << " points, case " << c << ", solution " << k;
-                EXPECT_LT(norm(Vec3d(tm[k]) - tExpected), 1e-3 * norm(tExpected)) << n << " points, case " << c;
+                EXPECT_LT(cv::norm(Rm - Rf * Q.t(), NORM_INF), 1e-3) << n << " points, case " << c << ", solution " << k;
+                EXPECT_LT(cv::norm(Vec3d(tm[k]) - tExpected), 1e-3 * cv::norm(tExpected)) << n << " points, case " << c;
                 EXPECT_NEAR(em[k], ef[k], 1e-6 * ef[k]) << n << " points, case " << c << ", solution " << k;
-                worstRotation = std::max(worstRotation, norm(Rm - Rf * Q.t(), NORM_INF));
+                worstRotation = std::max(worstRotation, cv::norm(Rm - Rf * Q.t(), NORM_INF));
                 worstError = std::max(worstError, std::abs(em[k] - ef[k]) / ef[k]);
             }
         }
@@ -308,7 +308,7 @@ TEST(Poly4_SolvePnPGeneric, planar_targets_in_any_plane)
 TEST(Poly4_SolvePnP, use_extrinsic_guess_refines_from_the_guess)
 {
     Scene s(6);
-    Mat rvec = (Mat_<double>(3, 1) << 0.25, -0.25, 0.12), tvec = (Mat_<double>(3, 1) << 0.12, -0.18, 5.9);
+    Mat rvec = Mat(Vec3d(0.25, -0.25, 0.12)), tvec = Mat(Vec3d(0.12, -0.18, 5.9));
     ASSERT_TRUE(poly4::solvePnP(s.obj, s.img, s.K, noArray(), rvec, tvec, true, poly4::SOLVEPNP_POLY4));
     expectPose(rvec, tvec, s, 1e-8, "from a guess");
 }
@@ -324,8 +324,8 @@ TEST(Poly4_SolvePnP, other_flags_are_opencvs)
         const bool a = cv::solvePnP(s.obj, s.img, s.K, noArray(), r1, t1, false, flag);
         const bool b = poly4::solvePnP(s.obj, s.img, s.K, noArray(), r2, t2, false, flag);
         EXPECT_EQ(a, b);
-        EXPECT_EQ(norm(r1, r2, NORM_INF), 0) << flag;
-        EXPECT_EQ(norm(t1, t2, NORM_INF), 0) << flag;
+        EXPECT_EQ(cv::norm(r1, r2, NORM_INF), 0) << flag;
+        EXPECT_EQ(cv::norm(t1, t2, NORM_INF), 0) << flag;
     }
     // and so are their errors
     expectCvError([&] { Mat r, t; poly4::solvePnP(s.obj, s.img, s.K, noArray(), r, t, false, 999); }, "flags");

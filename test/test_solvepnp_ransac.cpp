@@ -41,7 +41,7 @@ RansacProtocolResult runRansacProtocol(int kind, bool distortion, int flag, int 
         if (!poly4::solvePnPRansac(points, projected, pc.K, pc.dist, rvec, tvec, false, n, 0.5f, 0.99, inliers, flag))
             continue;
         const bool allInliers = static_cast<int>(inliers.size()) + outliers >= n;
-        res.passed += allInliers && norm(rvec, pc.rvecTrue, NORM_L2) < 1e-2 && norm(tvec, pc.tvecTrue, NORM_L2) < 1e-2;
+        res.passed += allInliers && cv::norm(rvec, pc.rvecTrue, NORM_L2) < 1e-2 && cv::norm(tvec, pc.tvecTrue, NORM_L2) < 1e-2;
     }
     return res;
 }
@@ -268,7 +268,7 @@ TEST(Poly4_SolvePnPRansac, outputs_follow_opencv)
     projectPoints(p.obj, rvec, tvec, p.K, noArray(), reproj);
     int below = 0;
     for (size_t i = 0; i < reproj.size(); i++)
-        below += norm(reproj[i] - p.img[i]) < 3;
+        below += cv::norm(reproj[i] - p.img[i]) < 3;
     EXPECT_EQ(below, inliers.rows);
     // preallocated float outputs keep their type; vector<int> inliers
     Mat rf(3, 1, CV_32F), tf(3, 1, CV_32F);
@@ -289,8 +289,8 @@ TEST(Poly4_SolvePnPRansac, other_flags_and_usac_reach_opencv)
         theRNG().state = 42;
         const bool b = cv::solvePnPRansac(p.obj, p.img, p.K, noArray(), r2, t2, false, 100, 3, 0.99, i2, flag);
         EXPECT_EQ(a, b);
-        EXPECT_EQ(norm(r1, r2), 0);
-        EXPECT_EQ(norm(t1, t2), 0);
+        EXPECT_EQ(cv::norm(r1, r2), 0);
+        EXPECT_EQ(cv::norm(t1, t2), 0);
     }
     UsacParams usac;
     usac.threshold = 3;
@@ -298,7 +298,7 @@ TEST(Poly4_SolvePnPRansac, other_flags_and_usac_reach_opencv)
     const bool a = poly4::solvePnPRansac(p.obj, p.img, K1, noArray(), r1, t1, i1, usac);
     const bool b = cv::solvePnPRansac(p.obj, p.img, K2, noArray(), r2, t2, i2, usac);
     EXPECT_EQ(a, b);
-    EXPECT_EQ(norm(r1, r2), 0);
+    EXPECT_EQ(cv::norm(r1, r2), 0);
 }
 
 TEST(Poly4_SolvePnPRansac, extrinsic_guess_is_a_hypothesis)

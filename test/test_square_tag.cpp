@@ -46,7 +46,7 @@ double angleDeg(const Vec3d& a, const Vec3d& b)
     Rodrigues(b, Rb);
     Vec3d d;
     Rodrigues(Ra.t() * Rb, d);
-    return norm(d) * 180 / CV_PI;
+    return cv::norm(d) * 180 / CV_PI;
 }
 
 TEST(Poly4_SquareTag, refines_a_rendered_tag_from_a_perturbed_pose)
@@ -65,7 +65,7 @@ TEST(Poly4_SquareTag, refines_a_rendered_tag_from_a_perturbed_pose)
         ASSERT_TRUE(poly4::refineSquareTagPose(image, size, 8, K, noArray(), r, t)) << "trial " << trial;
         refined++;
         EXPECT_LT(angleDeg(r, rvec), 0.1) << "trial " << trial;
-        EXPECT_LT(norm(t - tvec) / norm(tvec), 5e-4) << "trial " << trial;
+        EXPECT_LT(cv::norm(t - tvec) / cv::norm(tvec), 5e-4) << "trial " << trial;
     }
     EXPECT_EQ(refined, 20);
 }

@@ -1,6 +1,8 @@
-# The poly4 module: the library target opencv_poly4 (kept self-contained so that it can later be
-# built as an OPENCV_EXTRA_MODULES_PATH module). src/ is laid out in the order the data flows:
-# api -> estimator -> dispatch -> batch -> solvers -> refine -> geometry -> core (doc/design.md).
+# The poly4 module, built two ways from this one file: standalone (the library target opencv_poly4,
+# against an installed OpenCV 4 or 5), or inside OpenCV's own CMake as an opencv_contrib module
+# (-DOPENCV_EXTRA_MODULES_PATH=<this repository>/modules, cmake/inside_opencv.cmake). src/ is laid out
+# in the order the data flows: api -> estimator -> dispatch -> batch -> solvers -> refine -> geometry
+# -> core (doc/design.md).
 set(POLY4_SOURCES
   src/api/solvepnp.cpp
   src/api/output_arrays.cpp
@@ -80,6 +82,12 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   list(APPEND POLY4_SOURCES src/batch/kernels_simd128.cpp)
   set(POLY4_SIMD_DEFINITIONS POLY4_HAVE_SIMD128)
 endif()
+
+if(COMMAND ocv_add_module)
+  include(${CMAKE_CURRENT_LIST_DIR}/cmake/inside_opencv.cmake)
+  return()
+endif()
+
 # compiled once, linked into the shared library and (statically) into the Python extension
 add_library(opencv_poly4_objects OBJECT ${POLY4_SOURCES})
 target_compile_definitions(opencv_poly4_objects PRIVATE ${POLY4_SIMD_DEFINITIONS} CVAPI_EXPORTS)  # CVAPI_EXPORTS: CV_EXPORTS means "visible"
@@ -87,7 +95,7 @@ target_include_directories(opencv_poly4_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(opencv_poly4_objects PRIVATE src)
-target_link_libraries(opencv_poly4_objects PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres Eigen3::Eigen)
+target_link_libraries(opencv_poly4_objects PUBLIC ${POLY4_OPENCV_MODULES} PRIVATE Ceres::ceres Eigen3::Eigen)
 target_compile_options(opencv_poly4_objects PRIVATE -Wall -Wextra)
 set_target_properties(opencv_poly4_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -96,7 +104,7 @@ add_library(opencv_poly4 SHARED $<TARGET_OBJECTS:opencv_poly4_objects>)
 target_include_directories(opencv_poly4 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(opencv_poly4 PUBLIC opencv_core opencv_calib3d PRIVATE Ceres::ceres)
+target_link_libraries(opencv_poly4 PUBLIC ${POLY4_OPENCV_MODULES} PRIVATE Ceres::ceres)
 set_target_properties(opencv_poly4 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME opencv_poly4)
 # the name find_package(opencv_poly4) gives, for projects that add this tree with add_subdirectory too

@@ -15,7 +15,7 @@
 //    measures, the median over all sets of the same relative error shows the typical set.
 //
 //   poly4_gao_tang_experiments [trials=100]
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/poly4.hpp>
 
 #include <cstdio>

@@ -7,7 +7,7 @@
 // error of a pose is max(max |R - R_true|, |t - t_true| / |t_true|); "found" means below 1e-6.
 //
 //   poly4_p3p_study [scenes=100000]
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/poly4.hpp>
 
 #include "random_quads.hpp"

@@ -1,6 +1,6 @@
 #include "fuzz_input.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 
 namespace poly4_fuzz {
 

@@ -9,7 +9,7 @@
 #include "fuzz_input.hpp"
 #include "pose_layouts.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 #include <opencv2/poly4.hpp>
 #include <opencv2/poly4/batch.hpp>
 

@@ -4,7 +4,7 @@
 #include "opencv2/poly4.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/calib3d.hpp>
+#include "opencv2/poly4/pose_module.hpp"
 
 #include <algorithm>
 #include <cfloat>

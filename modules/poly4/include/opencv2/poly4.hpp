@@ -2,7 +2,7 @@
 #define OPENCV_POLY4_HPP
 
 #include <opencv2/core.hpp>
-#include <opencv2/calib3d.hpp>
+#include "opencv2/poly4/pose_module.hpp"
 
 #include "opencv2/poly4/lehavi_osserman.hpp"
 #include "opencv2/poly4/gao_tang.hpp"
@@ -188,9 +188,23 @@ CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints
 
 /** @brief The SOLVEPNP_POLY4 RANSAC with all of its parameters, and (optionally) what it did.
 Deterministic for a given params.randomSeed; safe to call from several threads at once. */
+#ifndef OPENCV_BINDINGS_PARSER
+CV_EXPORTS bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                               InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec,
+                               OutputArray inliers, const RansacParams& params, RansacStats* stats = nullptr);
+#else
+// (what OpenCV's binding generator sees of the same call: it wraps no pointer argument)
 CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
                                  InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec,
-                                 OutputArray inliers, const RansacParams& params, CV_OUT RansacStats* stats = nullptr);
+                                 OutputArray inliers, const RansacParams& params);
+#endif
+
+//! The same, with what it did in stats (cv2.poly4.solvePnPRansacStats in OpenCV's Python bindings).
+CV_EXPORTS_AS(solvePnPRansacStats) bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints,
+                                                       InputArray cameraMatrix, InputArray distCoeffs,
+                                                       InputOutputArray rvec, InputOutputArray tvec,
+                                                       OutputArray inliers, const RansacParams& params,
+                                                       CV_OUT RansacStats& stats);
 
 /** @brief Levenberg-Marquardt refinement of a pose in Ceres, on the pixel reprojection error with
 OpenCV's distortion model; the counterpart of cv::solvePnPRefineLM.

@@ -12,7 +12,7 @@ std::string describe(const Mat& m)
     return format("%dx%d %s", m.rows, m.cols, typeToString(m.type()).c_str());
 }
 
-[[noreturn]] void fail(int code, const char* func, const std::string& what)
+[[noreturn]] void fail(Error::Code code, const char* func, const std::string& what)
 {
     error(code, std::string(func) + ": " + what, func, __FILE__, __LINE__);
 }

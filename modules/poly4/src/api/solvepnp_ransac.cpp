@@ -75,7 +75,8 @@ bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray camer
     detail::writeVector3(rvec, pose);
     detail::writeVector3(tvec, pose + 3);
     if (inliers.needed())
-        Mat(outcome.inliers, false).copyTo(inliers);
+        // N x 1, as cv::solvePnPRansac writes it (OpenCV 5 makes a Mat of a std::vector a row: not that)
+        Mat(static_cast<int>(outcome.inliers.size()), 1, CV_32S, outcome.inliers.data()).copyTo(inliers);
     return true;
 }
 
@@ -110,6 +111,13 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
 {
     return runRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, params.useExtrinsicGuess,
                      inliers, params, stats);
+}
+
+bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                    InputOutputArray rvec, InputOutputArray tvec, OutputArray inliers, const RansacParams& params,
+                    RansacStats& stats)
+{
+    return solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, inliers, params, &stats);
 }
 
 }}  // namespace cv::poly4

@@ -5,6 +5,8 @@ namespace cv { namespace poly4 { namespace e3q3 { namespace detail {
 
 namespace {
 
+const int kHalvings = 6;  // a Newton step is halved at most this often before the polish gives up
+
 void monomials(const double s[3], double m[10])
 {
     const double x = s[0], y = s[1], z = s[2];
@@ -70,8 +72,17 @@ void newtonPolish(const Quadrics& q, double s[3], int steps)
         if (!(std::abs(determinant(J)) > 0))
             return;
         const Vec3d step = J.inv(DECOMP_LU) * f;  // (Matx33d::inv is Cramer's rule, no allocation)
-        const double next[3] = {x - step[0], y - step[1], z - step[2]};
-        const double after = sumOfSquares(q, next);
+        // the full step, or (where it overshoots: a start a few 1e-3 off that a nearly degenerate form's
+        // second pass gives) the first of its halves that lowers the residual
+        double next[3], after = HUGE_VAL;
+        for (int halving = 0; halving <= kHalvings && !(after < now); halving++)
+        {
+            const double h = std::ldexp(1.0, -halving);
+            next[0] = x - h * step[0];
+            next[1] = y - h * step[1];
+            next[2] = z - h * step[2];
+            after = sumOfSquares(q, next);
+        }
         if (!(after < now))
             return;
         std::copy(next, next + 3, s);

@@ -1,0 +1,31 @@
+# opencv_test_poly4 inside OpenCV's CMake: the repository's GoogleTest suite (test/, its list in
+# test/sources.cmake) built on OpenCV's ts, which bundles GoogleTest, with CV_TEST_MAIN. The sources
+# stay where the project keeps them; ocv_add_accuracy_tests would look for modules/poly4/test.
+# Built under the same conditions as OpenCV's own test targets: BUILD_TESTS, and poly4 in
+# OPENCV_BUILD_TEST_MODULES_LIST when that is set.
+get_filename_component(POLY4_TEST_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../test" ABSOLUTE)
+set(POLY4_TEST_WANTED OFF)
+if(BUILD_TESTS AND EXISTS "${POLY4_TEST_DIR}/sources.cmake")
+  if(NOT DEFINED OPENCV_BUILD_TEST_MODULES_LIST OR OPENCV_BUILD_TEST_MODULES_LIST STREQUAL "all"
+     OR ";${OPENCV_BUILD_TEST_MODULES_LIST};" MATCHES ";poly4;")
+    set(POLY4_TEST_WANTED ON)
+  endif()
+endif()
+
+if(POLY4_TEST_WANTED)
+  set(POLY4_TEST_DEPS opencv_ts opencv_poly4 opencv_imgcodecs opencv_videoio ${OPENCV_MODULE_opencv_ts_DEPS})
+  ocv_check_dependencies(${POLY4_TEST_DEPS})
+  if(OCV_DEPENDENCIES_FOUND)
+    include(${POLY4_TEST_DIR}/sources.cmake)
+    list(TRANSFORM POLY4_TEST_SOURCES PREPEND "${POLY4_TEST_DIR}/")
+    ocv_add_executable(opencv_test_poly4 ${POLY4_TEST_SOURCES})
+    ocv_target_include_modules(opencv_test_poly4 ${POLY4_TEST_DEPS} ${OPENCV_MODULE_opencv_poly4_DEPS})
+    ocv_target_link_libraries(opencv_test_poly4 LINK_PRIVATE ${POLY4_TEST_DEPS} ${OPENCV_MODULE_opencv_poly4_DEPS}
+                              ${OPENCV_LINKER_LIBS})
+    target_include_directories(opencv_test_poly4 PRIVATE "${POLY4_TEST_DIR}")
+    target_compile_definitions(opencv_test_poly4 PRIVATE POLY4_OPENCV_TS)
+    set_target_properties(opencv_test_poly4 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+      FOLDER "tests accuracy" RUNTIME_OUTPUT_DIRECTORY "${EXECUTABLE_OUTPUT_PATH}")
+    ocv_add_test_from_target(opencv_test_poly4 "Accuracy" opencv_test_poly4)
+  endif()
+endif()
