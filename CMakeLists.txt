@@ -28,6 +28,11 @@ else()
   set(POLY4_POSE_MODULE geometry)
 endif()
 find_package(OpenCV REQUIRED COMPONENTS core ${POLY4_POSE_MODULE})
+if(TARGET opencv_poly4)
+  message(FATAL_ERROR "The OpenCV found (${OpenCV_DIR}) was built with poly4 inside, as an opencv_contrib "
+          "module: use that one (find_package(OpenCV COMPONENTS poly4), target opencv_poly4), or point "
+          "OpenCV_DIR at an OpenCV built without it.")
+endif()
 set(POLY4_OPENCV_MODULES opencv_core opencv_${POLY4_POSE_MODULE})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2 REQUIRED)

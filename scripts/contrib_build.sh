@@ -58,7 +58,7 @@ cmake -S source -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DWITH_IPP=OFF -DWITH_OPENCL=OFF -DWITH_ITT=OFF -DWITH_LAPACK=OFF -DWITH_PROTOBUF=OFF -DWITH_ADE=OFF \
   -DWITH_FFMPEG=OFF -DWITH_GSTREAMER=OFF -DWITH_V4L=OFF -DWITH_GTK=OFF -DWITH_QT=OFF \
   -DWITH_JPEG=OFF -DWITH_PNG=OFF -DWITH_TIFF=OFF -DWITH_WEBP=OFF -DWITH_OPENJPEG=OFF -DWITH_JASPER=OFF \
-  -DWITH_OPENEXR=OFF -DWITH_AVIF=OFF -DWITH_SPNG=OFF -DWITH_FREETYPE=OFF \
+  -DWITH_OPENEXR=OFF -DWITH_AVIF=OFF -DWITH_SPNG=OFF -DWITH_FREETYPE=OFF -DWITH_HARFBUZZ=OFF \
   -DPYTHON3_EXECUTABLE=/usr/bin/python3 > configure.log 2>&1 || { tail -40 configure.log; exit 1; }
 grep -q "To be built:.*poly4" configure.log || { grep -n "poly4\|To be built" configure.log; echo "$0: poly4 is not among the modules to build" >&2; exit 1; }
 t_configure=$(now)

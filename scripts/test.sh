@@ -16,3 +16,6 @@ fi
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 # the GoogleTest suite (every batch path this CPU runs) and the fuzz target under ASan and UBSan
 bash scripts/sanitize.sh
+# poly4 as an opencv_contrib module inside OpenCV 5.1's own build: opencv_test_poly4 on ts, and
+# cv2.poly4 against the package installed above (about 20 minutes, most of them OpenCV's own build)
+bash scripts/contrib_build.sh 5.1

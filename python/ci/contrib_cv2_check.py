@@ -39,93 +39,127 @@ def close(a, b):
     return a.shape == b.shape and bool(np.all(np.abs(a - b) <= TOLERANCE * np.maximum(1.0, np.abs(b))))
 
 
-def compare(what, ours, theirs, failures):
-    if isinstance(ours, (tuple, list)):
-        same = len(ours) == len(theirs) and all(close(o, t) for o, t in zip(ours, theirs))
-    else:
-        same = close(ours, theirs)
-    if not same:
-        failures.append("%s:\n  cv2.poly4 %r\n  poly4     %r" % (what, theirs, ours))
-    return same
+FLAGS = {"POLY4": poly4.SOLVEPNP_POLY4, "GAO_TANG": poly4.SOLVEPNP_GAO_TANG, "P3P_E3Q3": poly4.SOLVEPNP_P3P_E3Q3}
+RANSAC_FIELDS = ("iterations", "seedsDrawn", "seedsRejected", "seedsUnited", "poses", "posesScored", "inliers")
+
+
+class Comparison:
+    """every call made in both packages; `solved` counts the calls where both returned a pose, so that a
+    check that compares nothing fails"""
+
+    def __init__(self):
+        self.contrib = cv2.poly4
+        self.failures = []
+        self.calls = 0
+        self.solved = {}
+
+    def same(self, what, ours, theirs):
+        if isinstance(ours, (tuple, list)):
+            ok = len(ours) == len(theirs) and all(close(o, t) for o, t in zip(ours, theirs))
+        else:
+            ok = close(ours, theirs)
+        if not ok:
+            self.failures.append("%s:\n  cv2.poly4 %r\n  poly4     %r" % (what, theirs, ours))
+        return ok
+
+    def count(self, function, solved=True):
+        self.calls += 1
+        self.solved[function] = self.solved.get(function, 0) + bool(solved)
+
+    def constants(self):
+        for name, flag in FLAGS.items():
+            self.same("constant SOLVEPNP_" + name, getattr(self.contrib, "SOLVEPNP_" + name), flag)
+
+    def solve_pnp(self, scene, name, flag):
+        what = "solvePnP %s, %s" % (name, scene[0])
+        ours = poly4.solvePnP(*scene[1:], flags=flag)
+        theirs = self.contrib.solvePnP(*scene[1:], flags=flag)
+        self.same(what + ": success", float(ours[0]), float(theirs[0]))
+        both = bool(ours[0] and theirs[0])
+        if both:
+            self.same(what + ": rvec, tvec", ours[1:], theirs[1:])
+        self.count("solvePnP " + name, both)
+
+    def solve_pnp_generic(self, scene, name, flag):
+        what = "solvePnPGeneric %s, %s" % (name, scene[0])
+        ours = poly4.solvePnPGeneric(*scene[1:], flags=flag)
+        theirs = self.contrib.solvePnPGeneric(*scene[1:], flags=flag)
+        if self.same(what + ": count", ours[0], theirs[0]):
+            for k in range(ours[0]):
+                self.same(what + ": pose %d" % k, (ours[1][k], ours[2][k]), (theirs[1][k], theirs[2][k]))
+            self.same(what + ": errors", ours[3], theirs[3])
+        self.count("solvePnPGeneric " + name, ours[0] > 0 and ours[0] == theirs[0])
+
+    def ransac(self, scene):
+        what = "solvePnPRansac POLY4, " + scene[0]
+        ours = poly4.solvePnPRansac(*scene[1:], flags=poly4.SOLVEPNP_POLY4)
+        theirs = self.contrib.solvePnPRansac(*scene[1:], flags=poly4.SOLVEPNP_POLY4)
+        self.same(what + ": success", float(ours[0]), float(theirs[0]))
+        both = bool(ours[0] and theirs[0])
+        if both:
+            self.same(what + ": rvec, tvec, inliers", ours[1:], theirs[1:])
+        self.count("solvePnPRansac", both)
+
+    def ransac_stats(self, scene):
+        """the RansacParams overload and its statistics (solvePnPRansacStats in both packages)"""
+        what = "solvePnPRansacStats, " + scene[0]
+        ours = poly4.solvePnPRansacStats(*scene[1:], poly4.RansacParams(threshold=3.0, seedsPerFamily=4))
+        params = self.contrib.RansacParams()
+        params.threshold, params.seedsPerFamily = 3.0, 4
+        theirs = self.contrib.solvePnPRansacStats(*scene[1:], None, None, params)
+        self.same(what + ": success", float(ours[0]), float(theirs[0]))
+        both = bool(ours[0] and theirs[0])
+        if both:
+            self.same(what + ": rvec, tvec, inliers", ours[1:4], theirs[1:4])
+            self.same(what + ": statistics", [getattr(ours[4], f) for f in RANSAC_FIELDS],
+                      [getattr(theirs[4], f) for f in RANSAC_FIELDS])
+        self.count("solvePnPRansacStats", both)
+
+    def p3p(self, scene):
+        name, obj, img, K, dist = scene
+        ours = poly4.solveP3P(obj[:3], img[:3], K, dist, flags=poly4.SOLVEPNP_P3P_E3Q3)
+        theirs = self.contrib.solveP3P(obj[:3], img[:3], K, dist, flags=poly4.SOLVEPNP_P3P_E3Q3)
+        if self.same("solveP3P, %s: count" % name, ours[0], theirs[0]):
+            self.same("solveP3P, %s: poses" % name, list(ours[1]) + list(ours[2]), list(theirs[1]) + list(theirs[2]))
+        self.count("solveP3P", ours[0] > 0 and ours[0] == theirs[0])
+
+    def e3q3(self):
+        coefficients = np.random.default_rng(7).normal(size=(3, 10))
+        ours = poly4.solve3Q3(coefficients)
+        count, theirs = self.contrib.solve3Q3(coefficients)
+        if self.same("solve3Q3: count", len(ours), count):
+            self.same("solve3Q3: solutions", ours, np.asarray(theirs).reshape(-1, 3))
+        self.same("e3q3Case", poly4.e3q3Case(coefficients), self.contrib.e3q3Case(coefficients))
+        self.count("solve3Q3", len(ours) > 0)
+
+    def report(self):
+        for function, n in self.solved.items():
+            if n == 0:
+                self.failures.append("%s: no call returned a pose in both packages" % function)
+        print("poses compared: " + ", ".join("%s %d" % item for item in self.solved.items()))
+        for f in self.failures:
+            print("DIFFERENT " + f)
+        print("%d calls compared, %d differences (tolerance %g)" % (self.calls, len(self.failures), TOLERANCE))
+        return 1 if self.failures else 0
 
 
 def main():
-    contrib = cv2.poly4
     print("cv2 %s from %s" % (cv2.__version__, cv2.__file__))
     print("poly4 from %s" % poly4.__file__)
-    failures = []
-    checked = 0
-    solved = {}  # calls per function where both returned a pose: a check that compares nothing fails
-    flags = {"POLY4": poly4.SOLVEPNP_POLY4, "GAO_TANG": poly4.SOLVEPNP_GAO_TANG, "P3P_E3Q3": poly4.SOLVEPNP_P3P_E3Q3}
-    for flag_name, flag in flags.items():
-        compare("constant SOLVEPNP_%s" % flag_name, getattr(contrib, "SOLVEPNP_" + flag_name), flag, failures)
-    for name, obj, img, K, dist in scenes():
-        for flag_name, flag in flags.items():
-            if flag == poly4.SOLVEPNP_P3P_E3Q3 and len(obj) != 4:
-                continue
-            ours = poly4.solvePnP(obj, img, K, dist, flags=flag)
-            theirs = contrib.solvePnP(obj, img, K, dist, flags=flag)
-            compare("solvePnP %s, %s: success" % (flag_name, name), float(ours[0]), float(theirs[0]), failures)
-            if ours[0] and theirs[0]:
-                compare("solvePnP %s, %s: rvec, tvec" % (flag_name, name), ours[1:], theirs[1:], failures)
-                solved["solvePnP " + flag_name] = solved.get("solvePnP " + flag_name, 0) + 1
-            ours = poly4.solvePnPGeneric(obj, img, K, dist, flags=flag)
-            theirs = contrib.solvePnPGeneric(obj, img, K, dist, flags=flag)
-            compare("solvePnPGeneric %s, %s: count" % (flag_name, name), ours[0], theirs[0], failures)
-            if ours[0] == theirs[0]:
-                solved["solvePnPGeneric " + flag_name] = solved.get("solvePnPGeneric " + flag_name, 0) + (ours[0] > 0)
-                for k in range(ours[0]):
-                    compare("solvePnPGeneric %s, %s: pose %d" % (flag_name, name, k),
-                            (ours[1][k], ours[2][k]), (theirs[1][k], theirs[2][k]), failures)
-                compare("solvePnPGeneric %s, %s: errors" % (flag_name, name), ours[3], theirs[3], failures)
-            checked += 2
-        if len(obj) >= 6:
-            ours = poly4.solvePnPRansac(obj, img, K, dist, flags=poly4.SOLVEPNP_POLY4)
-            theirs = contrib.solvePnPRansac(obj, img, K, dist, flags=poly4.SOLVEPNP_POLY4)
-            compare("solvePnPRansac POLY4, %s: success" % name, float(ours[0]), float(theirs[0]), failures)
-            if ours[0] and theirs[0]:
-                compare("solvePnPRansac POLY4, %s: rvec, tvec, inliers" % name, ours[1:], theirs[1:], failures)
-                solved["solvePnPRansac"] = solved.get("solvePnPRansac", 0) + 1
-            # the RansacParams overload and the statistics (solvePnPRansacStats in both packages)
-            params = poly4.RansacParams(threshold=3.0, seedsPerFamily=4)
-            contrib_params = contrib.RansacParams()
-            contrib_params.threshold, contrib_params.seedsPerFamily = 3.0, 4
-            ours = poly4.solvePnPRansacStats(obj, img, K, dist, params)
-            theirs = contrib.solvePnPRansacStats(obj, img, K, dist, None, None, contrib_params)
-            compare("solvePnPRansacStats, %s: success" % name, float(ours[0]), float(theirs[0]), failures)
-            if ours[0] and theirs[0]:
-                compare("solvePnPRansacStats, %s: rvec, tvec, inliers" % name, ours[1:4], theirs[1:4], failures)
-                fields = ("iterations", "seedsDrawn", "seedsRejected", "seedsUnited", "poses", "posesScored", "inliers")
-                compare("solvePnPRansacStats, %s: statistics" % name, [getattr(ours[4], f) for f in fields],
-                        [getattr(theirs[4], f) for f in fields], failures)
-                solved["solvePnPRansacStats"] = solved.get("solvePnPRansacStats", 0) + 1
-            checked += 2
-        if len(obj) == 4:
-            ours = poly4.solveP3P(obj[:3], img[:3], K, dist, flags=poly4.SOLVEPNP_P3P_E3Q3)
-            theirs = contrib.solveP3P(obj[:3], img[:3], K, dist, flags=poly4.SOLVEPNP_P3P_E3Q3)
-            compare("solveP3P, %s: count" % name, ours[0], theirs[0], failures)
-            if ours[0] == theirs[0]:
-                compare("solveP3P, %s: poses" % name, list(ours[1]) + list(ours[2]), list(theirs[1]) + list(theirs[2]),
-                        failures)
-            checked += 1
-    coefficients = np.random.default_rng(7).normal(size=(3, 10))
-    ours = poly4.solve3Q3(coefficients)
-    count, theirs = contrib.solve3Q3(coefficients)
-    compare("solve3Q3: count", len(ours), count, failures)
-    if len(ours) == count:
-        compare("solve3Q3: solutions", ours, np.asarray(theirs).reshape(-1, 3), failures)
-    compare("e3q3Case", poly4.e3q3Case(coefficients), contrib.e3q3Case(coefficients), failures)
-    checked += 2
-    wanted = ["solvePnP " + f for f in flags] + ["solvePnPGeneric " + f for f in flags] + [
-        "solvePnPRansac", "solvePnPRansacStats"]
-    for w in wanted:
-        if not solved.get(w):
-            failures.append("%s: no call returned a pose in both packages" % w)
-    print("poses compared: " + ", ".join("%s %d" % (w, solved.get(w, 0)) for w in wanted))
-    for f in failures:
-        print("DIFFERENT " + f)
-    print("%d calls compared, %d differences (tolerance %g)" % (checked, len(failures), TOLERANCE))
-    return 1 if failures else 0
+    c = Comparison()
+    c.constants()
+    for scene in scenes():
+        for name, flag in FLAGS.items():
+            if flag != poly4.SOLVEPNP_P3P_E3Q3 or len(scene[1]) == 4:
+                c.solve_pnp(scene, name, flag)
+                c.solve_pnp_generic(scene, name, flag)
+        if len(scene[1]) >= 6:
+            c.ransac(scene)
+            c.ransac_stats(scene)
+        if len(scene[1]) == 4:
+            c.p3p(scene)
+    c.e3q3()
+    return c.report()
 
 
 if __name__ == "__main__":

@@ -18,6 +18,21 @@ if(POLY4_TEST_WANTED)
   if(OCV_DEPENDENCIES_FOUND)
     include(${POLY4_TEST_DIR}/sources.cmake)
     list(TRANSFORM POLY4_TEST_SOURCES PREPEND "${POLY4_TEST_DIR}/")
+    # OpenCV's own solvePnP tests (calib3d's in 4.x, geometry's in 5.x) on poly4, adapted at build time
+    # by tools/adapt_opencv_pnp_tests.py: their test names start with OpenCV_
+    get_filename_component(POLY4_ADAPTER "${POLY4_TEST_DIR}/../tools/adapt_opencv_pnp_tests.py" ABSOLUTE)
+    set(POLY4_OPENCV_PNP_TEST "${OPENCV_MODULE_${POLY4_POSE_MODULE}_LOCATION}/test/test_solvepnp_ransac.cpp")
+    if(EXISTS "${POLY4_OPENCV_PNP_TEST}" AND PYTHON_DEFAULT_EXECUTABLE)
+      set(POLY4_ADAPTED_TEST "${CMAKE_CURRENT_BINARY_DIR}/opencv_tests/test_solvepnp_ransac_poly4.cpp")
+      add_custom_command(OUTPUT "${POLY4_ADAPTED_TEST}"
+        COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/opencv_tests"
+        COMMAND ${PYTHON_DEFAULT_EXECUTABLE} "${POLY4_ADAPTER}" "${POLY4_OPENCV_PNP_TEST}" "${POLY4_ADAPTED_TEST}"
+        DEPENDS "${POLY4_OPENCV_PNP_TEST}" "${POLY4_ADAPTER}"
+        COMMENT "Adapting OpenCV's test_solvepnp_ransac.cpp to poly4")
+      list(APPEND POLY4_TEST_SOURCES "${POLY4_ADAPTED_TEST}")
+    else()
+      message(STATUS "poly4: OpenCV's test_solvepnp_ransac.cpp not found (or no Python): opencv_test_poly4 runs without it")
+    endif()
     ocv_add_executable(opencv_test_poly4 ${POLY4_TEST_SOURCES})
     ocv_target_include_modules(opencv_test_poly4 ${POLY4_TEST_DEPS} ${OPENCV_MODULE_opencv_poly4_DEPS})
     ocv_target_link_libraries(opencv_test_poly4 LINK_PRIVATE ${POLY4_TEST_DEPS} ${OPENCV_MODULE_opencv_poly4_DEPS}
