@@ -53,7 +53,8 @@ t_sources=$(now)
 cmake -S source -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DOPENCV_EXTRA_MODULES_PATH="$repo/modules" \
   -DBUILD_LIST="core,imgproc,flann,$pose_module,python3,ts,imgcodecs,videoio,highgui,poly4" \
-  -DBUILD_TESTS=ON -DOPENCV_BUILD_TEST_MODULES_LIST=poly4 -DBUILD_PERF_TESTS=OFF -DBUILD_EXAMPLES=OFF \
+  -DBUILD_TESTS=ON -DOPENCV_BUILD_TEST_MODULES_LIST=poly4 -DBUILD_PERF_TESTS=ON \
+  -DOPENCV_BUILD_PERF_TEST_MODULES_LIST=poly4 -DBUILD_EXAMPLES=OFF \
   -DBUILD_DOCS=OFF -DBUILD_JAVA=OFF -DBUILD_opencv_apps=OFF -DENABLE_PRECOMPILED_HEADERS=OFF \
   -DWITH_IPP=OFF -DWITH_OPENCL=OFF -DWITH_ITT=OFF -DWITH_LAPACK=OFF -DWITH_PROTOBUF=OFF -DWITH_ADE=OFF \
   -DWITH_FFMPEG=OFF -DWITH_GSTREAMER=OFF -DWITH_V4L=OFF -DWITH_GTK=OFF -DWITH_QT=OFF \
@@ -65,8 +66,11 @@ t_configure=$(now)
 cmake --build build -j "$(nproc)" > build.log 2>&1 || { grep -n -B2 -A12 "error" build.log | head -80; exit 1; }
 t_build=$(now)
 
-# 3. the GoogleTest suite on ts, and cv2.poly4 against the standalone package
+# 3. the GoogleTest suite and OpenCV's solvePnP tests on ts, and cv2.poly4 against the standalone package
 build/bin/opencv_test_poly4 --gtest_filter="${POLY4_CONTRIB_TEST_FILTER:-*}"
+# the benchmarks build there too; one short row shows that they run (timing is scripts/perf.sh's)
+build/bin/opencv_perf_poly4 --benchmark_filter='P4PBatch/solveP4PBatch/path:auto/N:1024' \
+  --benchmark_min_time=0.01 | tail -2
 t_test=$(now)
 loader=$work/build/python_loader
 (cd / && PYTHONPATH="$loader" /usr/bin/python3 "$repo/python/ci/contrib_cv2_check.py")

@@ -1,8 +1,12 @@
-# opencv_test_poly4 inside OpenCV's CMake: the repository's GoogleTest suite (test/, its list in
-# test/sources.cmake) built on OpenCV's ts, which bundles GoogleTest, with CV_TEST_MAIN. The sources
-# stay where the project keeps them; ocv_add_accuracy_tests would look for modules/poly4/test.
-# Built under the same conditions as OpenCV's own test targets: BUILD_TESTS, and poly4 in
-# OPENCV_BUILD_TEST_MODULES_LIST when that is set.
+# opencv_test_poly4 and opencv_perf_poly4 inside OpenCV's CMake, from the sources where the project
+# keeps them (ocv_add_accuracy_tests and ocv_add_perf_tests would look in modules/poly4/test and perf):
+# - opencv_test_poly4: the repository's GoogleTest suite (test/, its list in test/sources.cmake) on
+#   OpenCV's ts, which bundles GoogleTest, with CV_TEST_MAIN; and OpenCV's own solvePnP tests on poly4.
+#   Built where OpenCV builds its test targets: BUILD_TESTS, and poly4 in OPENCV_BUILD_TEST_MODULES_LIST
+#   when that is set.
+# - opencv_perf_poly4: the benchmarks (perf/, perf/sources.cmake). They are written for Google
+#   Benchmark, not ts's perf framework, in both builds (one set of rows, one table tool); built with
+#   BUILD_PERF_TESTS (and OPENCV_BUILD_PERF_TEST_MODULES_LIST) where Google Benchmark is installed.
 get_filename_component(POLY4_TEST_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../test" ABSOLUTE)
 set(POLY4_TEST_WANTED OFF)
 if(BUILD_TESTS AND EXISTS "${POLY4_TEST_DIR}/sources.cmake")
@@ -43,4 +47,30 @@ if(POLY4_TEST_WANTED)
       FOLDER "tests accuracy" RUNTIME_OUTPUT_DIRECTORY "${EXECUTABLE_OUTPUT_PATH}")
     ocv_add_test_from_target(opencv_test_poly4 "Accuracy" opencv_test_poly4)
   endif()
+endif()
+
+set(POLY4_PERF_WANTED OFF)
+get_filename_component(POLY4_PERF_DIR "${POLY4_TEST_DIR}/../perf" ABSOLUTE)
+if(BUILD_PERF_TESTS AND EXISTS "${POLY4_PERF_DIR}/sources.cmake")
+  if(NOT DEFINED OPENCV_BUILD_PERF_TEST_MODULES_LIST OR OPENCV_BUILD_PERF_TEST_MODULES_LIST STREQUAL "all"
+     OR ";${OPENCV_BUILD_PERF_TEST_MODULES_LIST};" MATCHES ";poly4;")
+    find_package(benchmark QUIET)
+    if(benchmark_FOUND)
+      set(POLY4_PERF_WANTED ON)
+    else()
+      message(STATUS "poly4: Google Benchmark not found: no opencv_perf_poly4")
+    endif()
+  endif()
+endif()
+
+if(POLY4_PERF_WANTED)
+  include(${POLY4_PERF_DIR}/sources.cmake)
+  list(TRANSFORM POLY4_PERF_SOURCES PREPEND "${POLY4_PERF_DIR}/")
+  ocv_add_executable(opencv_perf_poly4 ${POLY4_PERF_SOURCES})
+  ocv_target_include_modules(opencv_perf_poly4 opencv_poly4 ${OPENCV_MODULE_opencv_poly4_DEPS})
+  ocv_target_link_libraries(opencv_perf_poly4 LINK_PRIVATE opencv_poly4 ${OPENCV_MODULE_opencv_poly4_DEPS}
+                            benchmark::benchmark ${OPENCV_LINKER_LIBS})
+  target_include_directories(opencv_perf_poly4 PRIVATE "${POLY4_TEST_DIR}")  # the scene helpers
+  set_target_properties(opencv_perf_poly4 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+    FOLDER "tests performance" RUNTIME_OUTPUT_DIRECTORY "${EXECUTABLE_OUTPUT_PATH}")
 endif()
