@@ -1,6 +1,6 @@
 # opencv_poly4: standalone build against an installed OpenCV 4 or 5 (Debian 12: OpenCV 4.6, Eigen 3.4,
 # Ceres 2.1). For the build inside OpenCV's own CMake, see modules/poly4/cmake/inside_opencv.cmake.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)  # (3.18: gtest_discover_tests DISCOVERY_MODE)
 project(opencv_poly4 VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -27,7 +27,7 @@ elseif(OpenCV_VERSION VERSION_LESS 5)
 else()
   set(POLY4_POSE_MODULE geometry)
 endif()
-find_package(OpenCV REQUIRED COMPONENTS core ${POLY4_POSE_MODULE})
+find_package(OpenCV REQUIRED COMPONENTS core ${POLY4_POSE_MODULE} imgproc)  # (imgproc: the tests render tags)
 if(TARGET opencv_poly4)
   message(FATAL_ERROR "The OpenCV found (${OpenCV_DIR}) was built with poly4 inside, as an opencv_contrib "
           "module: use that one (find_package(OpenCV COMPONENTS poly4), target opencv_poly4), or point "

@@ -2,9 +2,11 @@ find_package(GTest REQUIRED)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 add_executable(opencv_poly4_test ${POLY4_TEST_SOURCES})
-target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 GTest::gtest)
+target_link_libraries(opencv_poly4_test PRIVATE opencv_poly4 opencv_imgproc GTest::gtest)  # (imgproc: tags rendered)
 include(GoogleTest)
-gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60)
+# (the tests are listed when CTest runs, not at build time: a build against an OpenCV outside the
+# loader's path then needs LD_LIBRARY_PATH for running the tests only)
+gtest_discover_tests(opencv_poly4_test DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # the environment variable that forces a path of the batch core, read once per process
 foreach(path scalar simd128 avx2 avx512 avx512_256)
@@ -14,8 +16,14 @@ foreach(path scalar simd128 avx2 avx512 avx512_256)
 endforeach()
 
 # cmake --install into a temporary prefix, then build and run a find_package(opencv_poly4) app against it
+if(TARGET _poly4)
+  set(POLY4_PYTHON_PACKAGE ON)
+else()
+  set(POLY4_PYTHON_PACKAGE OFF)
+endif()
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+          -DPYTHON_PACKAGE=${POLY4_PYTHON_PACKAGE} -DOpenCV_DIR=${OpenCV_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 
 # layers look down: every include of modules/poly4/src against the table in doc/design.md

@@ -1,7 +1,8 @@
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P run.cmake
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DPYTHON_PACKAGE=OFF] [-DOpenCV_DIR=...] -P run.cmake
 # Installs the built project into WORK_DIR/prefix and checks that nothing was written outside it (the
-# Python package included); then configures, builds and runs the consumer app with find_package, and
-# builds and runs it once more with pkg-config's flags.
+# Python package included, where it is built); then configures, builds and runs the consumer app with
+# find_package (against the OpenCV the project was built with), and builds and runs it once more with
+# pkg-config's flags.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -22,12 +23,13 @@ foreach(f ${installed})
 endforeach()
 set(python_package ${installed})
 list(FILTER python_package INCLUDE REGEX "/poly4/__init__\\.py$")
-if(NOT python_package)
+if(NOT python_package AND NOT PYTHON_PACKAGE STREQUAL "OFF")
   message(FATAL_ERROR "the Python package was not installed under ${prefix}")
 endif()
 message(STATUS "${count} files installed, all under ${prefix} (the Python package: ${python_package})")
 
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix} -DOpenCV_DIR=${OpenCV_DIR}
+    -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/app)
 run(${WORK_DIR}/build/app_first_name)
@@ -35,11 +37,18 @@ run(${WORK_DIR}/build/app_first_name)
 set(pc ${installed})
 list(FILTER pc INCLUDE REGEX "/opencv_poly4\\.pc$")
 get_filename_component(pc_dir "${pc}" DIRECTORY)
-set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
+# (pkg-config needs the OpenCV's own .pc file, which OpenCV installs only with OPENCV_GENERATE_PKGCONFIG:
+# Debian's has it, a source build by default not)
+set(ENV{PKG_CONFIG_PATH} "${pc_dir}:$ENV{PKG_CONFIG_PATH}")
+execute_process(COMMAND pkg-config --exists opencv_poly4 RESULT_VARIABLE pc_found)
+if(NOT pc_found EQUAL 0)
+  message(STATUS "pkg-config: the OpenCV built against has no .pc file; the pkg-config build is not tried")
+  return()
+endif()
 run(pkg-config --cflags --libs opencv_poly4)
 string(STRIP "${RUN_OUTPUT}" flags)
 separate_arguments(flags UNIX_COMMAND "${flags}")
 run(c++ -std=c++17 ${SOURCE_DIR}/app.cpp -o ${WORK_DIR}/app_pkgconfig ${flags})
-set(ENV{LD_LIBRARY_PATH} "${pc_dir}/..")
+set(ENV{LD_LIBRARY_PATH} "${pc_dir}/..:$ENV{LD_LIBRARY_PATH}")
 run(${WORK_DIR}/app_pkgconfig)
 message(STATUS "pkg-config: ${flags}")
