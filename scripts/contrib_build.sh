@@ -35,8 +35,9 @@ if [ ! -f source/CMakeLists.txt ]; then
     tar -xzf download/opencv_contrib_python-"$pip_version".tar.gz -C download
     mv download/opencv_contrib_python-"$pip_version"/opencv source
   else
-    if ! grep -rqs '^deb-src' /etc/apt/sources.list /etc/apt/sources.list.d/; then
-      echo 'deb-src http://deb.debian.org/debian bookworm main' > /etc/apt/sources.list.d/poly4-deb-src.list
+    if ! grep -rqsE '^deb-src|^Types:.*deb-src' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+      echo 'deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main' \
+        > /etc/apt/sources.list.d/poly4-deb-src.list
     fi
     apt-get update -qq
     mkdir -p download
