@@ -22,9 +22,10 @@ else()
   set(POLY4_POSE_MODULE opencv_calib3d)
 endif()
 
-# Ceres (the refinement) and Eigen: without them the module is left out, with the reason
+# Ceres (the refinement; it brings Eigen along): without it OpenCV's configure lists poly4 as disabled
 find_package(Ceres 2 QUIET)
 if(NOT Ceres_FOUND)
+  message(STATUS "poly4: Ceres 2 not found (libceres-dev): the module is not built")
   ocv_module_disable(poly4)  # (returns)
 endif()
 

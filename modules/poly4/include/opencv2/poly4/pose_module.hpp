@@ -9,11 +9,8 @@
 
 #if CV_VERSION_MAJOR >= 5
 #include <opencv2/geometry.hpp>
-//! 1 where the OpenCV built against has SOLVEPNP_DLS and SOLVEPNP_UPNP (4.x only)
-#define POLY4_OPENCV_HAS_DLS_UPNP 0
 #else
 #include <opencv2/calib3d.hpp>
-#define POLY4_OPENCV_HAS_DLS_UPNP 1
 #endif
 
 #endif
