@@ -356,3 +356,36 @@ def test_too_many_channels_is_named():
     obj, img, _, _ = make_case(8, seed=44)
     with pytest.raises(cv2.error, match="channels"):
         poly4.solvePnP(np.zeros((1, 1, 600)), img, K, None, flags=poly4.SOLVEPNP_POLY4)
+
+
+# OpenCV's Python regressions of solvePnPGeneric (test_solvepnp.py of calib3d / geometry: issues 16040
+# and 16049), with POLY4 beside cv2's default method: an empty reprojectionError given as input, and the
+# reprojection error returned as the 1x1 CV_32F array cv2 returns
+def _square_from_16040(nested):
+    obj = np.array([[0, 0, 0], [0, 1, 0], [1, 1, 0], [1, 0, 0]], dtype=np.float32)
+    img = np.array([[700, 400], [700, 600], [900, 600], [900, 400]], dtype=np.float32)
+    K = np.array([[712.0634, 0, 800], [0, 712.540, 500], [0, 0, 1]], dtype=np.float32)
+    dist = np.array([[0, 0, 0, 0]], dtype=np.float32)
+    return obj, img.reshape(1, 4, 2) if nested else img, K, dist
+
+
+@pytest.mark.parametrize("nested", [False, True])
+@pytest.mark.parametrize("flags", [cv2.SOLVEPNP_ITERATIVE, poly4.SOLVEPNP_POLY4])
+def test_regression_16040_reprojection_error_given_empty(nested, flags):
+    obj, img, K, dist = _square_from_16040(nested)
+    x, r, t, e = poly4.solvePnPGeneric(obj, img, K, dist, reprojectionError=np.array([], dtype=np.float32),
+                                       flags=flags)
+    cx, cr, ct, ce = cv2.solvePnPGeneric(obj, img, K, dist, reprojectionError=np.array([], dtype=np.float32))
+    assert x >= 1 and len(r) == x and len(t) == x
+    assert e.dtype == ce.dtype and e.shape == (x, 1)
+
+
+@pytest.mark.parametrize("flags", [cv2.SOLVEPNP_ITERATIVE, poly4.SOLVEPNP_POLY4])
+def test_regression_16049_reprojection_error_output(flags):
+    obj, img, K, dist = _square_from_16040(True)
+    x, r, t, e = poly4.solvePnPGeneric(obj, img, K, dist, flags=flags)
+    cx, cr, ct, ce = cv2.solvePnPGeneric(obj, img, K, dist)
+    assert x == cx == 1
+    assert cv2.utils.dumpInputArray(e) == cv2.utils.dumpInputArray(ce)
+    assert cv2.utils.dumpInputArray(e) == ("InputArray: empty()=false kind=0x00010000 flags=0x01010000 total(-1)=1 "
+                                           "dims(-1)=2 size(-1)=1x1 type(-1)=CV_32FC1")
