@@ -8,12 +8,20 @@
 #   Benchmark, not ts's perf framework, in both builds (one set of rows, one table tool); built with
 #   BUILD_PERF_TESTS (and OPENCV_BUILD_PERF_TEST_MODULES_LIST) where Google Benchmark is installed.
 get_filename_component(POLY4_TEST_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../test" ABSOLUTE)
+
+# OUT: ON where poly4 is in OpenCV's list LIST_VAR (OPENCV_BUILD_TEST_MODULES_LIST or its perf twin), or
+# that list is unset or "all": the rule ocv_add_accuracy_tests and ocv_add_perf_tests apply
+function(poly4_in_opencv_list LIST_VAR OUT)
+  set(in OFF)
+  if(NOT DEFINED ${LIST_VAR} OR ${LIST_VAR} STREQUAL "all" OR ";${${LIST_VAR}};" MATCHES ";poly4;")
+    set(in ON)
+  endif()
+  set(${OUT} ${in} PARENT_SCOPE)
+endfunction()
+
 set(POLY4_TEST_WANTED OFF)
 if(BUILD_TESTS AND EXISTS "${POLY4_TEST_DIR}/sources.cmake")
-  if(NOT DEFINED OPENCV_BUILD_TEST_MODULES_LIST OR OPENCV_BUILD_TEST_MODULES_LIST STREQUAL "all"
-     OR ";${OPENCV_BUILD_TEST_MODULES_LIST};" MATCHES ";poly4;")
-    set(POLY4_TEST_WANTED ON)
-  endif()
+  poly4_in_opencv_list(OPENCV_BUILD_TEST_MODULES_LIST POLY4_TEST_WANTED)
 endif()
 
 if(POLY4_TEST_WANTED)
@@ -52,12 +60,11 @@ endif()
 set(POLY4_PERF_WANTED OFF)
 get_filename_component(POLY4_PERF_DIR "${POLY4_TEST_DIR}/../perf" ABSOLUTE)
 if(BUILD_PERF_TESTS AND EXISTS "${POLY4_PERF_DIR}/sources.cmake")
-  if(NOT DEFINED OPENCV_BUILD_PERF_TEST_MODULES_LIST OR OPENCV_BUILD_PERF_TEST_MODULES_LIST STREQUAL "all"
-     OR ";${OPENCV_BUILD_PERF_TEST_MODULES_LIST};" MATCHES ";poly4;")
+  poly4_in_opencv_list(OPENCV_BUILD_PERF_TEST_MODULES_LIST POLY4_PERF_WANTED)
+  if(POLY4_PERF_WANTED)
     find_package(benchmark QUIET)
-    if(benchmark_FOUND)
-      set(POLY4_PERF_WANTED ON)
-    else()
+    if(NOT benchmark_FOUND)
+      set(POLY4_PERF_WANTED OFF)
       message(STATUS "poly4: Google Benchmark not found: no opencv_perf_poly4")
     endif()
   endif()
