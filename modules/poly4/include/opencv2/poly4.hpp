@@ -133,32 +133,39 @@ same confidence, more than uniting saves: so the default draws independent seeds
 where there is nothing to unite. */
 struct CV_EXPORTS_W_SIMPLE RansacParams
 {
-    CV_WRAP RansacParams() {}
-    CV_PROP_RW double threshold = 8.0;          //!< inlier threshold, pixels (reprojection error)
-    CV_PROP_RW double confidence = 0.99;        //!< in (0, 1): adaptive termination
-    CV_PROP_RW int maxIterations = 100;         //!< upper bound on the hypotheses (seeds, or seed families); at most 10^6 run
-    CV_PROP_RW int randomSeed = 0x506f6c34;     //!< the result is a function of the input and this seed
-    CV_PROP_RW int seedsPerFamily = 1;          //!< fourth correspondences per random triple (1..16; 1: independent seeds)
-    CV_PROP_RW double seedRejection = 3.0;      //!< see above; <= 0: no rejection by the residual of (4)
-    CV_PROP_RW double unitingTolerance = 3.0;   //!< see above; <= 0: no uniting (each seed its own pose)
-    CV_PROP_RW bool localOptimization = true;   //!< refine each new best hypothesis on its inliers (LO-RANSAC)
-    CV_PROP_RW bool useExtrinsicGuess = false;  //!< score the pose given in rvec, tvec as the first hypothesis
-    CV_PROP_RW int finalLoss = 0;               //!< a RefineLoss for the final refinement on the inliers
-    CV_PROP_RW double finalLossScale = 1.0;     //!< its scale, pixels (Huber, Cauchy)
-    CV_PROP_RW int solver = SOLVEPNP_POLY4;     //!< the seeds' solver: SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3
+    // The defaults sit in the constructors: OpenCV 4.6's binding generator reads a default member
+    // initializer as part of the field's name.
+    CV_WRAP RansacParams()
+        : threshold(8.0), confidence(0.99), maxIterations(100), randomSeed(0x506f6c34), seedsPerFamily(1),
+          seedRejection(3.0), unitingTolerance(3.0), localOptimization(true), useExtrinsicGuess(false),
+          finalLoss(0), finalLossScale(1.0), solver(SOLVEPNP_POLY4) {}
+    CV_PROP_RW double threshold;         //!< inlier threshold, pixels (reprojection error) (default 8.0)
+    CV_PROP_RW double confidence;        //!< in (0, 1): adaptive termination (default 0.99)
+    CV_PROP_RW int maxIterations;        //!< upper bound on the hypotheses (seeds, or seed families); at most 10^6 run (default 100)
+    CV_PROP_RW int randomSeed;           //!< the result is a function of the input and this seed (default 0x506f6c34)
+    CV_PROP_RW int seedsPerFamily;       //!< fourth correspondences per random triple (1..16; 1: independent seeds) (default 1)
+    CV_PROP_RW double seedRejection;     //!< see above; <= 0: no rejection by the residual of (4) (default 3.0)
+    CV_PROP_RW double unitingTolerance;  //!< see above; <= 0: no uniting (each seed its own pose) (default 3.0)
+    CV_PROP_RW bool localOptimization;   //!< refine each new best hypothesis on its inliers (LO-RANSAC) (default true)
+    CV_PROP_RW bool useExtrinsicGuess;   //!< score the pose given in rvec, tvec as the first hypothesis (default false)
+    CV_PROP_RW int finalLoss;            //!< a RefineLoss for the final refinement on the inliers (default 0)
+    CV_PROP_RW double finalLossScale;    //!< its scale, pixels (Huber, Cauchy) (default 1.0)
+    CV_PROP_RW int solver;               //!< the seeds' solver: SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3 (default SOLVEPNP_POLY4)
 };
 
 //! What one SOLVEPNP_POLY4 RANSAC call did (solvePnPRansac with RansacParams).
 struct CV_EXPORTS_W_SIMPLE RansacStats
 {
-    CV_WRAP RansacStats() {}
-    CV_PROP_RW int iterations = 0;     //!< seeds (or seed families) counted toward the confidence
-    CV_PROP_RW int seedsDrawn = 0;     //!< 4-point seeds solved by the batch core
-    CV_PROP_RW int seedsRejected = 0;  //!< dropped by the residual of (4) (or invalid) before any pose
-    CV_PROP_RW int seedsUnited = 0;    //!< seeds that joined another seed of their family
-    CV_PROP_RW int poses = 0;          //!< poses computed by Horn
-    CV_PROP_RW int posesScored = 0;    //!< poses scored over every point (the others stopped early)
-    CV_PROP_RW int inliers = 0;        //!< inliers of the returned pose
+    CV_WRAP RansacStats()
+        : iterations(0), seedsDrawn(0), seedsRejected(0), seedsUnited(0), poses(0), posesScored(0),
+          inliers(0) {}
+    CV_PROP_RW int iterations;     //!< seeds (or seed families) counted toward the confidence
+    CV_PROP_RW int seedsDrawn;     //!< 4-point seeds solved by the batch core
+    CV_PROP_RW int seedsRejected;  //!< dropped by the residual of (4) (or invalid) before any pose
+    CV_PROP_RW int seedsUnited;    //!< seeds that joined another seed of their family
+    CV_PROP_RW int poses;          //!< poses computed by Horn
+    CV_PROP_RW int posesScored;    //!< poses scored over every point (the others stopped early)
+    CV_PROP_RW int inliers;        //!< inliers of the returned pose
 };
 
 /** @brief Finds an object pose from 3D-2D correspondences with outliers; a drop-in for cv::solvePnPRansac.
@@ -171,8 +178,9 @@ With flags = SOLVEPNP_POLY4 (or SOLVEPNP_GAO_TANG, seeds from its formula; the r
 the place of that of (4), on the same scale) the POLY4 RANSAC runs (RansacParams with the threshold,
 confidence and iterationsCount given here, which is an upper bound on the hypotheses: adaptive termination stops
 earlier); any other flag calls cv::solvePnPRansac unchanged. With useExtrinsicGuess the given pose is
-scored as the first hypothesis. Returns false (outputs untouched) when no hypothesis has 4 inliers or
-more. Bad input raises cv::Exception: the solvePnP checks, iterationsCount <= 0, reprojectionError
+scored as the first hypothesis. Returns false when no hypothesis has 4 inliers or more; then, as
+cv::solvePnPRansac, rvec and tvec are still written (3x1: the guess with useExtrinsicGuess, else zeros)
+and inliers is released. Bad input raises cv::Exception: the solvePnP checks, iterationsCount <= 0, reprojectionError
 <= 0 or NaN, confidence outside (0, 1), an inliers output that cannot hold CV_32S.
 */
 CV_EXPORTS_W bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
