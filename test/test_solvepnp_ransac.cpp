@@ -234,7 +234,17 @@ TEST(Poly4_SolvePnPRansac, all_outliers_return_false)
     EXPECT_FALSE(poly4::solvePnPRansac(obj, img, K, noArray(), rvec, tvec, false, 1000, 0.05f, 0.99, inliers,
                                        poly4::SOLVEPNP_POLY4));
     EXPECT_TRUE(inliers.empty());
-    EXPECT_EQ(countNonZero(rvec != 1), 0);  // untouched
+    // written as cv::solvePnPRansac writes a failure (3x1, the guess or, without one, values it leaves
+    // undefined): zeros here
+    ASSERT_EQ(rvec.size(), Size(1, 3));
+    ASSERT_EQ(tvec.size(), Size(1, 3));
+    EXPECT_EQ(cv::norm(rvec, NORM_INF) + cv::norm(tvec, NORM_INF), 0.0);
+    const Mat guessR(Matx31d(0.1, 0.2, 0.3)), guessT(Matx31d(0, 0, 5));
+    guessR.copyTo(rvec);
+    guessT.copyTo(tvec);
+    EXPECT_FALSE(poly4::solvePnPRansac(obj, img, K, noArray(), rvec, tvec, true, 1000, 0.05f, 0.99, inliers,
+                                       poly4::SOLVEPNP_POLY4));
+    EXPECT_EQ(cv::norm(rvec, guessR, NORM_INF) + cv::norm(tvec, guessT, NORM_INF), 0.0);
 }
 
 TEST(Poly4_SolvePnPRansac, collinear_points_return_false)
@@ -249,7 +259,8 @@ TEST(Poly4_SolvePnPRansac, collinear_points_return_false)
     vector<int> inliers;
     EXPECT_FALSE(poly4::solvePnPRansac(obj, img, K, noArray(), rvec, tvec, false, 100, 3, 0.99, inliers,
                                        poly4::SOLVEPNP_POLY4));
-    EXPECT_TRUE(rvec.empty());
+    EXPECT_EQ(rvec.size(), Size(1, 3));  // a failure's output, as cv::solvePnPRansac's
+    EXPECT_EQ(cv::norm(rvec, NORM_INF), 0.0);
 }
 
 TEST(Poly4_SolvePnPRansac, outputs_follow_opencv)

@@ -232,7 +232,8 @@ def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=Non
 .   earlier. With params=cv2.UsacParams() (or any other flag) cv2.solvePnPRansac runs unchanged.
 .
 .   @return retval; rvec, tvec (3, 1) float64; inliers (K, 1) int32 indices of the points whose
-.   reprojection error is below reprojectionError. (False, None, None, None) when nothing is found.
+.   reprojection error is below reprojectionError. When nothing is found: (False, rvec, tvec, None),
+.   as cv2, with rvec, tvec the guess under useExtrinsicGuess, else zeros.
     """
     if isinstance(params, cv2.UsacParams):
         return _CV2["solvePnPRansac"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec, inliers,
@@ -251,10 +252,8 @@ def solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=Non
     ok, r, t, idx, _ = _poly4.solvePnPRansac(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,
                                              _flag(useExtrinsicGuess, "poly4.solvePnPRansac", "useExtrinsicGuess"),
                                              params)
-    if not ok:
-        return False, None, None, None
     func = "poly4.solvePnPRansac"
-    return True, _into(rvec, r, func, "rvec"), _into(tvec, t, func, "tvec"), idx
+    return ok, _into(rvec, r, func, "rvec"), _into(tvec, t, func, "tvec"), idx
 
 
 def solvePnPRansacStats(objectPoints, imagePoints, cameraMatrix, distCoeffs, params=None):

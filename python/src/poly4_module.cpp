@@ -452,10 +452,11 @@ void registerRansac(py::module_& m)
         p.useExtrinsicGuess = guess;
         const bool ok = withoutGil(
             [&] { return cv::poly4::solvePnPRansac(a.obj, a.img, a.K, a.dist, rv, tv, inliers, p, &stats); });
-        if (!ok)
-            return py::make_tuple(false, py::none(), py::none(), py::none(), stats);
-        return py::make_tuple(true, matToArray(rv.reshape(1, 3)), matToArray(tv.reshape(1, 3)),
-                              matToArray(inliers.reshape(1, inliers.rows)), stats);
+        // on failure too rvec and tvec are (3, 1) arrays, as cv2's: the guess, or zeros
+        py::object inlierArray = py::none();
+        if (ok)
+            inlierArray = matToArray(inliers.reshape(1, inliers.rows));
+        return py::make_tuple(ok, matToArray(rv.reshape(1, 3)), matToArray(tv.reshape(1, 3)), inlierArray, stats);
     });
 }
 

@@ -42,12 +42,22 @@ def test_params_and_stats():
     assert np.array_equal(again[1], r) and np.array_equal(again[3], inliers)
 
 
-def test_all_outliers_return_false():
+def test_all_outliers_return_false_with_cv2s_outputs():
     rng = np.random.default_rng(3)
     obj = rng.uniform(-1, 1, size=(100, 3)) + [0, 0, 5]
     img = rng.uniform([0, 0], [640, 480], size=(100, 2))
-    assert poly4.solvePnPRansac(obj, img, K, None, reprojectionError=0.05,
-                                flags=poly4.SOLVEPNP_POLY4) == (False, None, None, None)
+    theirs = cv2.solvePnPRansac(obj, img, K, None, reprojectionError=0.05, flags=cv2.SOLVEPNP_EPNP)
+    ok, r, t, inliers = poly4.solvePnPRansac(obj, img, K, None, reprojectionError=0.05, flags=poly4.SOLVEPNP_POLY4)
+    # cv2's shape of a failure: False, (3, 1) float64 rvec and tvec (here zeros), no inliers
+    assert theirs[0] is False and ok is False and inliers is None and theirs[3] is None
+    for mine, cv2s in ((r, theirs[1]), (t, theirs[2])):
+        assert mine.shape == cv2s.shape == (3, 1) and mine.dtype == cv2s.dtype == np.float64
+        assert np.array_equal(mine, np.zeros((3, 1)))
+    # with a guess, the guess comes back
+    rg, tg = np.array([[0.1], [0.2], [0.3]]), np.array([[0.0], [0.0], [5.0]])
+    ok, r, t, _ = poly4.solvePnPRansac(obj, img, K, None, rg.copy(), tg.copy(), True, reprojectionError=0.05,
+                                       flags=poly4.SOLVEPNP_POLY4)
+    assert ok is False and np.array_equal(r, rg) and np.array_equal(t, tg)
 
 
 @pytest.mark.parametrize("kwargs, needle", [

@@ -51,7 +51,7 @@ bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray camer
     checkInliersOutput(inliers);
     detail::PnPInput input;
     detail::readPnPInput(kFunc, objectPoints, imagePoints, cameraMatrix, distCoeffs, 4, input);
-    double guess[6];
+    double guess[6] = {0, 0, 0, 0, 0, 0};
     if (useExtrinsicGuess)
         detail::readPose(kFunc, rvec, tvec, guess);
     // at most 10^6 hypotheses: enough for 0.999 confidence at 95% outliers (1.1 10^6 for 4-point
@@ -66,6 +66,9 @@ bool runRansac(InputArray objectPoints, InputArray imagePoints, InputArray camer
         *stats = outcome.stats;
     if (!outcome.found)
     {
+        // as cv::solvePnPRansac: rvec and tvec are still written (3x1), here with the guess or zeros
+        detail::writeVector3(rvec, guess);
+        detail::writeVector3(tvec, guess + 3);
         if (inliers.needed())
             inliers.release();
         return false;
