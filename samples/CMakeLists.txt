@@ -7,7 +7,9 @@ target_link_libraries(poly4_demo PRIVATE opencv_poly4)
 find_package(apriltag CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 add_library(poly4_apriltag_sample STATIC
-  cpp/apriltag/tag_pose.cpp cpp/apriltag/tag_io.cpp cpp/apriltag/tag_detector.cpp cpp/apriltag/tag_compare.cpp)
+  cpp/apriltag/tag_pose.cpp cpp/apriltag/tag_io.cpp cpp/apriltag/tag_detector.cpp cpp/apriltag/tag_compare.cpp
+  cpp/apriltag/tag_options.cpp cpp/apriltag/camera_file.cpp
+  cpp/apriltag/pose_json.cpp)
 target_include_directories(poly4_apriltag_sample PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_link_libraries(poly4_apriltag_sample PUBLIC opencv_poly4 apriltag::apriltag apriltag::apriltag-utils ${OpenCV_LIBS})  # matd_* is in -utils
 add_executable(apriltag_pose cpp/apriltag_pose.cpp)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages opencv_poly4 builds and tests with (as root; only what is missing).
-# Extra package names on the command line are installed too (scripts/perf.sh adds matplotlib).
+# Extra package names on the command line are installed too.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev libceres-dev
           libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev python3-apriltag python3-hypothesis
-          python3-dev python3-numpy python3-opencv python3-pytest python3-venv python3-pip "$@")
+          python3-dev python3-matplotlib python3-numpy python3-opencv python3-pytest python3-venv python3-pip "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,7 +3,7 @@
 # Extra arguments go to the benchmark binary, e.g. --benchmark_filter=P4PBatch.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh python3-matplotlib
+bash scripts/install_deps.sh
 bash scripts/build.sh
 mkdir -p build/perf
 ./build/bin/opencv_poly4_perf --benchmark_out=build/perf/results.json --benchmark_out_format=json "$@" >/dev/null

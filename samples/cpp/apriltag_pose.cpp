@@ -2,15 +2,16 @@
 // or a camera, solves each tag's pose from its four corners with cv::poly4::solvePnPGeneric, keeps
 // both planar solutions, and draws, prints and writes them.
 //
-//   apriltag_pose INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
-//                 [--out-dir DIR] [--ground-truth TRUTH.json] [--compare [--plot PLOT.png]]
-//                 [--intrinsics fx,fy,cx,cy [--distortion k1,k2,p1,p2[,k3...]]] [--track | --no-track]
-//                 [--no-border]
+//   apriltag_pose INPUT (--camera CAMERA.yml | --intrinsics fx,fy,cx,cy) (--tag-size METRES | --tag-sizes ID=M,...)
+//                 [options]
 //
-// INPUT is an image, a directory of images, a video file or a camera index. samples/README.md says more.
+// INPUT is an image, a directory of images, a video file or a camera index. --help lists the options
+// (apriltag/tag_options.cpp); samples/README.md says more.
 #include "apriltag/tag_compare.hpp"
 #include "apriltag/tag_detector.hpp"
 #include "apriltag/tag_io.hpp"
+#include "apriltag/tag_options.hpp"
+#include "apriltag/pose_json.hpp"
 #include "apriltag/tag_pose.hpp"
 
 #include <apriltag/apriltag.h>
@@ -24,113 +25,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <functional>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <sys/stat.h>
 
 using namespace tag_samples;
 
 namespace {
-
-struct Options
-{
-    std::string input, cameraFile, family = "tag36h11", json, outDir, groundTruth, plot;
-    std::vector<double> intrinsics, distortion;
-    double tagSize = 0;
-    bool compare = false, onBorder = true;
-    int track = -1;  // -1: on for video and cameras, off for images
-};
-
-std::vector<double> parseNumbers(const std::string& text, const std::string& option)
-{
-    std::vector<double> v;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ','))
-    {
-        char* end = nullptr;
-        const double x = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || !std::isfinite(x))
-            throw UsageError(option + ": '" + text + "' is not a comma-separated list of numbers");
-        v.push_back(x);
-    }
-    return v;
-}
-
-// the options that take a value, and what each sets
-typedef std::function<void(Options&, const std::string& value, const std::string& option)> ValueSetter;
-const std::map<std::string, ValueSetter>& valueOptions()
-{
-    static const std::map<std::string, ValueSetter> options = {
-        {"--camera", [](Options& o, const std::string& v, const std::string&) { o.cameraFile = v; }},
-        {"--tag-size", [](Options& o, const std::string& v, const std::string& a) { o.tagSize = parseNumbers(v, a).at(0); }},
-        {"--family", [](Options& o, const std::string& v, const std::string&) { o.family = v; }},
-        {"--json", [](Options& o, const std::string& v, const std::string&) { o.json = v; }},
-        {"--out-dir", [](Options& o, const std::string& v, const std::string&) { o.outDir = v; }},
-        {"--ground-truth", [](Options& o, const std::string& v, const std::string&) { o.groundTruth = v; }},
-        {"--plot", [](Options& o, const std::string& v, const std::string&) { o.plot = v; }},
-        {"--intrinsics", [](Options& o, const std::string& v, const std::string& a) { o.intrinsics = parseNumbers(v, a); }},
-        {"--distortion", [](Options& o, const std::string& v, const std::string& a) { o.distortion = parseNumbers(v, a); }},
-    };
-    return options;
-}
-
-// the options without a value
-const std::map<std::string, std::function<void(Options&)>>& flagOptions()
-{
-    static const std::map<std::string, std::function<void(Options&)>> options = {
-        {"--compare", [](Options& o) { o.compare = true; }},
-        {"--no-border", [](Options& o) { o.onBorder = false; }},
-        {"--track", [](Options& o) { o.track = 1; }},
-        {"--no-track", [](Options& o) { o.track = 0; }},
-    };
-    return options;
-}
-
-// what a complete command line needs
-void checkOptions(const Options& o)
-{
-    if (o.input.empty())
-        throw UsageError("no INPUT (an image, a directory of images, a video file or a camera index)");
-    if (!(o.tagSize > 0))
-        throw UsageError("--tag-size must be a positive number of metres");
-    if (o.cameraFile.empty() == o.intrinsics.empty())
-        throw UsageError("give the camera as --camera CAMERA.yml or as --intrinsics fx,fy,cx,cy (one of them)");
-    if (!o.intrinsics.empty() && (o.intrinsics.size() != 4 || !(o.intrinsics[0] > 0 && o.intrinsics[1] > 0)))
-        throw UsageError("--intrinsics needs fx,fy,cx,cy with positive focal lengths");
-    if (o.compare && o.groundTruth.empty())
-        throw UsageError("--compare needs --ground-truth TRUTH.json");
-}
-
-Options parseOptions(int argc, char** argv)
-{
-    Options o;
-    for (int i = 1; i < argc; i++)
-    {
-        const std::string a = argv[i];
-        const auto valued = valueOptions().find(a);
-        const auto flag = flagOptions().find(a);
-        if (valued != valueOptions().end())
-        {
-            if (i + 1 >= argc)
-                throw UsageError(a + " needs a value");
-            valued->second(o, argv[++i], a);
-        }
-        else if (flag != flagOptions().end())
-            flag->second(o);
-        else if (!a.empty() && a[0] == '-' && a.size() > 1 && !std::isdigit((unsigned char)a[1]))
-            throw UsageError("unknown option " + a);
-        else if (o.input.empty())
-            o.input = a;
-        else
-            throw UsageError("more than one INPUT: " + o.input + ", " + a);
-    }
-    checkOptions(o);
-    return o;
-}
 
 Camera cameraFromOptions(const Options& o)
 {
@@ -230,7 +131,43 @@ private:
     int index_ = 0;
 };
 
-void drawDetection(cv::Mat& canvas, const TagDetection& d, double tagSize, const Camera& camera)
+// One detection's poses: both planar solutions, the pick (the closest to `previous` among those of
+// nearly the lowest error, when given) and its refinement on the border; no pose without a size.
+TagDetection solveDetection(const cv::Mat& gray, const apriltag_detection_t* raw, double tagSize, int borderCells,
+                            const Camera& camera, const TagSolution* previous)
+{
+    TagDetection d;
+    d.id = raw->id;
+    d.hamming = raw->hamming;
+    d.decisionMargin = raw->decision_margin;
+    d.tagSize = tagSize;
+    for (int i = 0; i < 4; i++)
+        d.corners[i] = aprilTagToOpenCVPixel(raw->p[i]);
+    if (!(tagSize > 0))
+        return d;
+    d.solutions = solveTagPoses(d.corners, tagSize, camera.matrix, camera.distortion);
+    d.picked = pickSolution(d.solutions, previous);
+    if (d.picked >= 0)
+    {
+        d.pose = d.solutions[d.picked];
+        d.onBorder = borderCells > 0 &&
+                     refineOnBorder(gray, d.corners, tagSize, borderCells, camera.matrix, camera.distortion, d.pose);
+    }
+    return d;
+}
+
+// A tag farther than kFarthestPlausibleDistance most likely has its size in the wrong unit: said once
+void warnIfFar(const TagDetection& d, bool& warned)
+{
+    const double distance = cv::norm(d.pose.tvec);
+    if (distance > kFarthestPlausibleDistance && !warned)
+        std::fprintf(stderr,
+                     "apriltag_pose: warning: tag %d is %.0f m away with a size of %g m: is the size in metres? "
+                     "(said once)\n", d.id, distance, d.tagSize);
+    warned = warned || distance > kFarthestPlausibleDistance;
+}
+
+void drawDetection(cv::Mat& canvas, const TagDetection& d, const Camera& camera)
 {
     const cv::Scalar green(40, 200, 40), red(40, 40, 230);
     for (int i = 0; i < 4; i++)
@@ -238,7 +175,7 @@ void drawDetection(cv::Mat& canvas, const TagDetection& d, double tagSize, const
     cv::putText(canvas, std::to_string(d.id), d.corners[3] + cv::Point2d(2, -6), cv::FONT_HERSHEY_SIMPLEX, 0.5, red, 1,
                 cv::LINE_AA);
     if (d.picked >= 0)
-        cv::drawFrameAxes(canvas, camera.matrix, camera.distortion, d.pose.rvec, d.pose.tvec, (float)(tagSize / 2), 2);
+        cv::drawFrameAxes(canvas, camera.matrix, camera.distortion, d.pose.rvec, d.pose.tvec, (float)(d.tagSize / 2), 2);
 }
 
 void printDetection(const std::string& name, const TagDetection& d)
@@ -246,7 +183,7 @@ void printDetection(const std::string& name, const TagDetection& d)
     std::printf("%s id %d", baseName(name).c_str(), d.id);
     if (d.picked < 0)
     {
-        std::printf(": no pose\n");
+        std::printf(d.tagSize > 0 ? ": no pose\n" : ": no pose (no size given for this id)\n");
         return;
     }
     const TagSolution& s = d.pose;
@@ -285,8 +222,8 @@ void reportAgainstTruth(TruthReport& report, const cv::Mat& gray, const std::str
                       tagWidthPx(d.corners), e.rotationDeg, e.translationPct, e.flipped ? "yes" : "no");
     }
     report.lines.push_back(line);
-    if (o.compare)
-        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(gray, raw, d, o.tagSize, borderCells, camera), *t);
+    if (o.compare && d.tagSize > 0)
+        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(gray, raw, d, d.tagSize, borderCells, camera), *t);
 }
 
 void printTruthReport(TruthReport& report, const Options& o)
@@ -323,6 +260,7 @@ int run(const Options& o)
         cv::utils::fs::createDirectories(o.outDir);
     std::vector<ImageResult> results;
     std::map<int, TagSolution> previous;  // the last frame's pose of each tag id (--track)
+    bool warnedFar = false;               // warnIfFar
     cv::Mat gray;
     std::string name;
     while (source.next(gray, name))
@@ -335,22 +273,16 @@ int run(const Options& o)
         cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
         for (const apriltag_detection_t* raw : detector.detect(gray))
         {
-            TagDetection d;
-            d.id = raw->id;
-            for (int i = 0; i < 4; i++)
-                d.corners[i] = aprilTagToOpenCVPixel(raw->p[i]);
-            d.solutions = solveTagPoses(d.corners, o.tagSize, camera.matrix, camera.distortion);
-            const auto last = previous.find(d.id);
-            d.picked = pickSolution(d.solutions, track && last != previous.end() ? &last->second : nullptr);
+            const auto last = previous.find(raw->id);
+            TagDetection d = solveDetection(gray, raw, o.sizeOf(raw->id), borderCells, camera,
+                                            track && last != previous.end() ? &last->second : nullptr);
             if (d.picked >= 0)
             {
-                d.pose = d.solutions[d.picked];
-                d.onBorder = borderCells > 0 && refineOnBorder(gray, d.corners, o.tagSize, borderCells, camera.matrix,
-                                                              camera.distortion, d.pose);
                 current[d.id] = d.pose;
+                warnIfFar(d, warnedFar);
             }
             printDetection(name, d);
-            drawDetection(canvas, d, o.tagSize, camera);
+            drawDetection(canvas, d, camera);
             if (!o.groundTruth.empty())
                 reportAgainstTruth(report, gray, name, d, raw, o, borderCells, camera);
             result.detections.push_back(d);
@@ -361,7 +293,7 @@ int run(const Options& o)
         results.push_back(result);
     }
     if (!o.json.empty())
-        writeJson(o.json, results);
+        writePoseJson(o.json, camera, o.family, results);
     if (!o.groundTruth.empty())
         printTruthReport(report, o);
     return 0;
@@ -371,9 +303,25 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
+    Options options;
     try
     {
-        return run(parseOptions(argc, argv));
+        options = parseOptions(argc, argv);
+    }
+    catch (const UsageError& e)
+    {
+        std::fprintf(stderr, "usage: apriltag_pose INPUT --camera CAMERA.yml --tag-size METRES [options] (--help lists them)\n"
+                             "apriltag_pose: %s\n", e.what());
+        return 2;
+    }
+    if (options.help)
+    {
+        printUsage(stdout);
+        return 0;
+    }
+    try
+    {
+        return run(options);
     }
     catch (const UsageError& e)
     {

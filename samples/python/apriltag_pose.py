@@ -7,9 +7,10 @@ planar solutions, and draws, prints and writes them. The command line, the JSON 
 the C++ sample's. --compare here covers POLY4 and cv2.solvePnP (IPPE_SQUARE, SQPNP, ITERATIVE):
 python3-apriltag has no binding of AprilTag's estimate_tag_pose, which the C++ sample compares too.
 
-  apriltag_pose.py INPUT --camera CAMERA.yml --tag-size METRES [--family tag36h11] [--json OUT.json]
-                   [--out-dir DIR] [--ground-truth TRUTH.json] [--compare]
-                   [--intrinsics fx,fy,cx,cy [--distortion k1,k2,...]] [--track | --no-track] [--no-border]
+  apriltag_pose.py INPUT (--camera CAMERA.yml | --intrinsics fx,fy,cx,cy) (--tag-size METRES | --tag-sizes ID=M,...)
+                   [options]
+
+--help lists the options, which are the C++ sample's; samples/README.md says more.
 """
 import argparse
 import glob
@@ -119,28 +120,76 @@ def numbers(text, option):
     return values
 
 
+def _camera_storage(path):
+    """cv2.FileStorage of an OpenCV camera file, or of a ROS camera_info YAML (which has no %YAML line,
+    without which FileStorage reads no YAML)."""
+    if not os.path.isfile(path):
+        raise UsageError("cannot read the camera file %s" % path)
+    try:
+        with open(path, "rb") as f:
+            text = f.read().decode("utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = None
+    stripped = text.lstrip() if text is not None else ""
+    yaml = stripped != "" and stripped[0] not in "<{"
+    fs = None
+    if text is not None:
+        if yaml and not stripped.startswith("%YAML"):
+            text = "%YAML:1.0\n---\n" + text
+        flags = cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY | (cv2.FILE_STORAGE_FORMAT_YAML if yaml else 0)
+        try:
+            fs = cv2.FileStorage(text, flags)
+        except (cv2.error, SystemError):  # cv2 4.6 reports a parse error as a SystemError
+            fs = None
+    if fs is None or not fs.isOpened():
+        raise UsageError("cannot parse the camera file %s (an OpenCV FileStorage or ROS camera_info file)" % path)
+    return fs
+
+
+def _matrix(node, what):
+    """an !!opencv-matrix node, or ROS's {rows, cols, data}; None when absent"""
+    if node.empty() or node.isNone():
+        return None
+    if node.isMap() and node.getNode("dt").empty():
+        data = node.getNode("data")
+        values = [data.at(i).real() for i in range(data.size())] if data.isSeq() else []
+        rows, cols = int(node.getNode("rows").real()), int(node.getNode("cols").real())
+        if rows <= 0 or cols <= 0 or rows * cols != len(values):
+            raise UsageError("%s has rows x cols different from its data's length" % what)
+        return np.array(values, dtype=np.float64).reshape(rows, cols)
+    m = node.mat()
+    if m is None:
+        raise UsageError("%s is not a matrix" % what)
+    if m.ndim != 2:
+        raise UsageError("%s is not a matrix of numbers" % what)
+    return m.astype(np.float64)
+
+
 def read_camera(args):
+    """(K, dist) from --intrinsics / --distortion or the --camera file"""
     if args.intrinsics:
         fx, fy, cx, cy = args.intrinsics
         K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
         dist = np.array(args.distortion or [], dtype=np.float64)
-    else:
-        if not os.path.isfile(args.camera):
-            raise UsageError("cannot read the camera file %s" % args.camera)
-        try:
-            fs = cv2.FileStorage(args.camera, cv2.FILE_STORAGE_READ)
-        except (cv2.error, SystemError):  # cv2 4.6 reports a parse error as a SystemError
-            raise UsageError("cannot parse the camera file %s" % args.camera) from None
-        K = fs.getNode("camera_matrix").mat()
-        d = fs.getNode("distortion_coefficients").mat()
-        if K is None or K.shape != (3, 3):
-            raise UsageError("the camera file %s has no 3x3 camera_matrix" % args.camera)
-        dist = np.zeros(0) if d is None else d.astype(np.float64).ravel()
-    K = np.asarray(K, dtype=np.float64)
+        if dist.size not in (0, 4, 5, 8, 12, 14):
+            raise UsageError("--distortion needs 4, 5, 8, 12 or 14 numbers")
+        return K, dist
+    fs = _camera_storage(args.camera)
+    where = "the camera file %s: " % args.camera
+    model = fs.getNode("distortion_model")
+    if model.isString() and model.string() in ("equidistant", "fisheye"):
+        raise UsageError(where + "the %s (fisheye) model is not OpenCV's camera model" % model.string())
+    K = _matrix(fs.getNode("camera_matrix"), where + "camera_matrix")
+    if K is None or K.shape != (3, 3):
+        raise UsageError(where + "no 3x3 camera_matrix")
     if not (K[0, 0] > 0 and K[1, 1] > 0 and np.isfinite(K).all()):
-        raise UsageError("the camera matrix needs positive finite focal lengths")
+        raise UsageError(where + "camera_matrix needs positive finite focal lengths")
+    d = _matrix(fs.getNode("distortion_coefficients"), where + "distortion_coefficients")
+    dist = np.zeros(0) if d is None else d.ravel()
     if dist.size not in (0, 4, 5, 8, 12, 14):
-        raise UsageError("the distortion needs 4, 5, 8, 12 or 14 numbers")
+        raise UsageError(where + "distortion_coefficients needs 4, 5, 8, 12 or 14 numbers")
+    if not np.isfinite(dist).all():
+        raise UsageError(where + "distortion_coefficients has a number that is not finite")
     return K, dist
 
 
@@ -182,7 +231,7 @@ def frames(source):
         yield f, image, False
 
 
-def draw(canvas, det, size, K, dist):
+def draw(canvas, det, K, dist):
     pts = det["corners"]
     for i in range(4):
         p, q = pts[i], pts[(i + 1) % 4]
@@ -190,7 +239,7 @@ def draw(canvas, det, size, K, dist):
     cv2.putText(canvas, str(det["id"]), (int(pts[3][0]) + 2, int(pts[3][1]) - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.5,
                 (40, 40, 230), 1, cv2.LINE_AA)
     if det["pose"] is not None:
-        cv2.drawFrameAxes(canvas, K, dist, det["pose"]["rvec"], det["pose"]["tvec"], size / 2, 2)
+        cv2.drawFrameAxes(canvas, K, dist, det["pose"]["rvec"], det["pose"]["tvec"], det["tag_size"] / 2, 2)
 
 
 def compare_methods(gray, corners, size, border_cells, K, dist):
@@ -212,40 +261,100 @@ def compare_methods(gray, corners, size, border_cells, K, dist):
     return out
 
 
-def print_comparison(rows):
-    classes = [("all tags", 0, 1e9), ("narrower than 60 px", 0, 60), ("60-100 px", 60, 100), ("wider than 100 px", 100, 1e9)]
+SIZE_CLASSES = [("all tags", 0, 1e9), ("narrower than 60 px", 0, 60), ("60-100 px", 60, 100),
+                ("wider than 100 px", 100, 1e9)]
+
+
+def comparison_summary(rows):
+    """[(size class, tag count, [(method, rot median, rot p90, trans median, trans p90, flips, failed,
+    us per tag)])] of the compared rows (width, poses, errors)"""
     methods = [m[0] for m in rows[0][1]] if rows else []
-    for title, lo, hi in classes:
+    summary = []
+    for title, lo, hi in SIZE_CLASSES:
         chosen = [r for r in rows if lo <= r[0] < hi]
-        print("\n%s (%d tags)\n| method | rotation deg median / p90 | translation %% median / p90 | flips | failed | us per tag |"
-              "\n|---|---|---|---|---|---|" % (title, len(chosen)))
+        lines = []
         for m, name in enumerate(methods):
             errs = [r[2][m] for r in chosen if r[2][m] is not None]
             rot = [e[0] for e in errs] or [np.nan]
             tr = [e[1] for e in errs] or [np.nan]
             us = np.median([r[1][m][3] * 1e6 for r in chosen]) if chosen else np.nan
-            print("| %s | %.3f / %.3f | %.3f / %.3f | %d | %d | %.1f |" % (
-                name, np.median(rot), np.percentile(rot, 90), np.median(tr), np.percentile(tr, 90),
-                sum(e[2] for e in errs), len(chosen) - len(errs), us))
+            lines.append((name, np.median(rot), np.percentile(rot, 90), np.median(tr), np.percentile(tr, 90),
+                          sum(e[2] for e in errs), len(chosen) - len(errs), us))
+        summary.append((title, len(chosen), lines))
+    return summary
+
+
+def print_comparison(summary):
+    for title, count, lines in summary:
+        print("\n%s (%d tags)\n| method | rotation deg median / p90 | translation %% median / p90 | flips | failed | us per tag |"
+              "\n|---|---|---|---|---|---|" % (title, count))
+        for line in lines:
+            print("| %s | %.3f / %.3f | %.3f / %.3f | %d | %d | %.1f |" % line)
+
+
+def plot_comparison(summary, path):
+    """rotation error median (filled) and p90 (outlined) of each method, one group per size class"""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise UsageError("--plot needs matplotlib (python3-matplotlib, or pip install matplotlib)") from None
+    methods = [line[0] for line in summary[0][2]]
+    fig, ax = plt.subplots(figsize=(10, 4))
+    width = 0.8 / max(1, len(methods))
+    for m, name in enumerate(methods):
+        x = np.arange(len(summary)) + (m - (len(methods) - 1) / 2) * width
+        color = "C%d" % m
+        ax.bar(x, [g[2][m][1] for g in summary], width * 0.9, color=color, label=name)
+        ax.bar(x, [g[2][m][2] for g in summary], width * 0.9, fill=False, edgecolor=color)
+    ax.set_xticks(np.arange(len(summary)))
+    ax.set_xticklabels(["%s (%d)" % (g[0], g[1]) for g in summary])
+    ax.set_ylabel("rotation error, degrees (bar: median, outline: p90)")
+    ax.legend(fontsize="small", ncol=2)
+    ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    try:
+        fig.savefig(path, dpi=100)
+    except OSError as e:
+        raise UsageError("cannot write %s (%s)" % (path, e)) from None
+    plt.close(fig)
 
 
 def detections_of(detector, gray, args, border_cells, K, dist, previous, track):
+    """each detection's poses: both planar solutions, the pick and its refinement on the border (no
+    pose for an id without a size)"""
     dets = []
     for d in detector.detect(gray):
+        tag_id, size = int(d["id"]), size_of(args, int(d["id"]))
         corners = apriltag_to_opencv_pixels(d["lb-rb-rt-lt"])
-        solutions = solve_tag_poses(corners, args.tag_size, K, dist)
-        picked = pick_solution(solutions, previous.get(int(d["id"])) if track else None)
+        solutions = solve_tag_poses(corners, size, K, dist) if size else []
+        picked = pick_solution(solutions, previous.get(tag_id) if track else None)
         pose = solutions[picked] if picked >= 0 else None
-        refined = refine_on_border(gray, corners, args.tag_size, border_cells, K, dist, pose) \
+        refined = refine_on_border(gray, corners, size, border_cells, K, dist, pose) \
             if pose is not None and border_cells else None
-        dets.append({"id": int(d["id"]), "corners": corners, "solutions": solutions, "picked": picked,
-                     "pose": refined or pose, "on_border": refined is not None})
+        dets.append({"id": tag_id, "corners": corners, "solutions": solutions, "picked": picked,
+                     "pose": refined or pose, "on_border": refined is not None, "tag_size": size,
+                     "hamming": int(d["hamming"]), "decision_margin": float(d["margin"])})
     return dets
+
+
+def warn_if_far(dets, warned):
+    """a tag farther than FARTHEST_PLAUSIBLE_DISTANCE most likely has its size in the wrong unit: said
+    once (returns whether it has been said)"""
+    for d in dets:
+        distance = np.linalg.norm(d["pose"]["tvec"]) if d["pose"] is not None else 0
+        if distance > FARTHEST_PLAUSIBLE_DISTANCE and not warned:
+            print("apriltag_pose.py: warning: tag %d is %.0f m away with a size of %g m: is the size in metres? "
+                  "(said once)" % (d["id"], distance, d["tag_size"]), file=sys.stderr)
+            warned = True
+    return warned
 
 
 def print_detection(name, det):
     if det["picked"] < 0:
-        print("%s id %d: no pose" % (os.path.basename(name), det["id"]))
+        print("%s id %d: no pose%s" % (os.path.basename(name), det["id"],
+                                      "" if det["tag_size"] else " (no size given for this id)"))
         return
     s = det["pose"]
     line = "%s id %d: rvec [%.6f %.6f %.6f] tvec [%.6f %.6f %.6f] rms %.3f px" % (
@@ -257,12 +366,52 @@ def print_detection(name, det):
     print(line)
 
 
-def detection_json(det):
-    def sol(s):
-        return {"rvec": [float(x) for x in s["rvec"]], "tvec": [float(x) for x in s["tvec"]], "rms": s["rms"]}
-    pose = sol(det["pose"]) if det["pose"] is not None else {"rvec": None, "tvec": None, "rms": None}
-    return dict({"id": det["id"], "corners": det["corners"].tolist()}, **pose, refined_on_border=det["on_border"],
-                solutions=[sol(s) for s in det["solutions"]])
+def _finite(x):
+    """a JSON number: a float, or None (null) when not finite"""
+    x = float(x)
+    return x if np.isfinite(x) else None
+
+
+def _numbers(values):
+    return [_finite(x) for x in np.asarray(values, dtype=np.float64).ravel()]
+
+
+def _rows(matrix):
+    return [_numbers(row) for row in np.asarray(matrix, dtype=np.float64).reshape(3, 3)]
+
+
+def pose_json(s):
+    """the reported pose: rvec, tvec, R, quaternion (w, x, y, z; from the axis and angle of rvec), rms"""
+    rvec = np.asarray(s["rvec"], dtype=np.float64).ravel()
+    angle = float(np.linalg.norm(rvec))
+    k = np.sin(angle / 2) / angle if angle > 0 else 0.5
+    quaternion = [np.cos(angle / 2), k * rvec[0], k * rvec[1], k * rvec[2]]
+    return {"rvec": _numbers(rvec), "tvec": _numbers(s["tvec"]), "R": _rows(cv2.Rodrigues(rvec)[0]),
+            "quaternion": _numbers(quaternion), "rms": _finite(s["rms"])}
+
+
+def detection_json(det, family):
+    """one detection as the C++ sample's pose_json.cpp writes it"""
+    out = {"id": det["id"], "family": family, "hamming": det["hamming"],
+           "decision_margin": _finite(det["decision_margin"]), "tag_size": _finite(det["tag_size"] or 0),
+           "corners": [_numbers(c) for c in det["corners"]], "pose_found": det["pose"] is not None}
+    if det["pose"] is not None:
+        out.update(pose_json(det["pose"]))
+    out["refined_on_border"] = det["on_border"]
+    out["solutions"] = [{"rvec": _numbers(s["rvec"]), "tvec": _numbers(s["tvec"]), "rms": _finite(s["rms"])}
+                        for s in det["solutions"]]
+    return out
+
+
+def write_json(path, K, dist, images):
+    """{"camera", "units", "images"}: the C++ sample's file (samples/cpp/apriltag/pose_json.hpp)"""
+    document = {"camera": {"camera_matrix": _rows(K), "distortion_coefficients": _numbers(dist)},
+                "units": {"length": "m", "angle": "rad", "image": "px"}, "images": images}
+    try:
+        with open(path, "w") as f:
+            json.dump(document, f, indent=1, allow_nan=False)
+    except OSError as e:
+        raise UsageError("cannot write %s (%s)" % (path, e.strerror)) from None
 
 
 def truth_lookup(path):
@@ -285,8 +434,8 @@ def report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, r
         width = tag_width_px(d["corners"])
         err = pose_error(d["pose"]["rvec"], d["pose"]["tvec"], t) if d["pose"] is not None else None
         report.append((base, d["id"], width, err))
-        if args.compare:
-            poses = compare_methods(gray, d["corners"], args.tag_size, border_cells, K, dist)
+        if args.compare and d["tag_size"]:
+            poses = compare_methods(gray, d["corners"], d["tag_size"], border_cells, K, dist)
             compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
 
 
@@ -295,7 +444,7 @@ def write_annotated(name, gray, dets, args, K, dist, is_video):
     canvas = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
     for d in dets:
         print_detection(name, d)
-        draw(canvas, d, args.tag_size, K, dist)
+        draw(canvas, d, K, dist)
     base = os.path.basename(name)
     if args.out_dir and not cv2.imwrite(os.path.join(args.out_dir, base + (".png" if is_video else "")), canvas):
         raise UsageError("cannot write into %s" % args.out_dir)
@@ -318,50 +467,113 @@ def run(args):
     truth, truth_count = truth_lookup(args.ground_truth) if args.ground_truth else ({}, 0)
     if args.out_dir:
         os.makedirs(args.out_dir, exist_ok=True)
-    images, previous, report, compared = [], {}, [], []
+    images, previous, report, compared, warned = [], {}, [], [], False
     for name, gray, is_video in frames(args.input):
         track = is_video if args.track is None else args.track
         dets = detections_of(detector, gray, args, border_cells, K, dist, previous, track)
         previous = {d["id"]: d["pose"] for d in dets if d["pose"] is not None}
+        warned = warn_if_far(dets, warned)
         write_annotated(name, gray, dets, args, K, dist, is_video)
         report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, report, compared)
-        images.append({"file": os.path.basename(name), "detections": [detection_json(d) for d in dets]})
+        images.append({"file": os.path.basename(name), "detections": [detection_json(d, args.family) for d in dets]})
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"images": images}, f, indent=1)
+        write_json(args.json, K, dist, images)
     if args.ground_truth:
         print_truth_report(report, truth_count)
     if args.compare:
         print("\nComparison on the same corners")
-        print_comparison(compared)
+        summary = comparison_summary(compared)
+        print_comparison(summary)
+        if args.plot:
+            plot_comparison(summary, args.plot)
+
+
+LARGEST_PLAUSIBLE_TAG_SIZE = 2.0  # metres: larger sizes are warned about (a unit mistake)
+FARTHEST_PLAUSIBLE_DISTANCE = 50.0  # metres: a size in the wrong unit puts tags this far away
+
+
+def tag_sizes(text):
+    """--tag-sizes ID=M,ID=M -> {id: metres}"""
+    sizes = {}
+    for item in text.split(","):
+        tag_id, eq, size = item.partition("=")
+        try:
+            ok = eq and tag_id.strip().isdigit() and int(tag_id) <= 1000000 and float(size) > 0 and np.isfinite(float(size))
+        except ValueError:
+            ok = False
+        if not ok:
+            raise argparse.ArgumentTypeError("--tag-sizes: '%s' is not ID=METRES with a positive size (for example 3=0.16)"
+                                             % item)
+        sizes[int(tag_id)] = float(size)
+    return sizes
+
+
+def size_of(args, tag_id):
+    """the size of tag `tag_id` in metres, None when none was given"""
+    return args.tag_sizes.get(tag_id, args.tag_size)
+
+
+def option_parser():
+    ap = argparse.ArgumentParser(
+        prog="apriltag_pose.py",
+        usage="%(prog)s INPUT (--camera CAMERA.yml | --intrinsics fx,fy,cx,cy) (--tag-size METRES | "
+              "--tag-sizes ID=M,...) [options]",
+        description="AprilTag poses with SOLVEPNP_POLY4: both planar solutions of each tag from its four corners, "
+                    "the pick refined on the tag's border.")
+    ap.add_argument("input", metavar="INPUT", help="an image, a directory of images, a video file or a camera index")
+    ap.add_argument("--camera", metavar="CAMERA.yml",
+                    help="the camera: an OpenCV FileStorage file (YAML, XML or JSON) with camera_matrix and "
+                         "distortion_coefficients, as OpenCV's calibration writes it, or a ROS camera_info YAML")
+    ap.add_argument("--intrinsics", metavar="fx,fy,cx,cy", type=lambda s: numbers(s, "--intrinsics"),
+                    help="the camera matrix's entries, in place of --camera")
+    ap.add_argument("--distortion", metavar="k1,k2,p1,p2[,k3...]", type=lambda s: numbers(s, "--distortion"),
+                    help="OpenCV's distortion coefficients (4, 5, 8, 12 or 14), with --intrinsics")
+    ap.add_argument("--tag-size", metavar="METRES", type=float,
+                    help="the side of the square through the four detected corners: for tag36h11, tag25h9 and "
+                         "tag16h5 the black border's outer edge; for the other families a square inside the printed "
+                         "tag, 5 of its 9 cells (tagStandard41h12, tagCircle21h7), 6 of 10 (tagStandard52h13, "
+                         "tagCustom48h12) or 5 of 11 (tagCircle49h12)")
+    ap.add_argument("--tag-sizes", metavar="ID=M,ID=M", type=tag_sizes, default={},
+                    help="sizes of single tags by id, in metres; other ids take --tag-size (or get no pose)")
+    ap.add_argument("--family", metavar="NAME", default="tag36h11", help="the tag family (default tag36h11)")
+    ap.add_argument("--json", metavar="OUT.json",
+                    help="write the camera and every tag's poses, corners and detection quality")
+    ap.add_argument("--out-dir", metavar="DIR", help="write each image with the tags' outlines, ids and axes")
+    ap.add_argument("--ground-truth", metavar="TRUTH.json",
+                    help="print each tag's error against these poses (samples/data/render_apriltags.py)")
+    ap.add_argument("--compare", action="store_true",
+                    help="with --ground-truth: compare POLY4 with the other solvers on the same corners")
+    ap.add_argument("--plot", metavar="PLOT.png", help="with --compare: draw the comparison")
+    ap.add_argument("--track", dest="track", action="store_true", default=None,
+                    help="prefer the planar solution closest to the tag's pose in the previous frame (default for video)")
+    ap.add_argument("--no-track", dest="track", action="store_false",
+                    help="always take the planar solution of the lower error (default for images)")
+    ap.add_argument("--no-border", dest="border", action="store_false",
+                    help="report the pose from the corners, without the refinement on the tag's border")
+    return ap
 
 
 def parse_args(argv):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("input", help="an image, a directory of images, a video file or a camera index")
-    ap.add_argument("--camera", help="OpenCV FileStorage file with camera_matrix and distortion_coefficients")
-    ap.add_argument("--intrinsics", type=lambda s: numbers(s, "--intrinsics"), help="fx,fy,cx,cy instead of --camera")
-    ap.add_argument("--distortion", type=lambda s: numbers(s, "--distortion"), help="k1,k2,p1,p2[,k3...] with --intrinsics")
-    ap.add_argument("--tag-size", type=float, required=True, help="the black border's outer width, metres")
-    ap.add_argument("--family", default="tag36h11")
-    ap.add_argument("--json")
-    ap.add_argument("--out-dir")
-    ap.add_argument("--ground-truth")
-    ap.add_argument("--compare", action="store_true")
-    ap.add_argument("--track", dest="track", action="store_true", default=None,
-                    help="prefer the solution closest to the previous frame's (default for video)")
-    ap.add_argument("--no-track", dest="track", action="store_false")
-    ap.add_argument("--no-border", dest="border", action="store_false",
-                    help="report the POLY4 pick as it is, without refinement on the tag's border")
+    ap = option_parser()
     args = ap.parse_args(argv)
-    if not (args.tag_size > 0):
-        ap.error("--tag-size must be a positive number of metres")
+    if args.tag_size is not None and not (args.tag_size > 0 and np.isfinite(args.tag_size)):
+        ap.error("--tag-size must be a positive number of metres (got '%s')" % args.tag_size)
+    if args.tag_size is None and not args.tag_sizes:
+        ap.error("--tag-size (or --tag-sizes) must give the tags' size in metres")
     if (args.camera is None) == (args.intrinsics is None):
         ap.error("give the camera as --camera CAMERA.yml or as --intrinsics fx,fy,cx,cy (one of them)")
     if args.intrinsics is not None and (len(args.intrinsics) != 4 or not (args.intrinsics[0] > 0 and args.intrinsics[1] > 0)):
         ap.error("--intrinsics needs fx,fy,cx,cy with positive focal lengths")
     if args.compare and not args.ground_truth:
         ap.error("--compare needs --ground-truth TRUTH.json")
+    if args.plot and not args.compare:
+        ap.error("--plot needs --compare")
+    sizes = dict(args.tag_sizes)
+    sizes[-1] = args.tag_size or 0
+    for tag_id, size in sorted(sizes.items()):
+        if size > LARGEST_PLAUSIBLE_TAG_SIZE:
+            print("apriltag_pose.py: warning: a tag size of %g m%s: are the sizes in metres?"
+                  % (size, "" if tag_id < 0 else " (id %d)" % tag_id), file=sys.stderr)
     return args
 
 

@@ -11,20 +11,7 @@ import sys
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DATA = os.path.join(HERE, "..", "data", "apriltag")
-PY_SAMPLE = os.path.join(HERE, "..", "python", "apriltag_pose.py")
-CPP_SAMPLE = os.environ.get("APRILTAG_POSE_BIN", os.path.join(HERE, "..", "..", "build", "bin", "apriltag_pose"))
-BASE_ARGS = [DATA, "--camera", os.path.join(DATA, "camera.yml"), "--tag-size", "0.16"]
-TRUTH = os.path.join(DATA, "ground_truth.json")
-
-
-def run_cpp(*args):
-    return subprocess.run([CPP_SAMPLE, *args], capture_output=True, text=True, timeout=600)
-
-
-def run_py(*args):
-    return subprocess.run([sys.executable, PY_SAMPLE, *args], capture_output=True, text=True, timeout=600)
+from runners import BASE_ARGS, DATA, HERE, PY_SAMPLE, TRUTH, run_cpp, run_py
 
 
 @pytest.fixture(scope="module")
@@ -33,29 +20,39 @@ def outputs(tmp_path_factory):
     cpp = run_cpp(*BASE_ARGS, "--json", str(d / "cpp.json"), "--out-dir", str(d / "cpp"),
                   "--ground-truth", TRUTH, "--compare", "--plot", str(d / "compare.png"))
     assert cpp.returncode == 0, cpp.stderr
-    py = run_py(*BASE_ARGS, "--json", str(d / "py.json"), "--out-dir", str(d / "py"), "--ground-truth", TRUTH, "--compare")
+    py = run_py(*BASE_ARGS, "--json", str(d / "py.json"), "--out-dir", str(d / "py"), "--ground-truth", TRUTH, "--compare",
+                "--plot", str(d / "compare_py.png"))
     assert py.returncode == 0, py.stderr
     with open(d / "cpp.json") as f, open(d / "py.json") as g:
         return {"dir": d, "cpp": json.load(f), "py": json.load(g), "table": cpp.stdout, "py_table": py.stdout}
 
 
-def test_cpp_and_python_samples_agree(outputs):
+def assert_same_document(a, b, where="$"):
+    """the same keys in the same order, the same strings, booleans and integers, numbers within 1e-9
+    (the two samples compute the same poses through different bindings)"""
+    assert type(a) is type(b) or (isinstance(a, (int, float)) and isinstance(b, (int, float)) and
+                                  not isinstance(a, bool) and not isinstance(b, bool)), (where, a, b)
+    if isinstance(a, dict):
+        assert list(a) == list(b), (where, list(a), list(b))
+        for k in a:
+            assert_same_document(a[k], b[k], where + "." + k)
+    elif isinstance(a, list):
+        assert len(a) == len(b), (where, len(a), len(b))
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same_document(x, y, "%s[%d]" % (where, i))
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= 1e-9, (where, a, b)
+    else:
+        assert a == b, (where, a, b)
+
+
+def test_cpp_and_python_samples_write_the_same_json(outputs):
     cpp, py = outputs["cpp"], outputs["py"]
-    assert [i["file"] for i in cpp["images"]] == [i["file"] for i in py["images"]]
-    compared = 0
-    for a, b in zip(cpp["images"], py["images"]):
-        key = lambda d: d["id"]
-        assert [d["id"] for d in sorted(a["detections"], key=key)] == [d["id"] for d in sorted(b["detections"], key=key)]
-        for x, y in zip(sorted(a["detections"], key=key), sorted(b["detections"], key=key)):
-            assert x["refined_on_border"] == y["refined_on_border"]
-            for k in ("corners", "rvec", "tvec", "rms"):
-                np.testing.assert_allclose(x[k], y[k], rtol=0, atol=1e-9)
-            assert len(x["solutions"]) == len(y["solutions"])
-            for s, t in zip(x["solutions"], y["solutions"]):
-                for k in ("rvec", "tvec", "rms"):
-                    np.testing.assert_allclose(s[k], t[k], rtol=0, atol=1e-9)
-            compared += 1
-    assert compared >= 60
+    for doc in (cpp, py):  # the same order of tags in both (the detector's); sorted by id to be sure
+        for image in doc["images"]:
+            image["detections"].sort(key=lambda d: d["id"])
+    assert_same_document(cpp, py)
+    assert sum(len(i["detections"]) for i in cpp["images"]) >= 60
 
 
 def test_outputs_are_written(outputs):
@@ -64,9 +61,26 @@ def test_outputs_are_written(outputs):
     assert sorted(os.listdir(d / "cpp")) == images
     assert sorted(os.listdir(d / "py")) == images
     assert os.path.getsize(d / "compare.png") > 1000
-    det = outputs["cpp"]["images"][0]["detections"][0]
-    assert set(det) == {"id", "corners", "rvec", "tvec", "rms", "refined_on_border", "solutions"}
+    assert os.path.getsize(d / "compare_py.png") > 1000
+    doc = outputs["cpp"]
+    assert list(doc) == ["camera", "units", "images"]
+    assert np.array(doc["camera"]["camera_matrix"]).shape == (3, 3)
+    assert len(doc["camera"]["distortion_coefficients"]) == 5
+    det = doc["images"][0]["detections"][0]
+    assert list(det) == ["id", "family", "hamming", "decision_margin", "tag_size", "corners", "pose_found", "rvec",
+                         "tvec", "R", "quaternion", "rms", "refined_on_border", "solutions"]
+    assert det["family"] == "tag36h11" and det["tag_size"] == 0.16 and det["pose_found"] is True
+    assert isinstance(det["hamming"], int) and det["decision_margin"] > 0
     assert np.array(det["corners"]).shape == (4, 2)
+    # R and the quaternion are the rotation of rvec
+    import cv2
+    R = np.array(det["R"])
+    np.testing.assert_allclose(R, cv2.Rodrigues(np.array(det["rvec"]))[0], atol=1e-12)
+    w, x, y, z = det["quaternion"]
+    from_q = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                       [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                       [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    np.testing.assert_allclose(from_q, R, atol=1e-12)
 
 
 def comparison_rows(table):

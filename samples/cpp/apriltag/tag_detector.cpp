@@ -1,5 +1,5 @@
 #include "tag_detector.hpp"
-#include "tag_io.hpp"
+#include "usage_error.hpp"
 
 #include <apriltag/apriltag.h>
 #include <apriltag/tag16h5.h>

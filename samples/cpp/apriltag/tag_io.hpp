@@ -1,35 +1,24 @@
-// Files of the AprilTag sample: the camera (OpenCV FileStorage, as OpenCV's calibration sample
-// writes it), the renders' ground truth, and the JSON of the poses found.
+// What the AprilTag sample finds in an image (TagDetection, ImageResult), and the renders' ground
+// truth it is compared with (the camera file: camera_file.hpp; the --json output: pose_json.hpp).
 #ifndef POLY4_SAMPLES_TAG_IO_HPP
 #define POLY4_SAMPLES_TAG_IO_HPP
 
+#include "camera_file.hpp"
 #include "tag_pose.hpp"
+#include "usage_error.hpp"
 
 #include <map>
-#include <stdexcept>
 #include <string>
 
 namespace tag_samples {
-
-//! An expected failure (bad file, bad option): main prints the message and exits with status 2.
-struct UsageError : std::runtime_error
-{
-    using std::runtime_error::runtime_error;
-};
-
-struct Camera
-{
-    cv::Matx33d matrix;
-    cv::Mat distortion;  // CV_64F row, possibly empty
-};
-
-//! `camera_matrix` (3x3) and `distortion_coefficients` (4, 5, 8, 12 or 14 numbers, or absent).
-Camera readCamera(const std::string& path);
 
 //! The tag's pose as one detection of one image reports it.
 struct TagDetection
 {
     int id = -1;
+    int hamming = 0;                      // bits the detector corrected
+    float decisionMargin = 0;             // the detector's confidence (AprilTag's decision_margin)
+    double tagSize = 0;                   // metres; 0: none given for this id (no pose)
     TagCorners corners;                   // OpenCV's pixel convention
     std::vector<TagSolution> solutions;   // both planar poses, lowest error first
     int picked = -1;                      // index into solutions, -1 when none was found
@@ -42,11 +31,6 @@ struct ImageResult
     std::string file;
     std::vector<TagDetection> detections;
 };
-
-//! {"images": [{"file", "detections": [{"id", "corners", "rvec", "tvec", "rms", "refined_on_border",
-//! "solutions": [...]}]}]}: rvec / tvec / rms the reported pose, solutions solvePnPGeneric's; corners
-//! in AprilTag's order and OpenCV's pixel convention; numbers with 17 significant digits.
-void writeJson(const std::string& path, const std::vector<ImageResult>& images);
 
 struct TruthTag
 {
