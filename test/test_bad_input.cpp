@@ -71,6 +71,28 @@ TEST(Poly4_BadInput, integer_camera_matrix_reads_as_cv_solvePnP_reads_it)
     EXPECT_LT(cv::norm(r64 - Vec3d(0.1, 0.2, 0.3)), 1e-9);
 }
 
+// ... and so the distortion, and CV_16F ones: the same pose as from the same numbers in CV_64F
+TEST(Poly4_BadInput, integer_and_half_float_camera_and_distortion_read_as_cv_solvePnP_reads_them)
+{
+    Good g;
+    for (const int depth : {CV_8U, CV_16S, CV_32S, CV_16F})
+    {
+        // numbers each depth holds exactly (k3 = 1 bends the image little at these angles)
+        const Matx<double, 1, 5> dist64 = depth == CV_16F ? Matx<double, 1, 5>(-0.125, 0.0625, 0, 0, 1)
+                                                          : Matx<double, 1, 5>(0, 0, 0, 0, 1);
+        Mat K, dist;
+        Mat(g.K).convertTo(K, depth == CV_8U ? CV_16S : depth);  // (500 does not fit CV_8U)
+        Mat(dist64).convertTo(dist, depth);
+        Vec3d r, t, rRef, tRef, rCv, tCv;
+        ASSERT_TRUE(poly4::solvePnP(g.obj, g.img, g.K, dist64, rRef, tRef, false, poly4::SOLVEPNP_POLY4)) << depth;
+        ASSERT_TRUE(poly4::solvePnP(g.obj, g.img, K, dist, r, t, false, poly4::SOLVEPNP_POLY4)) << depth;
+        EXPECT_EQ(r, rRef) << depth;
+        EXPECT_EQ(t, tRef) << depth;
+        EXPECT_NO_THROW(cv::solvePnP(g.obj, g.img, K, dist, rCv, tCv, false, SOLVEPNP_EPNP)) << depth;
+    }
+    expectCvError([&] { solve(g.obj, g.img, g.K, Mat(1, 5, CV_64FC2, Scalar(0))); }, "distCoeffs must be");
+}
+
 TEST(Poly4_BadInput, invalid_camera_matrix)
 {
     Good g;

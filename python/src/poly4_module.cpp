@@ -57,6 +57,7 @@ int depthOf(const py::dtype& dt)
     case 4: return CV_16U;   // NPY_USHORT
     case 1: return CV_8S;    // NPY_BYTE
     case 2: return CV_8U;    // NPY_UBYTE
+    case 23: return CV_16F;  // NPY_HALF (a camera matrix or distortion; points are refused as cv2 refuses them)
     default: return -1;
     }
 }

@@ -270,7 +270,7 @@ BAD = {
     "bad distortion": (lambda o, i: (o, i, K, np.zeros(3)), "distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14"),
     # (cv2 casts 64-bit integers to int32, and refuses integer points)
     "int64 points": (lambda o, i: (o.astype(np.int64), i, K, None), "must be of type CV_32F or CV_64F"),
-    "float16 points": (lambda o, i: (o.astype(np.float16), i, K, None), "unsupported dtype float16"),
+    "float16 points": (lambda o, i: (o.astype(np.float16), i, K, None), "must be of type CV_32F or CV_64F"),
 }
 
 

@@ -165,8 +165,15 @@ void readPoints(const char* func, const char* name, InputArray arr, std::pmr::ve
     checkFinite<D>(func, name, dst, n);
 }
 
-// a 3x3 one-channel camera matrix of any depth up to CV_64F (integers too, as cv::solvePnP takes it),
-// finite, fx > 0 and fy > 0
+// the depths cv::solvePnP reads a camera matrix and distortion of (through Mat_<double>): the integers,
+// CV_32F, CV_64F and CV_16F
+bool isNumberDepth(int depth)
+{
+    return depth <= CV_64F || depth == CV_16F;
+}
+
+// a 3x3 one-channel camera matrix of any number depth (integers too, as cv::solvePnP takes it), finite,
+// fx > 0 and fy > 0
 void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
 {
     const void* data;
@@ -178,7 +185,7 @@ void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
         if (cameraMatrix.empty())
             fail(Error::StsBadArg, func, "cameraMatrix is empty");
         const Mat m = cameraMatrix.getMat();
-        if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || m.depth() > CV_64F)
+        if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || !isNumberDepth(m.depth()))
             fail(Error::StsBadArg, func,
                  format("cameraMatrix must be a 3x3 one-channel matrix (got %s)", describe(m).c_str()));
         Mat k;
@@ -194,7 +201,8 @@ void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
              format("cameraMatrix must have fx > 0 and fy > 0 (got fx = %g, fy = %g)", K(0, 0), K(1, 1)));
 }
 
-// none, or a vector of 4, 5, 8, 12 or 14 finite CV_32F or CV_64F numbers; zeros where not given
+// none, or a vector of 4, 5, 8, 12 or 14 finite numbers of any number depth (isNumberDepth); zeros where
+// not given
 void readDistortion(const char* func, InputArray distCoeffs, Vec<double, 14>& dist)
 {
     dist = Vec<double, 14>();
@@ -211,12 +219,13 @@ void readDistortion(const char* func, InputArray distCoeffs, Vec<double, 14>& di
     {
         const Mat D = distCoeffs.getMat();
         const int count = static_cast<int>(D.total()) * D.channels();
-        if ((D.depth() != CV_32F && D.depth() != CV_64F) || (D.rows != 1 && D.cols != 1) ||
-            !allowedDistortionCount(count))
+        if (!isNumberDepth(D.depth()) || (D.rows != 1 && D.cols != 1) || !allowedDistortionCount(count))
             fail(Error::StsBadArg, func,
-                 format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 CV_32F or CV_64F elements (got %s)",
+                 format("distCoeffs must be empty or a vector of 4, 5, 8, 12 or 14 numbers (got %s)",
                         describe(D).c_str()));
-        copyToDouble(D, count, dist.val);
+        Mat asDouble;
+        D.convertTo(asDouble, CV_64F);
+        copyToDouble(asDouble, count, dist.val);
     }
     if (!allFinite(dist.val, 14))
         fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
