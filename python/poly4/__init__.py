@@ -100,7 +100,8 @@ def solvePnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec=None, tve
 .   @param useExtrinsicGuess Refine from the given rvec, tvec instead of solving.
 .   @param flags poly4.SOLVEPNP_POLY4, poly4.SOLVEPNP_GAO_TANG (Gao and Tang's rational formula in place
 .   of Lehavi-Osserman's, the same search and refinement) or any cv2.SOLVEPNP_* method.
-.   @return retval False for degenerate data (collinear or coincident points, no pose in front of the camera).
+.   @return retval False for degenerate data (collinear or coincident points, no pose in front of the camera);
+.   then rvec and tvec are returned as given (None when not given), as cv2.solvePnP returns them.
     """
     if flags not in _MODULE_FLAGS:
         return _CV2["solvePnP"](objectPoints, imagePoints, cameraMatrix, distCoeffs, rvec, tvec,

@@ -23,7 +23,7 @@ P4P_BATCH_AVX512_256: int
 
 def solvePnP(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
              rvec: Optional[np.ndarray] = ..., tvec: Optional[np.ndarray] = ..., useExtrinsicGuess: bool = ...,
-             flags: int = ...) -> Tuple[bool, np.ndarray, np.ndarray]: ...
+             flags: int = ...) -> Tuple[bool, Optional[np.ndarray], Optional[np.ndarray]]: ...
 def solvePnPGeneric(objectPoints: MatLike, imagePoints: MatLike, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
                     rvecs: Optional[Sequence[np.ndarray]] = ..., tvecs: Optional[Sequence[np.ndarray]] = ...,
                     useExtrinsicGuess: bool = ..., flags: int = ..., rvec: Optional[np.ndarray] = ...,

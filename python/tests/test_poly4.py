@@ -389,3 +389,15 @@ def test_regression_16049_reprojection_error_output(flags):
     assert cv2.utils.dumpInputArray(e) == cv2.utils.dumpInputArray(ce)
     assert cv2.utils.dumpInputArray(e) == ("InputArray: empty()=false kind=0x00010000 flags=0x01010000 total(-1)=1 "
                                            "dims(-1)=2 size(-1)=1x1 type(-1)=CV_32FC1")
+
+
+def test_a_failed_solve_returns_what_cv2_returns():
+    # collinear points: no pose. cv2.solvePnP writes rvec and tvec only when it finds a pose, and
+    # returns them as given otherwise: None when not given (cv2 4.6's SOLVEPNP_P3P shows it on these
+    # points; 5.x's P3P returns a pose for them)
+    obj = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], float)
+    img = np.array([[0, 0], [1, 1], [2, 2], [3, 3]], float)
+    assert poly4.solvePnP(obj, img, K, None, flags=poly4.SOLVEPNP_POLY4) == (False, None, None)
+    rv, tv = np.zeros((3, 1)), np.zeros((3, 1))
+    ok, r, t = poly4.solvePnP(obj, img, K, None, rv, tv, flags=poly4.SOLVEPNP_POLY4)
+    assert ok is False and r is rv and t is tv
