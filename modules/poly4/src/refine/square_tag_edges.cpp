@@ -18,18 +18,32 @@ const int kRounds = 3;             // measure-and-fit rounds
 const int kStepsPerRound = 2;      // Gauss-Newton steps per round
 
 
-double bilinear(const Mat& gray, double x, double y)
+const double kProfileStep = 0.25;   // pixels between the samples of an edge's profile
+const int kMaxProfile = 2 * 12 + 1;  // samples of a profile at most (kMaxSearchPx / kProfileStep each side)
+
+// `count` samples of the image, bilinearly interpolated, along p + tau n for tau = (i - count / 2) *
+// kProfileStep; false when the segment leaves the image (its ends inside: every sample inside). The
+// samples are evenly spaced: their positions are stepped, and nonnegative, so truncation is floor.
+bool sampleProfile(const Mat& gray, const Point2d& p, const Point2d& n, int count, double* I)
 {
-    // outside the image (NaN and positions beyond int included) before any conversion to int
-    if (!(x >= 0 && y >= 0 && x < gray.cols - 1 && y < gray.rows - 1))
-        return NAN;
-    const int x0 = (int)std::floor(x), y0 = (int)std::floor(y);
-    if (x0 + 1 >= gray.cols || y0 + 1 >= gray.rows)
-        return NAN;
-    const double fx = x - x0, fy = y - y0;
-    const uchar* r0 = gray.ptr<uchar>(y0) + x0;
-    const uchar* r1 = gray.ptr<uchar>(y0 + 1) + x0;
-    return (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+    const double reach = (count / 2) * kProfileStep;
+    const double x0 = p.x - reach * n.x, y0 = p.y - reach * n.y, x1 = p.x + reach * n.x, y1 = p.y + reach * n.y;
+    const double xMax = gray.cols - 1, yMax = gray.rows - 1;
+    // (NaN fails every comparison: outside)
+    if (!(x0 >= 0 && y0 >= 0 && x0 < xMax && y0 < yMax && x1 >= 0 && y1 >= 0 && x1 < xMax && y1 < yMax))
+        return false;
+    const double dx = kProfileStep * n.x, dy = kProfileStep * n.y;
+    const size_t stride = gray.step[0];
+    for (int i = 0; i < count; i++)
+    {
+        const double x = x0 + i * dx, y = y0 + i * dy;
+        const int xi = std::min((int)x, gray.cols - 2), yi = std::min((int)y, gray.rows - 2);
+        const double fx = x - xi, fy = y - yi;
+        const uchar* r0 = gray.data + yi * stride + xi;
+        const uchar* r1 = r0 + stride;
+        I[i] = (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+    }
+    return true;
 }
 
 // An edge observation: a point of the border's outer edge in the tag frame, the image normal of the
@@ -46,29 +60,23 @@ struct EdgeSample
 // strongest derivative at the window's edge).
 bool locateEdge(const Mat& gray, const Point2d& p, const Point2d& n, double window, double& offset)
 {
-    const double step = 0.25;
-    const int count = 2 * (int)std::ceil(window / step) + 1;
-    std::vector<double> I(count);
-    for (int i = 0; i < count; i++)
-    {
-        const double tau = (i - count / 2) * step;
-        I[i] = bilinear(gray, p.x + tau * n.x, p.y + tau * n.y);
-        if (std::isnan(I[i]))
-            return false;
-    }
+    const double step = kProfileStep;
+    const int count = std::min(kMaxProfile, 2 * (int)std::ceil(window / step) + 1);
+    double I[kMaxProfile];
+    if (!sampleProfile(gray, p, n, count, I))
+        return false;
     int best = -1;
     double bestDrop = 0;
-    std::vector<double> drop(count, 0.0);
     for (int i = 1; i + 1 < count; i++)
     {
-        drop[i] = I[i - 1] - I[i + 1];  // light outside, dark inside: positive
-        if (drop[i] > bestDrop)
+        const double drop = I[i - 1] - I[i + 1];  // light outside, dark inside: positive
+        if (drop > bestDrop)
         {
-            bestDrop = drop[i];
+            bestDrop = drop;
             best = i;
         }
     }
-    const double contrast = *std::max_element(I.begin(), I.end()) - *std::min_element(I.begin(), I.end());
+    const double contrast = *std::max_element(I, I + count) - *std::min_element(I, I + count);
     if (best < 2 || best > count - 3 || contrast < 20 || bestDrop < 0.2 * contrast * 2 * step)
         return false;
     // the crossing of the mid level between the light and the dark plateau next to the step
