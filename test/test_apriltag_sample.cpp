@@ -1,10 +1,11 @@
 // The AprilTag sample's core (samples/cpp/apriltag): its frame and pixel conventions against exact
-// corners, AprilTag's own estimate_tag_pose in the same frame, and the solution pick.
+// corners, and AprilTag's own estimate_tag_pose in the same frame (the pick: test_square_tag.cpp).
 #include "apriltag/tag_compare.hpp"
 #include "apriltag/tag_pose.hpp"
 
 #include <apriltag/apriltag.h>
 #include <gtest/gtest.h>
+#include <opencv2/poly4.hpp>
 #include <opencv2/poly4/pose_module.hpp>
 
 namespace {
@@ -58,12 +59,17 @@ TEST(Poly4_AprilTagSample, exact_corners_give_the_true_pose_in_apriltags_frame)
                 const double p[2] = {tag.corners[i].x + 0.5, tag.corners[i].y + 0.5};
                 corners[i] = aprilTagToOpenCVPixel(p);
             }
-            const std::vector<TagSolution> s = solveTagPoses(corners, size, camera.matrix, camera.distortion);
-            const int k = pickSolution(s, nullptr);
-            ASSERT_GE(k, 0);
-            EXPECT_LT(rotationAngleDeg(s[k].rvec, tag.rvec) * CV_PI / 180, 1e-9) << trial;
-            EXPECT_LT(cv::norm(s[k].tvec - tag.tvec) / cv::norm(tag.tvec), 1e-9) << trial;
-            EXPECT_LT(s[k].rms, 1e-9);
+            // the sample's path: AprilTag's corners to estimateSquareTagPose
+            std::vector<cv::Point2d> raw;
+            for (int i = 0; i < 4; i++)
+                raw.push_back(tag.corners[i] + cv::Point2d(0.5, 0.5));
+            cv::poly4::SquareTagPose pose;
+            ASSERT_TRUE(cv::poly4::estimateSquareTagPose(raw, size, camera.matrix, camera.distortion, pose));
+            EXPECT_LT(rotationAngleDeg(pose.rvec, tag.rvec) * CV_PI / 180, 1e-9) << trial;
+            EXPECT_LT(cv::norm(pose.tvec - tag.tvec) / cv::norm(tag.tvec), 1e-9) << trial;
+            EXPECT_LT(pose.rms, 1e-9);
+            for (int i = 0; i < 4; i++)
+                EXPECT_LT(cv::norm(corners[i] - tag.corners[i]), 1e-12);  // the sample's shift of its corners
         }
 }
 
@@ -78,7 +84,7 @@ TEST(Poly4_AprilTagSample, apriltags_estimate_tag_pose_agrees_on_the_frame)
         const ExactTag tag = exactTag(rng, camera, size, 1.0);
         TagDetection d;
         d.corners = tag.corners;
-        const std::vector<MethodPose> poses = estimateWithAllMethods(cv::Mat(), &detection, d, size, 0, camera);
+        const std::vector<MethodPose> poses = estimateWithAllMethods(cv::Mat(), &detection, d, size, "tag36h11", camera);
         const size_t april = std::find(comparedMethods().begin(), comparedMethods().end(), "AprilTag") - comparedMethods().begin();
         ASSERT_LT(april, poses.size());
         ASSERT_TRUE(poses[april].ok);
@@ -86,22 +92,6 @@ TEST(Poly4_AprilTagSample, apriltags_estimate_tag_pose_agrees_on_the_frame)
         EXPECT_LT(rotationAngleDeg(poses[april].rvec, tag.rvec), 0.05) << trial;
         EXPECT_LT(cv::norm(poses[april].tvec - tag.tvec) / cv::norm(tag.tvec), 1e-3) << trial;
     }
-}
-
-TEST(Poly4_AprilTagSample, the_pick_is_the_lowest_error_or_with_a_previous_pose_the_closest_plausible)
-{
-    std::vector<TagSolution> s(2);
-    s[0].rvec = cv::Vec3d(0.1, 0, 0);
-    s[0].rms = 0.5;
-    s[1].rvec = cv::Vec3d(-0.3, 0, 0);
-    s[1].rms = 0.4;
-    EXPECT_EQ(pickSolution(s, nullptr), 1);
-    TagSolution previous;
-    previous.rvec = cv::Vec3d(0.12, 0, 0);
-    EXPECT_EQ(pickSolution(s, &previous), 0);       // within twice the lowest error: the closest
-    s[0].rms = 0.9;
-    EXPECT_EQ(pickSolution(s, &previous), 1);       // beyond it: the error decides
-    EXPECT_EQ(pickSolution({}, &previous), -1);
 }
 
 }  // namespace

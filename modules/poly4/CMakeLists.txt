@@ -10,6 +10,7 @@ set(POLY4_SOURCES
   src/api/solvepnp_ransac.cpp
   src/api/batch_api.cpp
   src/api/square_tag.cpp
+  src/api/square_tag_families.cpp
   src/api/e3q3_api.cpp
   src/api/e3q3_batch_api.cpp
   src/estimator/seed_subsets.cpp
@@ -27,6 +28,7 @@ set(POLY4_SOURCES
   src/estimator/solver_family.cpp
   src/estimator/p3p_seeds.cpp
   src/estimator/p3p_minimal.cpp
+  src/estimator/square_tag_pose.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp

@@ -26,7 +26,8 @@ _MODULE_FLAGS = (_poly4.SOLVEPNP_POLY4, _poly4.SOLVEPNP_GAO_TANG, _poly4.SOLVEPN
 
 __all__ = sorted(_poly4.CONSTANTS) + [
     "solvePnP", "solvePnPGeneric", "solvePnPRansac", "solvePnPRansacStats", "RansacParams", "RansacStats",
-    "solvePnPRefineCeres", "refineSquareTagPose", "solveP4PBatch",
+    "solvePnPRefineCeres", "refineSquareTagPose", "estimateSquareTagPose", "estimateTagPose", "SquareTagPose",
+    "solveP4PBatch",
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "solveP3P", "solve3Q3", "e3q3Case", "solve3Q3Batch", "solveP3PBatch", "patch_cv2", "unpatch_cv2",
@@ -308,6 +309,54 @@ def refineSquareTagPose(image, tagSize, borderCells, cameraMatrix, distCoeffs, r
                                             rvec, tvec)
     return ok, _into(rvec, r2.reshape(3, 1).astype(np.float64), func, "rvec"), \
         _into(tvec, t2.reshape(3, 1).astype(np.float64), func, "tvec")
+
+
+SquareTagPose = _poly4.SquareTagPose
+
+_TAG_DETECTORS = {"apriltag": _poly4.TAG_DETECTOR_APRILTAG, "aruco": _poly4.TAG_DETECTOR_ARUCO}
+
+
+def estimateSquareTagPose(corners, tagSize, cameraMatrix, distCoeffs, image=None, detector=TAG_DETECTOR_APRILTAG,
+                          family="tag36h11", previousRvec=None):
+    """estimateSquareTagPose(corners, tagSize, cameraMatrix, distCoeffs[, image[, detector[, family[, previousRvec]]]]) -> retval, pose
+.   @brief A square tag's pose from a detector's four corners: both planar solutions, the pick, and the
+.   refinement on the tag's border when the image is given (the C++ function; see its documentation).
+.
+.   corners: the four corners as the detector reports them (4x2, 1x4x2, ...); detector:
+.   TAG_DETECTOR_APRILTAG (AprilTag 3, pupil-apriltags, dt-apriltags) or TAG_DETECTOR_ARUCO
+.   (cv2.aruco); family: AprilTag's family or ArUco's dictionary name; previousRvec: the tag's
+.   rotation in the previous frame. pose: a SquareTagPose (rvec, tvec, rms, refinedOnBorder, picked,
+.   solutionRvecs, solutionTvecs, solutionErrors).
+    """
+    func = "poly4.estimateSquareTagPose"
+    if not isinstance(family, str):
+        raise _error(func, "family must be a string (got %r)" % (family,))
+    return _poly4.estimateSquareTagPose(corners, _number(tagSize, float, func, "tagSize"), cameraMatrix, distCoeffs,
+                                        image, _number(detector, int, func, "detector"), family, previousRvec)
+
+
+def estimateTagPose(corners, tagSize, cameraMatrix, distCoeffs, image=None, detector="apriltag", family="tag36h11",
+                    previous=None):
+    """estimateTagPose(corners, tagSize, cameraMatrix, distCoeffs[, image[, detector[, family[, previous]]]]) -> ok, rvec, tvec, rms, solutions
+.   @brief estimateSquareTagPose for Python's detectors, in one tuple.
+.
+.   detector: "apriltag" (pupil-apriltags' and dt-apriltags' det.corners, AprilTag 3's p) or "aruco"
+.   (cv2.aruco's corners[i]); family: e.g. "tag36h11" or "DICT_4X4_50"; previous: the same tag's
+.   rvec in the previous frame, or an (rvec, tvec) pair. Returns ok, rvec and tvec (3, 1), rms (the
+.   corner error, pixels) and solutions, both planar poses from the corners as (rvec, tvec, rms),
+.   the lower error first. Without a pose: (False, None, None, None, solutions).
+    """
+    func = "poly4.estimateTagPose"
+    if detector not in _TAG_DETECTORS:
+        raise _error(func, "detector must be 'apriltag' or 'aruco' (got %r)" % (detector,))
+    if isinstance(previous, (tuple, list)) and len(previous) == 2:
+        previous = previous[0]
+    ok, pose = estimateSquareTagPose(corners, tagSize, cameraMatrix, distCoeffs, image, _TAG_DETECTORS[detector],
+                                     family, previous)
+    solutions = list(zip(pose.solutionRvecs, pose.solutionTvecs, pose.solutionErrors))
+    if not ok:
+        return False, None, None, None, solutions
+    return True, pose.rvec, pose.tvec, pose.rms, solutions
 
 
 def solveP4PBatch(objectQuads, rayQuads, solutionsPerTuple=1, polishIterations=4, minCosine=1e-3):

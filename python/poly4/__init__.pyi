@@ -1,5 +1,5 @@
 # Type stubs for poly4 (the signatures mirror cv2 4.x; see help(poly4.solvePnP)).
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +14,8 @@ SOLVEPNP_P3P_E3Q3: int
 REFINE_LOSS_TRIVIAL: int
 REFINE_LOSS_HUBER: int
 REFINE_LOSS_CAUCHY: int
+TAG_DETECTOR_APRILTAG: int
+TAG_DETECTOR_ARUCO: int
 P4P_BATCH_AUTO: int
 P4P_BATCH_SCALAR: int
 P4P_BATCH_SIMD128: int
@@ -72,6 +74,23 @@ def solvePnPRefineCeres(objectPoints: MatLike, imagePoints: MatLike, cameraMatri
 def refineSquareTagPose(image: MatLike, tagSize: float, borderCells: int, cameraMatrix: MatLike,
                         distCoeffs: Optional[MatLike], rvec: MatLike, tvec: MatLike
                         ) -> Tuple[bool, np.ndarray, np.ndarray]: ...
+class SquareTagPose:
+    rvec: np.ndarray
+    tvec: np.ndarray
+    rms: float
+    refinedOnBorder: bool
+    picked: int
+    solutionRvecs: List[np.ndarray]
+    solutionTvecs: List[np.ndarray]
+    solutionErrors: List[float]
+
+def estimateSquareTagPose(corners: MatLike, tagSize: float, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
+                          image: Optional[MatLike] = ..., detector: int = ..., family: str = ...,
+                          previousRvec: Optional[MatLike] = ...) -> Tuple[bool, SquareTagPose]: ...
+def estimateTagPose(corners: MatLike, tagSize: float, cameraMatrix: MatLike, distCoeffs: Optional[MatLike],
+                    image: Optional[MatLike] = ..., detector: str = ..., family: str = ..., previous: Any = ...
+                    ) -> Tuple[bool, Optional[np.ndarray], Optional[np.ndarray], Optional[float],
+                               List[Tuple[np.ndarray, np.ndarray, float]]]: ...
 def solveP4PBatch(objectQuads: MatLike, rayQuads: MatLike, solutionsPerTuple: int = ..., polishIterations: int = ...,
                   minCosine: float = ...) -> Tuple[int, np.ndarray, np.ndarray, np.ndarray]: ...
 def p4pBatchPoses(objectQuads: MatLike, cameraPoints: MatLike) -> Tuple[int, np.ndarray, np.ndarray]: ...

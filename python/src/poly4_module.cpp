@@ -268,6 +268,8 @@ const struct
     {"REFINE_LOSS_TRIVIAL", cv::poly4::REFINE_LOSS_TRIVIAL},
     {"REFINE_LOSS_HUBER", cv::poly4::REFINE_LOSS_HUBER},
     {"REFINE_LOSS_CAUCHY", cv::poly4::REFINE_LOSS_CAUCHY},
+    {"TAG_DETECTOR_APRILTAG", cv::poly4::TAG_DETECTOR_APRILTAG},
+    {"TAG_DETECTOR_ARUCO", cv::poly4::TAG_DETECTOR_ARUCO},
     {"P4P_BATCH_AUTO", cv::poly4::P4P_BATCH_AUTO},
     {"P4P_BATCH_SCALAR", cv::poly4::P4P_BATCH_SCALAR},
     {"P4P_BATCH_SIMD128", cv::poly4::P4P_BATCH_SIMD128},
@@ -478,7 +480,52 @@ void registerRefine(py::module_& m)
         });
 }
 
-// the batch core: solveP4PBatch, p4pBatchPoses, and the choice of instruction-set path
+py::array vec3ToArray(const cv::Vec3d& v)
+{
+    return matToArray(cv::Mat(v).clone());
+}
+
+py::list vec3List(const std::vector<cv::Vec3d>& vs)
+{
+    py::list out;
+    for (const cv::Vec3d& v : vs)
+        out.append(vec3ToArray(v));
+    return out;
+}
+
+// estimateSquareTagPose -> (retval, SquareTagPose), as cv2's generator returns a CV_OUT struct
+void registerSquareTagPose(py::module_& m)
+{
+    using cv::poly4::SquareTagPose;
+    py::class_<SquareTagPose>(m, "SquareTagPose", "What estimateSquareTagPose found for one tag")
+        .def_property_readonly("rvec", [](const SquareTagPose& p) { return vec3ToArray(p.rvec); },
+                               "the reported pose (tag frame to camera): the pick, refined when refinedOnBorder")
+        .def_property_readonly("tvec", [](const SquareTagPose& p) { return vec3ToArray(p.tvec); }, "in the units of tagSize")
+        .def_readonly("rms", &SquareTagPose::rms, "its reprojection error on the four corners, pixels")
+        .def_readonly("refinedOnBorder", &SquareTagPose::refinedOnBorder, "whether the border refinement moved the pick")
+        .def_readonly("picked", &SquareTagPose::picked, "the index of the pick in the solutions, -1 when there is none")
+        .def_property_readonly("solutionRvecs", [](const SquareTagPose& p) { return vec3List(p.solutionRvecs); },
+                               "both planar poses from the corners, the lower error first")
+        .def_property_readonly("solutionTvecs", [](const SquareTagPose& p) { return vec3List(p.solutionTvecs); })
+        .def_readonly("solutionErrors", &SquareTagPose::solutionErrors, "their reprojection errors on the corners, pixels");
+    m.def("estimateSquareTagPose", [](py::handle c, double tagSize, py::handle k, py::handle d, py::handle img,
+                                      int detector, const std::string& family, py::handle previous) {
+        const char* func = "poly4.estimateSquareTagPose";
+        py::object keep[5];
+        const cv::Mat corners = toMat(c, func, "corners", false, keep[0]);
+        const cv::Mat K = toMat(k, func, "cameraMatrix", false, keep[1]);
+        const cv::Mat dist = toMat(d, func, "distCoeffs", true, keep[2]);
+        const cv::Mat image = toMat(img, func, "image", true, keep[3]);
+        const cv::Mat prev = toMat(previous, func, "previousRvec", true, keep[4]);
+        SquareTagPose pose;
+        const bool ok = withoutGil([&] {
+            return cv::poly4::estimateSquareTagPose(corners, tagSize, K, dist, pose, image, detector, family, prev);
+        });
+        return py::make_tuple(ok, pose);
+    });
+}
+
+// the square tags: refineSquareTagPose, estimateSquareTagPose
 void registerTags(py::module_& m)
 {
     m.def("refineSquareTagPose", [](py::handle img, double tagSize, int borderCells, py::handle k, py::handle d,
@@ -493,8 +540,10 @@ void registerTags(py::module_& m)
             [&] { return cv::poly4::refineSquareTagPose(image, tagSize, borderCells, K, dist, rv, tv); });
         return py::make_tuple(ok, matToArray(rv), matToArray(tv));
     });
+    registerSquareTagPose(m);
 }
 
+// the batch core: solveP4PBatch, p4pBatchPoses, and the choice of instruction-set path
 void registerBatch(py::module_& m)
 {
     m.def(

@@ -1,6 +1,6 @@
 // AprilTag poses with SOLVEPNP_POLY4: detects the tags of one family in images, a directory, a video
-// or a camera, solves each tag's pose from its four corners with cv::poly4::solvePnPGeneric, keeps
-// both planar solutions, and draws, prints and writes them.
+// or a camera, finds each tag's pose with cv::poly4::estimateSquareTagPose (both planar solutions from
+// its four corners, the pick, the refinement on its border), and draws, prints and writes them.
 //
 //   apriltag_pose INPUT (--camera CAMERA.yml | --intrinsics fx,fy,cx,cy) (--tag-size METRES | --tag-sizes ID=M,...)
 //                 [options]
@@ -17,6 +17,7 @@
 #include <apriltag/apriltag.h>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/poly4.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/core/utils/filesystem.hpp>
@@ -131,28 +132,45 @@ private:
     int index_ = 0;
 };
 
-// One detection's poses: both planar solutions, the pick (the closest to `previous` among those of
-// nearly the lowest error, when given) and its refinement on the border; no pose without a size.
-TagDetection solveDetection(const cv::Mat& gray, const apriltag_detection_t* raw, double tagSize, int borderCells,
-                            const Camera& camera, const TagSolution* previous)
+TagSolution solution(const cv::Vec3d& rvec, const cv::Vec3d& tvec, double rms)
+{
+    TagSolution s;
+    s.rvec = rvec;
+    s.tvec = tvec;
+    s.rms = rms;
+    return s;
+}
+
+// One detection's poses through cv::poly4::estimateSquareTagPose, from AprilTag's own corners: both
+// planar solutions, the pick (the closest to `previous` among those of nearly the lowest error, when
+// given) and its refinement on the border (with `gray`); no pose without a size.
+TagDetection solveDetection(const cv::Mat& gray, const apriltag_detection_t* raw, double tagSize,
+                            const std::string& family, const Camera& camera, const TagSolution* previous)
 {
     TagDetection d;
     d.id = raw->id;
     d.hamming = raw->hamming;
     d.decisionMargin = raw->decision_margin;
     d.tagSize = tagSize;
+    std::vector<cv::Point2d> corners;
     for (int i = 0; i < 4; i++)
+    {
         d.corners[i] = aprilTagToOpenCVPixel(raw->p[i]);
+        corners.push_back(cv::Point2d(raw->p[i][0], raw->p[i][1]));
+    }
     if (!(tagSize > 0))
         return d;
-    d.solutions = solveTagPoses(d.corners, tagSize, camera.matrix, camera.distortion);
-    d.picked = pickSolution(d.solutions, previous);
-    if (d.picked >= 0)
-    {
-        d.pose = d.solutions[d.picked];
-        d.onBorder = borderCells > 0 &&
-                     refineOnBorder(gray, d.corners, tagSize, borderCells, camera.matrix, camera.distortion, d.pose);
-    }
+    cv::poly4::SquareTagPose pose;
+    const cv::Mat previousRvec = previous ? cv::Mat(previous->rvec) : cv::Mat();
+    const bool found = cv::poly4::estimateSquareTagPose(corners, tagSize, camera.matrix, camera.distortion, pose, gray,
+                                                        cv::poly4::TAG_DETECTOR_APRILTAG, family, previousRvec);
+    for (size_t i = 0; i < pose.solutionRvecs.size(); i++)
+        d.solutions.push_back(solution(pose.solutionRvecs[i], pose.solutionTvecs[i], pose.solutionErrors[i]));
+    if (!found)
+        return d;
+    d.picked = pose.picked;
+    d.pose = solution(pose.rvec, pose.tvec, pose.rms);
+    d.onBorder = pose.refinedOnBorder;
     return d;
 }
 
@@ -206,7 +224,7 @@ struct TruthReport
 };
 
 void reportAgainstTruth(TruthReport& report, const cv::Mat& gray, const std::string& name, const TagDetection& d,
-                        const apriltag_detection* raw, const Options& o, int borderCells, const Camera& camera)
+                        const apriltag_detection* raw, const Options& o, const Camera& camera)
 {
     const TruthTag* t = report.truth.find(baseName(name), d.id);
     if (!t)
@@ -223,7 +241,7 @@ void reportAgainstTruth(TruthReport& report, const cv::Mat& gray, const std::str
     }
     report.lines.push_back(line);
     if (o.compare && d.tagSize > 0)
-        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(gray, raw, d, d.tagSize, borderCells, camera), *t);
+        report.comparison.add(tagWidthPx(d.corners), estimateWithAllMethods(o.onBorder ? gray : cv::Mat(), raw, d, d.tagSize, o.family, camera), *t);
 }
 
 void printTruthReport(TruthReport& report, const Options& o)
@@ -252,7 +270,6 @@ int run(const Options& o)
     TagDetector detector(o.family);
     FrameSource source(o.input);
     const bool track = o.track < 0 ? source.isVideo() : o.track == 1;
-    const int borderCells = o.onBorder && !detector.reversedBorder() ? detector.borderCells() : 0;
     TruthReport report;
     if (!o.groundTruth.empty())
         report.truth = readGroundTruth(o.groundTruth);
@@ -274,7 +291,7 @@ int run(const Options& o)
         for (const apriltag_detection_t* raw : detector.detect(gray))
         {
             const auto last = previous.find(raw->id);
-            TagDetection d = solveDetection(gray, raw, o.sizeOf(raw->id), borderCells, camera,
+            TagDetection d = solveDetection(o.onBorder ? gray : cv::Mat(), raw, o.sizeOf(raw->id), o.family, camera,
                                             track && last != previous.end() ? &last->second : nullptr);
             if (d.picked >= 0)
             {
@@ -284,7 +301,7 @@ int run(const Options& o)
             printDetection(name, d);
             drawDetection(canvas, d, camera);
             if (!o.groundTruth.empty())
-                reportAgainstTruth(report, gray, name, d, raw, o, borderCells, camera);
+                reportAgainstTruth(report, gray, name, d, raw, o, camera);
             result.detections.push_back(d);
         }
         previous = current;

@@ -2,8 +2,8 @@
 """AprilTag poses with SOLVEPNP_POLY4, the Python twin of samples/cpp/apriltag_pose.cpp.
 
 Detects the tags of one family (Debian's python3-apriltag, libapriltag 3.3 with the settings the C++
-sample uses too), solves each tag's pose from its four corners with poly4.solvePnPGeneric, keeps both
-planar solutions, and draws, prints and writes them. The command line, the JSON and the numbers are
+sample uses too), finds each tag's pose with poly4.estimateSquareTagPose (both planar solutions from
+its four corners, the pick, the refinement on its border), and draws, prints and writes them. The command line, the JSON and the numbers are
 the C++ sample's. --compare here covers POLY4 and cv2.solvePnP (IPPE_SQUARE, SQPNP, ITERATIVE):
 python3-apriltag has no binding of AprilTag's estimate_tag_pose, which the C++ sample compares too.
 
@@ -28,12 +28,10 @@ try:
 except ImportError as e:  # an expected error: say what to install
     sys.exit("apriltag_pose.py: %s (install python3-apriltag, and poly4 with bash scripts/demo.sh)" % e)
 
-# cells across the border's outer edge (libapriltag's width_at_border), None for the reversed-border
-# families, which refineSquareTagPose does not refine (the C++ sample reads the same from the family)
-BORDER_CELLS = {"tag36h11": 8, "tag25h9": 7, "tag16h5": 6, "tagCircle21h7": None, "tagCircle49h12": None,
-                "tagStandard41h12": None, "tagStandard52h13": None, "tagCustom48h12": None}
-FAMILIES = list(BORDER_CELLS)
-AMBIGUITY_FACTOR = 2.0  # --track: solutions within this factor of the lowest error may be picked
+# libapriltag 3.3's families (python3-apriltag knows them all; poly4.estimateSquareTagPose refines the
+# first three on their border)
+FAMILIES = ["tag36h11", "tag25h9", "tag16h5", "tagCircle21h7", "tagCircle49h12", "tagStandard41h12",
+            "tagStandard52h13", "tagCustom48h12"]
 
 
 class UsageError(Exception):
@@ -51,22 +49,15 @@ def apriltag_to_opencv_pixels(corners):
     return np.asarray(corners, dtype=np.float64) - 0.5
 
 
-def solve_tag_poses(corners, size, K, dist):
-    """Both planar poses by poly4.solvePnPGeneric(SOLVEPNP_POLY4), lowest error first."""
-    n, rvecs, tvecs, errors = poly4.solvePnPGeneric(tag_object_points(size), corners, K, dist,
-                                                    flags=poly4.SOLVEPNP_POLY4)
-    return [{"rvec": rvecs[i].ravel(), "tvec": tvecs[i].ravel(), "rms": float(errors.ravel()[i])} for i in range(n)]
-
-
-def refine_on_border(gray, corners, size, border_cells, K, dist, solution):
-    """The solution refined on the tag's border (poly4.refineSquareTagPose), its rms recomputed on the
-    corners; None where the border gives too few edge points."""
-    ok, r, t = poly4.refineSquareTagPose(gray, size, border_cells, K, dist, solution["rvec"].copy(), solution["tvec"].copy())
-    if not ok:
-        return None
-    projected, _ = cv2.projectPoints(tag_object_points(size), r, t, K, dist)
-    rms = float(np.sqrt(np.mean(np.sum((projected.reshape(4, 2) - corners) ** 2, axis=1))))
-    return {"rvec": r.ravel(), "tvec": t.ravel(), "rms": rms}
+def estimate_tag(raw_corners, size, K, dist, gray, family, previous):
+    """poly4.estimateSquareTagPose on AprilTag's own corners: {"solutions": both planar poses from the
+    corners, lowest error first, "picked", "pose" (None without one), "on_border"}"""
+    ok, pose = poly4.estimateSquareTagPose(raw_corners, size, K, dist, gray, poly4.TAG_DETECTOR_APRILTAG, family,
+                                           None if previous is None else previous["rvec"])
+    solutions = [{"rvec": r.ravel(), "tvec": t.ravel(), "rms": e}
+                 for r, t, e in zip(pose.solutionRvecs, pose.solutionTvecs, pose.solutionErrors)]
+    return {"solutions": solutions, "picked": pose.picked if ok else -1, "on_border": bool(ok and pose.refinedOnBorder),
+            "pose": {"rvec": pose.rvec.ravel(), "tvec": pose.tvec.ravel(), "rms": pose.rms} if ok else None}
 
 
 def rotation_angle_deg(rvec_a, rvec_b):
@@ -76,22 +67,6 @@ def rotation_angle_deg(rvec_a, rvec_b):
     c = min(1.0, max(-1.0, (np.trace(D) - 1) / 2))
     s = 0.5 * np.linalg.norm([D[2, 1] - D[1, 2], D[0, 2] - D[2, 0], D[1, 0] - D[0, 1]])
     return float(np.degrees(np.arctan2(s, c)))
-
-
-def pick_solution(solutions, previous):
-    """The lowest error; with the tag's previous pose (video), the closest rotation among the
-    solutions within AMBIGUITY_FACTOR of the lowest error (the C++ sample's pickSolution)."""
-    if not solutions:
-        return -1
-    best = min(range(len(solutions)), key=lambda i: solutions[i]["rms"])
-    if previous is None:
-        return best
-    closest, closest_angle = best, rotation_angle_deg(solutions[best]["rvec"], previous["rvec"])
-    for i, s in enumerate(solutions):
-        angle = rotation_angle_deg(s["rvec"], previous["rvec"])
-        if s["rms"] <= AMBIGUITY_FACTOR * solutions[best]["rms"] and angle < closest_angle:
-            closest, closest_angle = i, angle
-    return closest
 
 
 def tag_width_px(corners):
@@ -242,17 +217,14 @@ def draw(canvas, det, K, dist):
         cv2.drawFrameAxes(canvas, K, dist, det["pose"]["rvec"], det["pose"]["tvec"], det["tag_size"] / 2, 2)
 
 
-def compare_methods(gray, corners, size, border_cells, K, dist):
-    """(method, rvec, tvec, seconds) for POLY4 (the sample's pose: its pick refined on the border),
-    POLY4 on the corners alone, and cv2.solvePnP's planar methods."""
+def compare_methods(gray, corners, size, family, K, dist):
+    """(method, rvec, tvec, seconds) for POLY4 (the sample's pose: its pick refined on the border, when
+    gray is given), POLY4 on the corners alone, and cv2.solvePnP's planar methods."""
     out = []
-    for name, on_border in (("POLY4", True), ("POLY4 corners", False)):
+    raw = corners + 0.5  # back to AprilTag's pixel convention, which estimateSquareTagPose takes
+    for name, image in (("POLY4", gray), ("POLY4 corners", None)):
         start = time.perf_counter()
-        sols = solve_tag_poses(corners, size, K, dist)
-        k = pick_solution(sols, None)
-        pose = sols[k] if k >= 0 else None
-        if pose is not None and on_border and border_cells:
-            pose = refine_on_border(gray, corners, size, border_cells, K, dist, pose) or pose
+        pose = estimate_tag(raw, size, K, dist, image, family, None)["pose"]
         out.append((name, pose["rvec"] if pose else None, pose["tvec"] if pose else None, time.perf_counter() - start))
     for name in ("IPPE_SQUARE", "SQPNP", "ITERATIVE"):
         start = time.perf_counter()
@@ -321,21 +293,17 @@ def plot_comparison(summary, path):
     plt.close(fig)
 
 
-def detections_of(detector, gray, args, border_cells, K, dist, previous, track):
-    """each detection's poses: both planar solutions, the pick and its refinement on the border (no
-    pose for an id without a size)"""
+def detections_of(detector, gray, args, K, dist, previous, track):
+    """each detection's poses (estimate_tag; no pose for an id without a size)"""
     dets = []
     for d in detector.detect(gray):
         tag_id, size = int(d["id"]), size_of(args, int(d["id"]))
-        corners = apriltag_to_opencv_pixels(d["lb-rb-rt-lt"])
-        solutions = solve_tag_poses(corners, size, K, dist) if size else []
-        picked = pick_solution(solutions, previous.get(tag_id) if track else None)
-        pose = solutions[picked] if picked >= 0 else None
-        refined = refine_on_border(gray, corners, size, border_cells, K, dist, pose) \
-            if pose is not None and border_cells else None
-        dets.append({"id": tag_id, "corners": corners, "solutions": solutions, "picked": picked,
-                     "pose": refined or pose, "on_border": refined is not None, "tag_size": size,
-                     "hamming": int(d["hamming"]), "decision_margin": float(d["margin"])})
+        raw = np.asarray(d["lb-rb-rt-lt"], dtype=np.float64)
+        found = estimate_tag(raw, size, K, dist, gray if args.border else None, args.family,
+                             previous.get(tag_id) if track else None) if size else \
+            {"solutions": [], "picked": -1, "pose": None, "on_border": False}
+        dets.append(dict(found, id=tag_id, corners=apriltag_to_opencv_pixels(raw), tag_size=size,
+                         hamming=int(d["hamming"]), decision_margin=float(d["margin"])))
     return dets
 
 
@@ -424,7 +392,7 @@ def truth_lookup(path):
         raise UsageError("cannot read the ground truth file %s (%s)" % (path, e))
 
 
-def report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, report, compared):
+def report_against_truth(name, dets, gray, args, K, dist, truth, report, compared):
     """each detection with a ground truth: its error into `report`, and with --compare every method's"""
     base = os.path.basename(name)
     for d in dets:
@@ -435,7 +403,7 @@ def report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, r
         err = pose_error(d["pose"]["rvec"], d["pose"]["tvec"], t) if d["pose"] is not None else None
         report.append((base, d["id"], width, err))
         if args.compare and d["tag_size"]:
-            poses = compare_methods(gray, d["corners"], d["tag_size"], border_cells, K, dist)
+            poses = compare_methods(gray if args.border else None, d["corners"], d["tag_size"], args.family, K, dist)
             compared.append((width, poses, [pose_error(r, tv, t) if r is not None else None for _, r, tv, _ in poses]))
 
 
@@ -463,18 +431,17 @@ def run(args):
     if args.family not in FAMILIES:
         raise UsageError("unknown tag family '%s' (known: %s)" % (args.family, ", ".join(FAMILIES)))
     detector = apriltag.apriltag(args.family)
-    border_cells = BORDER_CELLS[args.family] if args.border else None
     truth, truth_count = truth_lookup(args.ground_truth) if args.ground_truth else ({}, 0)
     if args.out_dir:
         os.makedirs(args.out_dir, exist_ok=True)
     images, previous, report, compared, warned = [], {}, [], [], False
     for name, gray, is_video in frames(args.input):
         track = is_video if args.track is None else args.track
-        dets = detections_of(detector, gray, args, border_cells, K, dist, previous, track)
+        dets = detections_of(detector, gray, args, K, dist, previous, track)
         previous = {d["id"]: d["pose"] for d in dets if d["pose"] is not None}
         warned = warn_if_far(dets, warned)
         write_annotated(name, gray, dets, args, K, dist, is_video)
-        report_against_truth(name, dets, gray, args, border_cells, K, dist, truth, report, compared)
+        report_against_truth(name, dets, gray, args, K, dist, truth, report, compared)
         images.append({"file": os.path.basename(name), "detections": [detection_json(d, args.family) for d in dets]})
     if args.json:
         write_json(args.json, K, dist, images)

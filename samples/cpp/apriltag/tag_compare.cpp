@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/poly4.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -118,7 +119,7 @@ struct MethodSummary
 }  // namespace
 
 std::vector<MethodPose> estimateWithAllMethods(const cv::Mat& gray, const apriltag_detection* detection, const TagDetection& tag,
-                                               double tagSize, int borderCells, const Camera& camera)
+                                               double tagSize, const std::string& family, const Camera& camera)
 {
     const std::vector<cv::Point3d> object = tagObjectPoints(tagSize);
     const std::vector<cv::Point2d> image(tag.corners.begin(), tag.corners.end());
@@ -128,16 +129,18 @@ std::vector<MethodPose> estimateWithAllMethods(const cv::Mat& gray, const aprilt
         };
     };
     std::vector<MethodPose> poses;
+    // (the corners back in AprilTag's pixel convention, which estimateSquareTagPose takes for its detector)
+    std::vector<cv::Point2d> aprilTagCorners;
+    for (const cv::Point2d& c : tag.corners)
+        aprilTagCorners.push_back(c + cv::Point2d(0.5, 0.5));
     auto poly4 = [&](bool onBorder) {
         return [&, onBorder](cv::Vec3d& r, cv::Vec3d& t) {
-            std::vector<TagSolution> s = solveTagPoses(tag.corners, tagSize, camera.matrix, camera.distortion);
-            const int k = pickSolution(s, nullptr);
-            if (k < 0)
+            cv::poly4::SquareTagPose pose;
+            if (!cv::poly4::estimateSquareTagPose(aprilTagCorners, tagSize, camera.matrix, camera.distortion, pose,
+                                                  onBorder ? gray : cv::Mat(), cv::poly4::TAG_DETECTOR_APRILTAG, family))
                 return false;
-            if (onBorder && borderCells > 0)
-                refineOnBorder(gray, tag.corners, tagSize, borderCells, camera.matrix, camera.distortion, s[k]);
-            r = s[k].rvec;
-            t = s[k].tvec;
+            r = pose.rvec;
+            t = pose.tvec;
             return true;
         };
     };

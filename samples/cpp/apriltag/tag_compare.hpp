@@ -25,11 +25,13 @@ struct MethodPose
     double seconds = 0;
 };
 
-//! Every compared method on one detection (borderCells 0: no border refinement). AprilTag's estimate_tag_pose has no distortion model:
-//! it gets the undistorted corners (and their homography); the others get the corners and the
-//! distortion, as the sample's POLY4 does.
+//! Every compared method on one detection: POLY4 (cv::poly4::estimateSquareTagPose, refined on the
+//! border of `family` in `gray`, which may be empty), POLY4 on the corners alone, AprilTag's
+//! estimate_tag_pose and cv::solvePnP's planar methods. AprilTag's estimate_tag_pose has no
+//! distortion model: it gets the undistorted corners (and their homography); the others get the
+//! corners and the distortion, as the sample's POLY4 does.
 std::vector<MethodPose> estimateWithAllMethods(const cv::Mat& gray, const apriltag_detection* detection,
-                                               const TagDetection& tag, double tagSize, int borderCells,
+                                               const TagDetection& tag, double tagSize, const std::string& family,
                                                const Camera& camera);
 
 //! A pose against the truth: rotation error (degrees), translation error (% of the distance), and

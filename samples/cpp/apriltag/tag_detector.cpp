@@ -78,16 +78,6 @@ TagDetector::~TagDetector()
     findFamily(family_)->destroy(tagFamily_);
 }
 
-int TagDetector::borderCells() const
-{
-    return tagFamily_->width_at_border;
-}
-
-bool TagDetector::reversedBorder() const
-{
-    return tagFamily_->reversed_border;
-}
-
 void TagDetector::clear()
 {
     if (raw_)

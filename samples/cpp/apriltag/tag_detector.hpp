@@ -27,11 +27,6 @@ public:
     TagDetector(const TagDetector&) = delete;
     TagDetector& operator=(const TagDetector&) = delete;
 
-    //! Cells across the border's outer edge (AprilTag's width_at_border), for refineSquareTagPose.
-    int borderCells() const;
-    //! A light border on a dark margin (tagStandard41h12, the circle families): not refined on the border.
-    bool reversedBorder() const;
-
     //! Detections in an 8-bit grayscale image; valid until the next call.
     const std::vector<apriltag_detection*>& detect(const cv::Mat& gray);
 

@@ -1,6 +1,6 @@
-// The pose of a square tag from its four detected corners with cv::poly4::solvePnPGeneric
-// (SOLVEPNP_POLY4): AprilTag's corner order and pixel convention, both planar solutions, and the
-// rule that picks one of them.
+// The sample's view of a tag's pose: the tag frame (AprilTag's corner order), AprilTag's pixel
+// convention, and the measures the comparison uses. The pose itself comes from
+// cv::poly4::estimateSquareTagPose (apriltag_pose.cpp, tag_compare.cpp).
 #ifndef POLY4_SAMPLES_TAG_POSE_HPP
 #define POLY4_SAMPLES_TAG_POSE_HPP
 
@@ -30,23 +30,6 @@ std::vector<cv::Point3d> tagObjectPoints(double tagSize);
 //! AprilTag 3.3 puts (0, 0) at the top-left corner of the first pixel, OpenCV at its centre (measured
 //! on the renders of samples/data: AprilTag's corners sit 0.49 / 0.51 px right / below the truth).
 cv::Point2d aprilTagToOpenCVPixel(const double p[2]);
-
-//! Both planar poses of cv::poly4::solvePnPGeneric(SOLVEPNP_POLY4), lowest error first; empty when
-//! it finds none.
-std::vector<TagSolution> solveTagPoses(const TagCorners& corners, double tagSize, const cv::Matx33d& cameraMatrix,
-                                       const cv::Mat& distCoeffs);
-
-//! Which solution to report. Without a previous pose: the lowest reprojection error. With the same
-//! tag's pose in the previous frame (video): the solution whose rotation is closest to it, among
-//! those whose error is at most `ambiguityFactor` times the lowest (the two planar poses of a small
-//! or fronto-parallel tag fit its corners almost equally well, so the error alone flips between them
-//! from frame to frame).
-int pickSolution(const std::vector<TagSolution>& solutions, const TagSolution* previous, double ambiguityFactor = 2.0);
-
-//! The solution refined on the image of the tag's border (cv::poly4::refineSquareTagPose), its rms
-//! recomputed on the corners; false, leaving it unchanged, where the border gives too few edge points.
-bool refineOnBorder(const cv::Mat& gray, const TagCorners& corners, double tagSize, int borderCells,
-                    const cv::Matx33d& cameraMatrix, const cv::Mat& distCoeffs, TagSolution& solution);
 
 //! The angle of R_a^T R_b, in degrees.
 double rotationAngleDeg(const cv::Vec3d& rvecA, const cv::Vec3d& rvecB);

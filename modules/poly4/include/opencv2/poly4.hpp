@@ -260,6 +260,70 @@ reversed-border families (tagStandard41h12, tagCircle21h7, ...) are not refined 
 CV_EXPORTS_W bool refineSquareTagPose(InputArray image, double tagSize, int borderCells, InputArray cameraMatrix,
                                       InputArray distCoeffs, InputOutputArray rvec, InputOutputArray tvec);
 
+//! The tag detectors whose corner conventions estimateSquareTagPose knows.
+enum SquareTagDetector
+{
+    //! AprilTag 3 (libapriltag, pupil-apriltags, dt-apriltags): its corners p[0..3] as it reports them
+    //! (the pose is then in AprilTag's tag frame: x right, y down, z into the tag), with the pixel (0, 0)
+    //! at the first pixel's corner, half a pixel off OpenCV's convention (shifted here)
+    TAG_DETECTOR_APRILTAG = 0,
+    //! cv::aruco (cv2.aruco): its corners top-left, top-right, bottom-right, bottom-left, in OpenCV's
+    //! pixel convention (the pose in ArUco's marker frame: x right, y up, z out of the marker)
+    TAG_DETECTOR_ARUCO = 1
+};
+
+//! What estimateSquareTagPose found for one tag.
+struct CV_EXPORTS_W_SIMPLE SquareTagPose
+{
+    CV_WRAP SquareTagPose() : rms(0), refinedOnBorder(false), picked(-1) {}
+    CV_PROP_RW Vec3d rvec;               //!< the reported pose (tag frame to camera), the pick, refined when refinedOnBorder
+    CV_PROP_RW Vec3d tvec;               //!< in the units of tagSize
+    CV_PROP_RW double rms;               //!< its reprojection error on the four corners, pixels
+    CV_PROP_RW bool refinedOnBorder;     //!< whether the border refinement moved the pick
+    CV_PROP_RW int picked;               //!< the index of the pick in the solutions, -1 when there is none
+    CV_PROP_RW std::vector<Vec3d> solutionRvecs;   //!< both planar poses from the corners, the lower error first
+    CV_PROP_RW std::vector<Vec3d> solutionTvecs;
+    CV_PROP_RW std::vector<double> solutionErrors; //!< their reprojection errors on the corners, pixels
+};
+
+/** @brief A square tag's pose from a detector's four corners: both planar solutions, the pick, and the
+refinement on the tag's border when the image is given.
+
+1. The corners are read in the detector's convention (SquareTagDetector): AprilTag 3's are shifted by
+   -0.5 px to OpenCV's pixel convention, ArUco's are taken as they are. They pair with
+   cv::SOLVEPNP_IPPE_SQUARE's object points (-s/2, s/2, 0), (s/2, s/2, 0), (s/2, -s/2, 0),
+   (-s/2, -s/2, 0), as each detector's own pose code pairs them.
+2. Both planar poses come from solvePnPGeneric(SOLVEPNP_POLY4) on the four corners.
+3. The pick is the solution of the lower error, or, given previousRvec (the same tag's rotation in
+   the previous frame), the one closest to it among those within twice the lower error.
+4. With the image, the pick is refined on the image of the border's outer edge
+   (refineSquareTagPose), with the border of the family; its rms is then recomputed on the corners.
+   AprilTag's reversed-border families (tagStandard41h12, tagStandard52h13, tagCircle21h7,
+   tagCircle49h12, tagCustom48h12) are not refined.
+
+@param corners the four corners as the detector reports them (4x2, 1x4 or 4x1 2-channel, a vector
+of Point2f or Point2d; CV_32F or CV_64F).
+@param tagSize the side of the square through the corners, in the units the pose is wanted in: for
+AprilTag's tag36h11, tag25h9, tag16h5 and for ArUco markers the black border's outer edge; for
+AprilTag's other families a square inside the printed tag (5 of tagStandard41h12's 9 cells, 6 of
+tagStandard52h13's and tagCustom48h12's 10, 5 of tagCircle21h7's 9 and of tagCircle49h12's 11).
+@param cameraMatrix, distCoeffs as for solvePnP.
+@param pose the result (SquareTagPose).
+@param image the 8-bit grayscale (CV_8UC1) image, for the border refinement; empty: the corners alone.
+@param detector a SquareTagDetector.
+@param family the tag family: AprilTag's (tag36h11, tag25h9, tag16h5, tagStandard41h12, ...) or
+ArUco's dictionary name (DICT_4X4_50, ..., DICT_ARUCO_ORIGINAL, DICT_APRILTAG_36h11, ...); it sets
+the border's cells (AprilTag's width_at_border; a marker's bits plus two for ArUco).
+@param previousRvec the same tag's rotation in the previous frame (3 numbers), or empty.
+@return whether a pose was found (false for corners of no square in front of the camera). Bad input
+(a wrong number of corners, NaN, a non-positive size, an unknown detector or family, an image that is
+not CV_8UC1) raises cv::Exception.
+*/
+CV_EXPORTS_W bool estimateSquareTagPose(InputArray corners, double tagSize, InputArray cameraMatrix,
+                                        InputArray distCoeffs, CV_OUT SquareTagPose& pose,
+                                        InputArray image = noArray(), int detector = TAG_DETECTOR_APRILTAG,
+                                        const String& family = "tag36h11", InputArray previousRvec = noArray());
+
 /** @brief Finds every pose of three points; a drop-in for cv::solveP3P.
 @param objectPoints, imagePoints, cameraMatrix, distCoeffs as for cv::solveP3P: 3 points (every
 solution), or 4 (the one of the first three's solutions whose fourth point reprojects best).

@@ -248,6 +248,21 @@ void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoi
     readDistortion(func, distCoeffs, out.distCoeffs);
 }
 
+void readSquareTagInput(const char* func, InputArray corners, double tagSize, InputArray cameraMatrix,
+                        InputArray distCoeffs, PnPInput& out)
+{
+    if (!(tagSize > 0) || !std::isfinite(tagSize))
+        fail(Error::StsBadArg, func, format("tagSize must be positive and finite (got %g)", tagSize));
+    readPoints<2>(func, "corners", corners, out.imagePoints);
+    if (out.imagePoints.size() != 4)
+        fail(Error::StsBadSize, func,
+             format("corners must hold the tag's 4 corners (got %d points)", static_cast<int>(out.imagePoints.size())));
+    const double h = tagSize / 2;
+    out.objectPoints.assign({Vec3d(-h, h, 0), Vec3d(h, h, 0), Vec3d(h, -h, 0), Vec3d(-h, -h, 0)});
+    readCameraMatrix(func, cameraMatrix, out.cameraMatrix);
+    readDistortion(func, distCoeffs, out.distCoeffs);
+}
+
 bool allFinite(const double* values, size_t count)
 {
     // NaN and Inf have every exponent bit set: adding the exponent's lowest bit to the exponent field

@@ -13,6 +13,11 @@ StsBadSize, StsUnmatchedSizes, StsOutOfRange) naming `func` and the argument. */
 void readPnPInput(const char* func, InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
                   InputArray distCoeffs, int minPoints, PnPInput& out);
 
+//! A square tag's four corners (as image points, named "corners" in errors) and cv::SOLVEPNP_IPPE_SQUARE's
+//! object points of side tagSize (checked positive), the camera and the distortion.
+void readSquareTagInput(const char* func, InputArray corners, double tagSize, InputArray cameraMatrix,
+                        InputArray distCoeffs, PnPInput& out);
+
 //! Whether every one of the `count` numbers is finite (their exponent bits at once: cv::checkRange
 //! costs more than the batch kernel)
 bool allFinite(const double* values, size_t count);
