@@ -132,6 +132,27 @@ class Comparison:
         self.same("e3q3Case", poly4.e3q3Case(coefficients), self.contrib.e3q3Case(coefficients))
         self.count("solve3Q3", len(ours) > 0)
 
+    def square_tag(self):
+        """estimateSquareTagPose on a tag of the bundled renders, with and without the image (the C++
+        SquareTagPose struct through the generator against the package's)"""
+        import os
+        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "samples", "data", "apriltag")
+        gray = cv2.imread(os.path.join(data, "scene_000.png"), cv2.IMREAD_GRAYSCALE)
+        K = np.array([[600.0, 0, 322.5], [0, 600, 236.5], [0, 0, 1]])
+        dist = np.array([-0.12, 0.035, 0.0, 0.0, 0.0])
+        corners = np.array([[318.35037231, 138.47409058], [320.65814209, 185.99919128],
+                            [361.40805054, 191.81616211], [358.44442749, 146.38111877]])  # tag 59, AprilTag's corners
+        for image in (None, gray):
+            ok, ours = poly4.estimateSquareTagPose(corners, 0.16, K, dist, image)
+            args = (corners, 0.16, K, dist) + (() if image is None else (image,))
+            theirs_ok, theirs = self.contrib.estimateSquareTagPose(*args)
+            what = "estimateSquareTagPose, %s" % ("corners" if image is None else "image")
+            if self.same(what + ": retval", ok, theirs_ok):
+                self.same(what + ": pose", [ours.rvec.ravel(), ours.tvec.ravel(), ours.rms],
+                          [np.ravel(theirs.rvec), np.ravel(theirs.tvec), theirs.rms])
+                self.same(what + ": refinedOnBorder", ours.refinedOnBorder, theirs.refinedOnBorder)
+            self.count("estimateSquareTagPose", ok and theirs_ok and (image is None or ours.refinedOnBorder))
+
     def report(self):
         for function, n in self.solved.items():
             if n == 0:
@@ -159,6 +180,7 @@ def main():
         if len(scene[1]) == 4:
             c.p3p(scene)
     c.e3q3()
+    c.square_tag()
     return c.report()
 
 
