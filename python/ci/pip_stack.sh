@@ -55,7 +55,7 @@ for v in "${cv2_versions[@]}"; do
   env="$work/cv2-$v"
   step "pip's stack: opencv-python-headless $v and NumPy 2 in a plain venv"
   venv "$env"
-  "$env/bin/pip" install --quiet numpy "opencv-python-headless==$v" pytest hypothesis
+  "$env/bin/pip" install --quiet numpy "opencv-python-headless==$v" pytest hypothesis pupil-apriltags
   in_root "$env/bin/python" -c "import numpy, cv2; print('numpy', numpy.__version__, 'cv2', cv2.__version__); \
 assert numpy.__version__.startswith('2.'), 'not NumPy 2'"
   echo "-- the CMake-built package"
