@@ -147,7 +147,7 @@ TEST(Poly4_SolvePnPRansac, seed_rejection_saves_poses)
 
 // Within families of seeds that share a triple, uniting the seeds that agree must save poses (one
 // pose for the agreeing seeds instead of one each) at no loss of success, on the same scenes and
-// seeds. (doc/benchmarks.md: 5-60% fewer poses, 1-4% less time in 18 of 22 sets.)
+// seeds. (doc/benchmarks_archive.md: 5-60% fewer poses, 1-4% less time in 18 of 22 sets.)
 TEST(Poly4_SolvePnPRansac, uniting_saves_poses_within_families)
 {
     for (double rate : {0.5, 0.7})

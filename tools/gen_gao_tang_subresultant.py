@@ -18,7 +18,7 @@ and checks every step, in exact arithmetic, before it writes anything:
  3. on exact rational data made by the paper's birational map (13) (random rational x, y, z and p..u
     give a..e), f2 and f4 vanish at x and u5 / i5 = x exactly, and (8) gives back y and z.
 The output writes i5 and u5 as polynomials in a_0..a_4, b_0..b_4 (72 and 52 monomials). Evaluated in
-double precision the expansions cancel badly on some data (doc/benchmarks.md); the solver evaluates the
+double precision the expansions cancel badly on some data (doc/benchmarks_archive.md); the solver evaluates the
 same determinant by elimination with partial pivoting and uses these only as the paper's formula, in
 tests and studies.
 """

@@ -63,7 +63,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
        src/batch/kernels_avx512_256.cpp src/refine/refine_tiny_avx2.cpp)
   # The kernels get -O3 in every configuration but Debug (distribution flags are often -O2), and with
   # GCC register-pressure-aware scheduling and no auto-vectorization of their scalar tail loops
-  # (doc/benchmarks.md has what each of these is worth).
+  # (doc/benchmarks_archive.md has what each of these is worth).
   set(POLY4_KERNEL_TUNING ";$<$<NOT:$<CONFIG:Debug>>:-O3>")
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     string(APPEND POLY4_KERNEL_TUNING ";-fschedule-insns;-fsched-pressure;-fno-tree-vectorize")

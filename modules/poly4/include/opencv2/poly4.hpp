@@ -128,7 +128,7 @@ with the angular error times depth over size). With seedsPerFamily > 1 each hypo
 *family* of seeds, a random triple of correspondences with that many random fourth ones; surviving
 seeds of a family whose depths of the shared triple agree within unitingTolerance * (threshold / f) *
 (depth / size) (relative) are united: one pose by Horn from all their points. Within families uniting
-saves poses and time (doc/benchmarks.md), but a family needs more seeds than independent seeds for the
+saves poses and time (doc/benchmarks_archive.md), but a family needs more seeds than independent seeds for the
 same confidence, more than uniting saves: so the default draws independent seeds (seedsPerFamily = 1),
 where there is nothing to unite. */
 struct CV_EXPORTS_W_SIMPLE RansacParams

@@ -1,7 +1,7 @@
 // The batch P4P, Horn and score kernels at 4 lanes on an AVX-512 CPU: universal intrinsics at 256 bits (as the
 // AVX2 unit), compiled with AVX-512 F/CD/BW/DQ/VL, so that the compiler has 32 vector registers instead
 // of 16 (the AVX2 kernel spills) and the reciprocal takes the 14-bit estimate. AUTO's choice for up to
-// 4 tuples, solvePnP's case, on such a CPU (doc/benchmarks.md). CMake gives this file the flags.
+// 4 tuples, solvePnP's case, on such a CPU (doc/benchmarks_archive.md). CMake gives this file the flags.
 #define POLY4_SIMD_NAMESPACE hal_poly4_avx512_256
 #define POLY4_SIMD_256  // (intrin_isa.hpp: 256-bit universal intrinsics despite the AVX-512 flags)
 #include "core/simd/intrin_isa.hpp"

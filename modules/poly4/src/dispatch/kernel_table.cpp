@@ -104,7 +104,7 @@ std::atomic<int>& requestedPath()
 }
 
 // The path a batch of `count` rows runs on. One 8-lane AVX-512 block costs more than one 4-lane
-// block (doc/benchmarks.md): under AUTO a batch of up to 4 rows, solvePnP's case, takes the 4-lane
+// block (doc/benchmarks_archive.md): under AUTO a batch of up to 4 rows, solvePnP's case, takes the 4-lane
 // AVX-512 build there.
 int pathFor(int count)
 {

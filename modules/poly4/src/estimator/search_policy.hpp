@@ -1,6 +1,6 @@
 // Internal: every tuned number of the staged seed search (seed_search.cpp) in one place. What the
 // stages do is seed_search.hpp's; why each number is what it is, doc/design.md's ("The seed search's
-// policy"), with the measurements in doc/benchmarks.md.
+// policy"), with the measurements in doc/benchmarks_archive.md.
 #ifndef OPENCV_POLY4_ESTIMATOR_SEARCH_POLICY_HPP
 #define OPENCV_POLY4_ESTIMATOR_SEARCH_POLICY_HPP
 

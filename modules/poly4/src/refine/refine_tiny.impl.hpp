@@ -6,7 +6,7 @@
 // Eigen multiplies through its blocked GEMM (with packing) unless the size sum is below this
 // threshold. TinySolver's J^T J of the 2n x 6 Jacobian is 36 dot products of contiguous columns,
 // which the coefficient-based product vectorizes without packing, faster at every n measured
-// (doc/benchmarks.md). So: never GEMM here. Only the
+// (doc/benchmarks_archive.md). So: never GEMM here. Only the
 // two units including this file instantiate TinySolver's products.
 #define EIGEN_GEMM_TO_COEFFBASED_THRESHOLD 1000000000
 #include "precomp.hpp"

@@ -14,7 +14,7 @@ const int kFinalIterations = 30;
 // MSAC cost (the wide first step of the shrinking threshold of LO+, Lebeda, Matas and Chum 2012): with
 // few inliers the best hypothesis can leave a true inlier just beyond the threshold, and the pose
 // refined without it stays in that basin (the narrower steps of LO+ add nothing on the scenes of
-// doc/benchmarks.md)
+// doc/benchmarks_archive.md)
 const double kWidenedThresholdScale = 2.0;
 const int kWidenedPoints = 256;      // that step refines on at most this many inliers
 const int kFinalFirstPoints = 1024;  // the first final round refines on at most this many inliers
