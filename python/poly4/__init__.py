@@ -341,18 +341,19 @@ def estimateTagPose(corners, tagSize, cameraMatrix, distCoeffs, image=None, dete
 .   @brief estimateSquareTagPose for Python's detectors, in one tuple.
 .
 .   detector: "apriltag" (pupil-apriltags' and dt-apriltags' det.corners, AprilTag 3's p) or "aruco"
-.   (cv2.aruco's corners[i]); family: e.g. "tag36h11" or "DICT_4X4_50"; previous: the same tag's
+.   (cv2.aruco's corners[i]), or TAG_DETECTOR_APRILTAG / TAG_DETECTOR_ARUCO; family: e.g. "tag36h11" or "DICT_4X4_50"; previous: the same tag's
 .   rvec in the previous frame, or an (rvec, tvec) pair. Returns ok, rvec and tvec (3, 1), rms (the
 .   corner error, pixels) and solutions, both planar poses from the corners as (rvec, tvec, rms),
 .   the lower error first. Without a pose: (False, None, None, None, solutions).
     """
     func = "poly4.estimateTagPose"
-    if detector not in _TAG_DETECTORS:
+    if isinstance(detector, str) and detector in _TAG_DETECTORS:
+        detector = _TAG_DETECTORS[detector]
+    elif detector not in _TAG_DETECTORS.values() or isinstance(detector, (str, bool)):
         raise _error(func, "detector must be 'apriltag' or 'aruco' (got %r)" % (detector,))
     if isinstance(previous, (tuple, list)) and len(previous) == 2:
         previous = previous[0]
-    ok, pose = estimateSquareTagPose(corners, tagSize, cameraMatrix, distCoeffs, image, _TAG_DETECTORS[detector],
-                                     family, previous)
+    ok, pose = estimateSquareTagPose(corners, tagSize, cameraMatrix, distCoeffs, image, detector, family, previous)
     solutions = list(zip(pose.solutionRvecs, pose.solutionTvecs, pose.solutionErrors))
     if not ok:
         return False, None, None, None, solutions

@@ -47,6 +47,8 @@ def test_the_struct_form_and_a_previous_pose():
         corners = corners_of(rvec, [0, 0, 2.5], 0.0) + rng.normal(0, 0.3, (4, 2))
         ok, pose = poly4.estimateSquareTagPose(corners, 0.16, K, DIST, None, poly4.TAG_DETECTOR_ARUCO, "DICT_5X5_100")
         assert ok and pose.picked == 0 and not pose.refinedOnBorder
+        same = poly4.estimateTagPose(corners, 0.16, K, DIST, detector=poly4.TAG_DETECTOR_ARUCO, family="DICT_5X5_100")
+        assert np.array_equal(same[1], pose.rvec)
         if len(pose.solutionRvecs) < 2 or pose.solutionErrors[1] > 2 * pose.solutionErrors[0]:
             continue
         # the previous frame's rotation (or its whole pose) picks the closer plausible solution
@@ -66,6 +68,7 @@ def test_no_pose_gives_cv2s_shape_of_a_failure():
 
 @pytest.mark.parametrize("kwargs, needle", [
     ({"detector": "pupil"}, "detector must be 'apriltag' or 'aruco'"),
+    ({"detector": 7}, "detector must be 'apriltag' or 'aruco'"),
     ({"family": "tag99h99"}, "unknown AprilTag family"),
     ({"detector": "aruco", "family": "tag36h11"}, "unknown ArUco family"),
     ({"family": 11}, "family must be a string"),

@@ -278,7 +278,7 @@ struct CV_EXPORTS_W_SIMPLE SquareTagPose
     CV_WRAP SquareTagPose() : rms(0), refinedOnBorder(false), picked(-1) {}
     CV_PROP_RW Vec3d rvec;               //!< the reported pose (tag frame to camera), the pick, refined when refinedOnBorder
     CV_PROP_RW Vec3d tvec;               //!< in the units of tagSize
-    CV_PROP_RW double rms;               //!< its reprojection error on the four corners, pixels
+    CV_PROP_RW double rms;               //!< its RMS reprojection error on the four corners, pixels (per coordinate, as solvePnPGeneric's)
     CV_PROP_RW bool refinedOnBorder;     //!< whether the border refinement moved the pick
     CV_PROP_RW int picked;               //!< the index of the pick in the solutions, -1 when there is none
     CV_PROP_RW std::vector<Vec3d> solutionRvecs;   //!< both planar poses from the corners, the lower error first
