@@ -4,9 +4,10 @@
 #   2. one wheel (pip wheel ./python: scikit-build-core and PyPI's newest pybind11), repaired by auditwheel
 #      so that it carries its own OpenCV 4.6, Ceres, glog and BLAS;
 #   3. that wheel as built (what pip install ./python gives) in a --system-site-packages venv on Debian's stack;
-#   4. for each of pip's cv2 (opencv-python-headless 4.14 and 5.1) a plain venv with NumPy 2: the whole pytest
-#      suite and the matrix, first with the CMake-built package (pybind11 from .deps/venv), then with the
-#      repaired wheel installed (with its [headless] extra, which the cv2 already there satisfies).
+#   4. for each of pip's cv2 (opencv-python-headless 4.14 and 5.1) a plain venv with NumPy 2 (and pupil-apriltags,
+#      for the tag study's test): the whole pytest suite and the matrix, first with the CMake-built package
+#      (pybind11 from .deps/venv), then with the repaired wheel installed (with its [headless] extra, which the
+#      cv2 already there satisfies).
 # The matrix must give the reference's numbers to 1e-12 everywhere (python/tests/dropin_matrix.py).
 # Usage: python/ci/pip_stack.sh [BUILD_DIR]   (run by CTest as python_pip_stack; needs PyPI)
 set -euo pipefail
