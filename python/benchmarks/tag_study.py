@@ -92,23 +92,26 @@ def rotation_of(rvec):
     return cv2.Rodrigues(np.asarray(rvec, dtype=np.float64))[0]
 
 
+def tag_width(corners):
+    """the mean of the detected quad's four sides, pixels"""
+    return float(np.mean(np.linalg.norm(np.roll(corners, -1, axis=0) - corners, axis=1)))
+
+
 def pupil_rows(gray, R, t, detector):
-    """every method on pupil-apriltags' detections of one image"""
+    """every method on pupil-apriltags' detections of one image (detected once, with its own pose)"""
     rows = []
-    for det, secs in [(d, 0.0) for d in detector.detect(gray)]:
-        width = np.mean([np.linalg.norm(det.corners[i] - det.corners[(i + 1) % 4]) for i in range(4)])
+    for det in detector.detect(gray, estimate_tag_pose=True, camera_params=(600, 600, 319.5, 239.5),
+                               tag_size=TAG_SIZE):
         methods = {}
         (ok, r, tv, _, _), dt = timed(lambda: poly4.estimateTagPose(det.corners, TAG_SIZE, K, None, gray))
         methods["POLY4 + border"] = (rotation_of(r), tv, dt) if ok else None
         (ok, r, tv, _, _), dt = timed(lambda: poly4.estimateTagPose(det.corners, TAG_SIZE, K, None))
         methods["POLY4 corners"] = (rotation_of(r), tv, dt) if ok else None
-        own, dt = timed(lambda: detector.detect(gray, estimate_tag_pose=True, camera_params=(600, 600, 319.5, 239.5),
-                                                tag_size=TAG_SIZE))
-        mine = [d for d in own if d.tag_id == det.tag_id]
-        methods["pupil estimate_tag_pose"] = (mine[0].pose_R, mine[0].pose_t, None) if mine else None
+        methods["pupil estimate_tag_pose"] = (det.pose_R, det.pose_t, None) if det.pose_R is not None else None
         (ok, r, tv), dt = timed(lambda: cv2.solvePnP(SQUARE, det.corners - 0.5, K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE))
         methods["IPPE_SQUARE"] = (rotation_of(r), tv, dt) if ok else None
-        rows.append((width, {m: (pose_error(v[0], v[1], R, t) + (v[2],) if v else None) for m, v in methods.items()}))
+        rows.append((tag_width(det.corners), {m: (pose_error(v[0], v[1], R, t) + (v[2],) if v else None)
+                                            for m, v in methods.items()}))
     return rows
 
 
@@ -118,7 +121,6 @@ def aruco_rows(gray, R, t, detector):
     corners, ids, _ = detector.detectMarkers(gray)
     for c in corners if ids is not None else []:
         c = c.reshape(4, 2).astype(np.float64)
-        width = np.mean([np.linalg.norm(c[i] - c[(i + 1) % 4]) for i in range(4)])
         methods = {}
         args = dict(detector="aruco", family="DICT_APRILTAG_36h11")
         (ok, r, tv, _, _), dt = timed(lambda: poly4.estimateTagPose(c, TAG_SIZE, K, None, gray, **args))
@@ -127,7 +129,8 @@ def aruco_rows(gray, R, t, detector):
         methods["POLY4 corners"] = (rotation_of(r), tv, dt) if ok else None
         (ok, r, tv), dt = timed(lambda: cv2.solvePnP(SQUARE, c, K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE))
         methods["IPPE_SQUARE"] = (rotation_of(r), tv, dt) if ok else None
-        rows.append((width, {m: (pose_error(v[0], v[1], R, t) + (v[2],) if v else None) for m, v in methods.items()}))
+        rows.append((tag_width(c), {m: (pose_error(v[0], v[1], R, t) + (v[2],) if v else None)
+                                    for m, v in methods.items()}))
     return rows
 
 
