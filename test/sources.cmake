@@ -17,6 +17,8 @@ set(POLY4_TEST_SOURCES
   test_gao_tang.cpp
   test_e3q3.cpp
   test_e3q3_p3p.cpp
+  test_p4pf.cpp
+  test_hand_eye.cpp
   test_e3q3_batch.cpp
   test_multiple_poses.cpp
   test_peer_accuracy.cpp

@@ -37,8 +37,12 @@ set(POLY4_SOURCES
   src/solvers/gao_tang/tuples.cpp
   src/solvers/gao_tang/p3p.cpp
   src/solvers/e3q3/canonical_form.cpp
+  src/solvers/e3q3/hand_eye.cpp
   src/solvers/e3q3/newton_polish.cpp
   src/solvers/e3q3/p3p.cpp
+  src/solvers/e3q3/p4pf.cpp
+  src/solvers/e3q3/p4pf_planar.cpp
+  src/solvers/e3q3/p4pf_polish.cpp
   src/solvers/e3q3/solve3q3.cpp
   src/solvers/e3q3/tuples.cpp
   src/solvers/e3q3/variable_change.cpp

@@ -46,6 +46,35 @@ their rays, in front of the camera.
 @return their number, 0..4 (0 for collinear or coincident points and for zero or non-finite rays). */
 CV_EXPORTS int solveP3P(const Vec3d objectPoints[3], const Vec3d rays[3], Matx33d rotations[4], Vec3d translations[4]);
 
+/** @brief P4Pf as E3Q3 (A.4 and the main paper's 5.1): the poses and the focal length f of a camera
+with square pixels and no skew that put four object points on their image points,
+f (X_cam,x / X_cam,z, X_cam,y / X_cam,z) = u_i, X_cam = R X_i + t.
+@param objectPoints four points, not coplanar (coplanar points: the homography's focal length, below).
+@param imagePoints their image points in pixels, relative to the principal point.
+@param rotations, translations, focals up to kMaxSolutions solutions, best first: each with f > 0 and
+the four points in front of the camera, and with the two focal lengths that the first two rows of
+the projection give (f_x and f_y, equal without noise) within a factor of 2; f is their mean, refined
+with R and t by Gauss-Newton on the four reprojection errors.
+@return their number (0 for points at the principal point, collinear or coincident points, and
+non-finite input). Coplanar points (the 4 x 4 system of Eq. 125 singular) are solved through their
+homography: its two constraints on f (orthogonal, equally long columns of K^-1 H), then the pose
+from K^-1 H; a plane seen head-on leaves f free and gives 0. */
+CV_EXPORTS int solveP4Pf(const Vec3d objectPoints[4], const Vec2d imagePoints[4], Matx33d rotations[kMaxSolutions],
+                         Vec3d translations[kMaxSolutions], double focals[kMaxSolutions]);
+
+/** @brief Hand-eye calibration with known translation (A.3): every X = (R_X, t_X), x_cam = R_X x_grip
++ t_X, that satisfies R_A^i t_X + t_A^i = R_X t_B^i + t_X (119) for two motions i = 0, 1, with the
+gripper's rotations unknown.
+@param cameraRotations R_A^i, cameraTranslations t_A^i: the camera's motion i, x_cam1 = R_A x_cam2 + t_A.
+@param gripperTranslations t_B^i: the gripper's translation in motion i, in its first station's frame.
+@param rotations, translations up to kMaxSolutions solutions.
+@return their number; 0 where the two rotation axes are parallel or a rotation is the identity (the
+problem then has a curve of solutions). R_X is found in Cayley's form in a rotated frame, so that
+rotations by pi are found like any other. */
+CV_EXPORTS int handEyeKnownTranslation(const Matx33d cameraRotations[2], const Vec3d cameraTranslations[2],
+                                       const Vec3d gripperTranslations[2], Matx33d rotations[kMaxSolutions],
+                                       Vec3d translations[kMaxSolutions]);
+
 //! @}
 
 }  // namespace e3q3
