@@ -80,3 +80,106 @@ TEST(Poly4_HandEye, parallel_axes_and_no_rotation_give_no_solution)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+using poly4_data::HandEyeScene;
+using poly4_data::randomHandEyeScene;
+
+TEST(Poly4_HandEye_API, two_motions_as_matrices_or_rodrigues_vectors)
+{
+    RNG rng(14);
+    for (int k = 0; k < 20; k++)
+    {
+        const HandEyeScene s = randomHandEyeScene(rng);
+        std::vector<Mat> RA, rA, tA, tB;
+        for (int i = 0; i < 2; i++)
+        {
+            RA.push_back(Mat(s.RA[i]));
+            Vec3d r;
+            Rodrigues(s.RA[i], r);
+            rA.push_back(Mat(r));
+            tA.push_back(Mat(s.tA[i]));
+            tB.push_back(Mat(s.tB[i]).t());  // 1x3 as well as 3x1
+        }
+        for (const auto* rotations : {&RA, &rA})
+        {
+            std::vector<Mat> RX, tX;
+            const int n = poly4::calibrateHandEyeKnownTranslation(*rotations, tA, tB, RX, tX);
+            ASSERT_GE(n, 1);
+            double best = HUGE_VAL;
+            for (int i = 0; i < n; i++)
+            {
+                ASSERT_EQ(RX[i].size(), Size(3, 3));
+                ASSERT_EQ(tX[i].size(), Size(1, 3));
+                best = std::min(best, std::max(cv::norm(Matx33d(RX[i]) - s.RX, NORM_INF),
+                                               cv::norm(Vec3d(tX[i]) - s.tX) / cv::norm(s.tX)));
+            }
+            EXPECT_LT(best, 1e-6);
+        }
+    }
+}
+
+TEST(Poly4_HandEye_API, more_motions_give_one_least_squares_solution)
+{
+    RNG rng(15);
+    std::vector<double> errors;
+    for (int k = 0; k < 50; k++)
+    {
+        HandEyeScene s = randomHandEyeScene(rng, 8);
+        std::vector<Matx33d> RA;
+        std::vector<Vec3d> tA, tB;
+        for (int i = 0; i < 8; i++)
+        {
+            // 1 mm and 0.05 degrees of noise on the camera's motions, 1 mm on the gripper's
+            RA.push_back(poly4_data::randomRotation(rng, 0, 0.05 * CV_PI / 180) * s.RA[i]);
+            tA.push_back(s.tA[i] + Vec3d(rng.gaussian(1e-3), rng.gaussian(1e-3), rng.gaussian(1e-3)));
+            tB.push_back(s.tB[i] + Vec3d(rng.gaussian(1e-3), rng.gaussian(1e-3), rng.gaussian(1e-3)));
+        }
+        std::vector<Mat> RX;
+        std::vector<Vec3d> tX;
+        ASSERT_EQ(poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX), 1);
+        Vec3d r;
+        Rodrigues(Matx33d(RX[0]) * s.RX.t(), r);
+        errors.push_back(cv::norm(r) * 180 / CV_PI);
+    }
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    // millimetres of noise on motions of decimetres: a rotation within a degree
+    EXPECT_LT(errors[errors.size() / 2], 1.0);
+}
+
+TEST(Poly4_HandEye_API, bad_input_is_named)
+{
+    RNG rng(16);
+    const HandEyeScene s = randomHandEyeScene(rng, 3);
+    std::vector<Mat> RX;
+    std::vector<Vec3d> tX;
+    const auto message = [&](std::vector<Matx33d> RA, std::vector<Vec3d> tA, std::vector<Vec3d> tB) {
+        try
+        {
+            poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX);
+        }
+        catch (const cv::Exception& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no exception");
+    };
+    const std::vector<Matx33d> one(s.RA.begin(), s.RA.begin() + 1);
+    const std::vector<Vec3d> tA1(s.tA.begin(), s.tA.begin() + 1), tB1(s.tB.begin(), s.tB.begin() + 1);
+    EXPECT_NE(message(one, tA1, tB1).find("at least 2 motions"), std::string::npos);
+    EXPECT_NE(message(s.RA, s.tA, tB1).find("one entry per motion"), std::string::npos);
+    std::vector<Matx33d> scaled = s.RA;
+    scaled[1] = 2 * scaled[1];
+    EXPECT_NE(message(scaled, s.tA, s.tB).find("R_A[1] is not a rotation"), std::string::npos);
+    std::vector<Vec3d> nan = s.tB;
+    nan[2][0] = NAN;
+    EXPECT_NE(message(s.RA, s.tA, nan).find("t_B[2] contains NaN"), std::string::npos);
+    // parallel axes: valid, degenerate, no solution
+    std::vector<Matx33d> parallel(2, s.RA[0]);
+    std::vector<Vec3d> tA2(s.tA.begin(), s.tA.begin() + 2), tB2(s.tB.begin(), s.tB.begin() + 2);
+    EXPECT_EQ(message(parallel, tA2, tB2), "no exception");
+    EXPECT_EQ(RX.size(), 0u);
+}
+
+}}  // namespace opencv_test

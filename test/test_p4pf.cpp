@@ -140,3 +140,152 @@ TEST(Poly4_P4Pf, degenerate_input_gives_no_solution)
 }
 
 }}  // namespace opencv_test
+
+namespace opencv_test { namespace {
+
+using poly4_data::FocalScene;
+using poly4_data::focalPoseError;
+using poly4_data::randomFocalScene;
+
+// the scene in pixels with a principal point, as the InputArray entries take it
+struct PixelScene
+{
+    FocalScene s;
+    std::vector<Point3f> X;
+    std::vector<Point2d> x;
+    Point2d pp{320.5, 240.25};
+};
+
+PixelScene pixelScene(RNG& rng, int n, double noise)
+{
+    PixelScene p;
+    p.s = randomFocalScene(rng, n, 0);
+    for (int i = 0; i < n; i++)
+    {
+        p.X.push_back(Point3f(Vec3f(p.s.X[i])));
+        p.s.X[i] = Vec3d(Vec3f(p.s.X[i]));  // the float points are the scene
+        const Vec3d c = p.s.R * p.s.X[i] + p.s.t;
+        p.s.u[i] = Vec2d(p.s.f * c[0] / c[2] + rng.gaussian(noise), p.s.f * c[1] / c[2] + rng.gaussian(noise));
+        p.x.push_back(Point2d(p.s.u[i][0] + p.pp.x, p.s.u[i][1] + p.pp.y));
+    }
+    return p;
+}
+
+double errorOf(const Mat& rvec, const Mat& tvec, double f, const FocalScene& s)
+{
+    Matx33d R;
+    Rodrigues(rvec, R);
+    return focalPoseError(R, Vec3d(tvec.reshape(1, 3)), f, s);
+}
+
+TEST(Poly4_P4Pf_API, solveP4Pf_takes_solvePnPs_layouts_and_the_principal_point)
+{
+    RNG rng(9);
+    for (int k = 0; k < 20; k++)
+    {
+        PixelScene p = pixelScene(rng, 4, 0);
+        // the object points as float Point3f, the image points as a 1x4 two-channel Mat
+        std::vector<Mat> rvecs, tvecs;
+        Mat focals;
+        const int n = poly4::solveP4Pf(p.X, Mat(p.x).reshape(2, 1), rvecs, tvecs, focals, p.pp);
+        ASSERT_GE(n, 1);
+        ASSERT_EQ(focals.rows, n);
+        EXPECT_EQ(rvecs[0].size(), Size(1, 3));
+        EXPECT_EQ(focals.type(), CV_64FC1);
+        EXPECT_LT(errorOf(rvecs[0], tvecs[0], focals.at<double>(0), p.s), 1e-6);
+    }
+}
+
+TEST(Poly4_P4Pf_API, solvePnPf_uses_every_point)
+{
+    RNG rng(10);
+    std::vector<double> minimalErrors, allErrors;
+    for (int k = 0; k < 200; k++)
+    {
+        PixelScene p = pixelScene(rng, 20, 1.0);
+        Mat rvec, tvec;
+        double f = 0;
+        ASSERT_TRUE(poly4::solvePnPf(p.X, p.x, p.pp, rvec, tvec, f));
+        allErrors.push_back(std::abs(f - p.s.f) / p.s.f);
+        std::vector<Mat> rvecs, tvecs;
+        Mat focals;
+        std::vector<Point3f> X4(p.X.begin(), p.X.begin() + 4);
+        std::vector<Point2d> x4(p.x.begin(), p.x.begin() + 4);
+        if (poly4::solveP4Pf(X4, x4, rvecs, tvecs, focals, p.pp) > 0)
+            minimalErrors.push_back(std::abs(focals.at<double>(0) - p.s.f) / p.s.f);
+    }
+    const auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    // 20 points at 1 px: the focal length to about a per cent, several times better than from 4
+    EXPECT_LT(median(allErrors), 0.02);
+    EXPECT_LT(3 * median(allErrors), median(minimalErrors));
+    // noise-free: exact
+    PixelScene exact = pixelScene(rng, 10, 0);
+    Mat rvec, tvec;
+    double f = 0;
+    ASSERT_TRUE(poly4::solvePnPf(exact.X, exact.x, exact.pp, rvec, tvec, f));
+    EXPECT_LT(errorOf(rvec, tvec, f, exact.s), 1e-6);
+}
+
+TEST(Poly4_P4Pf_API, solvePnPfRansac_finds_the_inliers)
+{
+    RNG rng(11);
+    for (int k = 0; k < 10; k++)
+    {
+        PixelScene p = pixelScene(rng, 100, 0.5);
+        std::vector<bool> outlier(100, false);
+        for (int i = 0; i < 40; i++)  // 40% outliers, 20-200 px off
+        {
+            const int j = rng.uniform(0, 100);
+            outlier[j] = true;
+            p.x[j] += Point2d(rng.uniform(20.0, 200.0), rng.uniform(-200.0, -20.0));
+        }
+        poly4::RansacParams params;
+        params.threshold = 3;
+        params.maxIterations = 1000;
+        Mat rvec, tvec, inliers;
+        double f = 0;
+        ASSERT_TRUE(poly4::solvePnPfRansac(p.X, p.x, p.pp, rvec, tvec, f, inliers, params));
+        EXPECT_LT(std::abs(f - p.s.f) / p.s.f, 0.05);
+        EXPECT_EQ(inliers.type(), CV_32SC1);
+        int wrong = 0;
+        for (int i = 0; i < inliers.rows; i++)
+            wrong += outlier[inliers.at<int>(i)];
+        EXPECT_EQ(wrong, 0);
+        // and every true inlier: 3 px is 6 sigma of the noise
+        EXPECT_EQ(inliers.rows, static_cast<int>(std::count(outlier.begin(), outlier.end(), false)));
+    }
+}
+
+TEST(Poly4_P4Pf_API, bad_input_names_the_argument)
+{
+    RNG rng(12);
+    PixelScene p = pixelScene(rng, 5, 0);
+    std::vector<Mat> rvecs, tvecs;
+    Mat focals, rvec, tvec, inliers;
+    double f = 0;
+    EXPECT_THROW(poly4::solveP4Pf(p.X, p.x, rvecs, tvecs, focals, p.pp), cv::Exception);  // 5 points
+    std::vector<Point3f> X3(p.X.begin(), p.X.begin() + 3);
+    std::vector<Point2d> x3(p.x.begin(), p.x.begin() + 3);
+    EXPECT_THROW(poly4::solvePnPf(X3, x3, p.pp, rvec, tvec, f), cv::Exception);
+    EXPECT_THROW(poly4::solvePnPf(p.X, x3, p.pp, rvec, tvec, f), cv::Exception);
+    EXPECT_THROW(poly4::solvePnPf(p.X, p.x, Point2d(NAN, 0), rvec, tvec, f), cv::Exception);
+    std::vector<Point2d> bad = p.x;
+    bad[2].y = std::numeric_limits<double>::infinity();
+    try
+    {
+        poly4::solvePnPf(p.X, bad, p.pp, rvec, tvec, f);
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const cv::Exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("imagePoints"), std::string::npos) << e.what();
+    }
+    poly4::RansacParams params;
+    params.threshold = -1;
+    EXPECT_THROW(poly4::solvePnPfRansac(p.X, p.x, p.pp, rvec, tvec, f, inliers, params), cv::Exception);
+}
+
+}}  // namespace opencv_test

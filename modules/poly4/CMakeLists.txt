@@ -13,6 +13,8 @@ set(POLY4_SOURCES
   src/api/square_tag_families.cpp
   src/api/e3q3_api.cpp
   src/api/e3q3_batch_api.cpp
+  src/api/focal_pose.cpp
+  src/api/hand_eye.cpp
   src/estimator/seed_subsets.cpp
   src/estimator/seed_batch.cpp
   src/estimator/pnp_estimator.cpp
@@ -29,6 +31,8 @@ set(POLY4_SOURCES
   src/estimator/p3p_seeds.cpp
   src/estimator/p3p_minimal.cpp
   src/estimator/square_tag_pose.cpp
+  src/estimator/focal_pose.cpp
+  src/estimator/hand_eye_motions.cpp
   src/solvers/lehavi_osserman/invariants.cpp
   src/solvers/lehavi_osserman/quadrics.cpp
   src/solvers/lehavi_osserman/depths.cpp
@@ -58,6 +62,7 @@ set(POLY4_SOURCES
   src/refine/refine_ceres.cpp
   src/refine/refine_tiny.cpp
   src/refine/square_tag_edges.cpp
+  src/refine/focal_and_hand_eye.cpp
 )
 # The kernels once per instruction set (batch/kernels_<isa>.cpp include batch/*.simd.hpp;
 # refine/refine_tiny_avx2.cpp the TinySolver refinement), registered in dispatch/kernel_table.cpp's table.

@@ -349,6 +349,55 @@ CV_EXPORTS_W int solve3Q3(InputArray coefficients, OutputArray solutions);
 the appendix that Gauss-Jordan elimination leaves A in (0 for a quadric that is all zero). */
 CV_EXPORTS_W int e3q3Case(InputArray coefficients);
 
+/** @brief Every pose and focal length of a camera with square pixels and no skew that sees four points
+where they are: P4Pf on E3Q3 (e3q3::solveP4Pf), for a photo whose focal length is not known.
+@param objectPoints 4 points, any layout cv::solvePnP takes.
+@param imagePoints their 4 image points in pixels, any layout cv::solvePnP takes.
+@param rvecs, tvecs the poses, one 3x1 CV_64F vector each (X_cam = R X + t), best first.
+@param focalLengths the focal length of each, pixels, n x 1 CV_64F.
+@param principalPoint in pixels (the image centre for most cameras).
+@return n, 0..8: the solutions with f > 0, the points in front and the two rows' focal lengths within
+2x of each other, best first (the least reprojection error after a Gauss-Newton polish). 0 for
+degenerate geometry (coincident or collinear points, a plane seen head-on). Coplanar points give at
+most one solution, through their homography. A count other than 4, NaN or Inf raise cv::Exception. */
+CV_EXPORTS_W int solveP4Pf(InputArray objectPoints, InputArray imagePoints, OutputArrayOfArrays rvecs,
+                           OutputArrayOfArrays tvecs, OutputArray focalLengths,
+                           Point2d principalPoint = Point2d(0, 0));
+
+/** @brief The pose and focal length that best reproject N >= 4 points: P4Pf's minimal solutions on up
+to 16 four-point subsets, the best on all points, refined (pose and focal length) by Levenberg-Marquardt
+in Ceres. No outliers (see solvePnPfRansac).
+@param rvec, tvec, focalLength outputs (3x1 CV_64F vectors, pixels). Returns false where no subset
+has a solution (rvec, tvec then zeros and focalLength 0). */
+CV_EXPORTS_W bool solvePnPf(InputArray objectPoints, InputArray imagePoints, Point2d principalPoint,
+                            OutputArray rvec, OutputArray tvec, CV_OUT double& focalLength);
+
+/** @brief solvePnPf with outliers: LO-MSAC on P4Pf's four-point samples. Of params, threshold,
+confidence, maxIterations, randomSeed, localOptimization and finalLoss / finalLossScale apply; each
+sample is solved by P4Pf, so log(1 - confidence) / log(1 - w^4) samples are needed at an inlier ratio
+w (71 at 50% outliers for 0.99: raise maxIterations, 100 by default, for more outliers). inliers gets the indices (N x 1 CV_32S) whose reprojection error is below the threshold.
+Returns false where no sample gives 4 inliers. */
+CV_EXPORTS_W bool solvePnPfRansac(InputArray objectPoints, InputArray imagePoints, Point2d principalPoint,
+                                  OutputArray rvec, OutputArray tvec, CV_OUT double& focalLength,
+                                  OutputArray inliers, const RansacParams& params = RansacParams());
+
+/** @brief Hand-eye calibration when the gripper's rotations are not known, only its translations
+(the appendix's A.3, on E3Q3). Finds X, x_cam = R_X x_grip + t_X, from AX = XB for motions i whose
+gripper rotation R_B^i is unknown.
+@param R_A camera rotations of each motion (3x3, or a Rodrigues vector), x_cam1 = R_A x_cam2 + t_A:
+from the camera's poses T_1, T_2 of a fixed target (x_cam = T x_target), A = T_1 T_2^-1.
+@param t_A camera translations of each motion.
+@param t_B the gripper's translation in each motion, in the gripper frame of the motion's first
+station: with the gripper's positions p_1, p_2 in the robot base and its (unknown, unused) rotation
+R_1 at the first, t_B = R_1^T (p_2 - p_1). (cv::calibrateHandEye needs R_1 and R_2 as well.)
+@param R_X, t_X outputs: 3x3 and 3x1 CV_64F each. Two motions with different rotation axes give every
+solution (up to 8); more give one, the best pair's minimal solution refined on all motions in Ceres.
+@return their number; 0 where the rotation axes are parallel or a rotation is the identity. Fewer
+than 2 motions, counts that differ, NaN, Inf or an R_A that is not a rotation raise cv::Exception. */
+CV_EXPORTS_W int calibrateHandEyeKnownTranslation(InputArrayOfArrays R_A, InputArrayOfArrays t_A,
+                                                  InputArrayOfArrays t_B, OutputArrayOfArrays R_X,
+                                                  OutputArrayOfArrays t_X);
+
 //! @}
 
 }}  // namespace cv::poly4

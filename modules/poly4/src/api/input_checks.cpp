@@ -303,4 +303,25 @@ void readPose(const char* func, InputArray rvec, InputArray tvec, double params[
     }
 }
 
+void checkRansacParams(const char* func, const RansacParams& p)
+{
+    if (!(p.threshold > 0) || !std::isfinite(p.threshold))
+        CV_Error_(Error::StsOutOfRange, ("%s: reprojectionError (threshold) must be a positive number of pixels (got %g)",
+                                         func, p.threshold));
+    if (!(p.confidence > 0 && p.confidence < 1))
+        CV_Error_(Error::StsOutOfRange, ("%s: confidence must be in (0, 1) (got %g)", func, p.confidence));
+    if (p.maxIterations <= 0)
+        CV_Error_(Error::StsOutOfRange, ("%s: iterationsCount (maxIterations) must be positive (got %d)", func,
+                                         p.maxIterations));
+    if (p.seedsPerFamily < 1 || p.seedsPerFamily > 16)
+        CV_Error_(Error::StsOutOfRange, ("%s: seedsPerFamily must be in 1..16 (got %d)", func, p.seedsPerFamily));
+    if (std::isnan(p.seedRejection) || std::isnan(p.unitingTolerance))
+        CV_Error_(Error::StsOutOfRange, ("%s: seedRejection and unitingTolerance must be numbers (<= 0: off)", func));
+    if (p.finalLoss != REFINE_LOSS_TRIVIAL && p.finalLoss != REFINE_LOSS_HUBER && p.finalLoss != REFINE_LOSS_CAUCHY)
+        CV_Error_(Error::StsBadArg, ("%s: finalLoss must be a RefineLoss (got %d)", func, p.finalLoss));
+    if (p.finalLoss != REFINE_LOSS_TRIVIAL && !(p.finalLossScale > 0 && std::isfinite(p.finalLossScale)))
+        CV_Error_(Error::StsOutOfRange, ("%s: finalLossScale must be a positive number of pixels (got %g)", func,
+                                         p.finalLossScale));
+}
+
 }}}  // namespace cv::poly4::detail

@@ -5,6 +5,7 @@
 #include "core/pnp_input.hpp"
 
 #include <opencv2/core.hpp>
+#include "opencv2/poly4.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -24,6 +25,10 @@ bool allFinite(const double* values, size_t count);
 
 //! Reads a pose (3x1 or 1x3 CV_32F/CV_64F rvec and tvec, finite) into params = (rvec, tvec).
 void readPose(const char* func, InputArray rvec, InputArray tvec, double params[6]);
+
+//! Checks RansacParams' threshold, confidence, maxIterations, seedsPerFamily, seedRejection,
+//! unitingTolerance and final loss (not its solver); throws cv::Exception naming `func` and the field.
+void checkRansacParams(const char* func, const RansacParams& params);
 
 }}}  // namespace cv::poly4::detail
 

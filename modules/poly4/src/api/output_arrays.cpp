@@ -97,6 +97,35 @@ void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values)
     }
 }
 
+void writeMatrices(OutputArrayOfArrays out, const std::vector<Mat>& values)
+{
+    const int n = static_cast<int>(values.size());
+    if (out.kind() == _InputArray::STD_VECTOR)
+    {
+        const int type = out.fixedType() ? out.type() : CV_64FC1;
+        out.create(n, 1, type);
+        if (n == 0)
+            return;
+        Mat all = out.getMat_().reshape(1, n);
+        for (int i = 0; i < n; i++)
+        {
+            if (static_cast<int>(values[i].total()) != all.cols)
+                CV_Error_(Error::StsBadArg, ("an output element holds %d numbers; this output needs %d", all.cols,
+                                             static_cast<int>(values[i].total())));
+            Mat row = all.row(i);
+            values[i].reshape(1, 1).convertTo(row, all.depth());
+        }
+        return;
+    }
+    out.create(n, 1, CV_64F);
+    for (int i = 0; i < n; i++)
+    {
+        out.create(values[i].rows, values[i].cols, CV_64F, i);
+        Mat m = out.getMat(i);
+        values[i].copyTo(m);
+    }
+}
+
 void writeErrors(OutputArray out, const std::vector<double>& rms, int defaultDepth)
 {
     const int type = (out.fixedType() || !out.empty()) ? out.type() : CV_MAKETYPE(defaultDepth, 1);

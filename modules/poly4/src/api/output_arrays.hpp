@@ -15,6 +15,11 @@ namespace cv { namespace poly4 { namespace detail {
 //! fixed-type vector<Vec3f/Vec3d> gets elements written in place. (Float outputs: see checkFitsFloat.)
 void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values);
 
+//! cv::calibrateHandEye's convention for R / t outputs, for arrays of arrays: one CV_64F matrix per
+//! value (vector<Mat>), or the values in place where the output is a vector of fixed-size elements
+//! (vector<Matx33d>, vector<Vec3d>) whose element holds as many numbers.
+void writeMatrices(OutputArrayOfArrays out, const std::vector<Mat>& values);
+
 //! The depth writeVectors gives `out`: CV_64F unless the caller fixed the type.
 int vectorsDepth(OutputArrayOfArrays out);
 

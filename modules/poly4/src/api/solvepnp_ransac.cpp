@@ -17,23 +17,7 @@ void checkParams(const RansacParams& p)
 {
     if (!detail::isModuleFlag(p.solver))
         CV_Error_(Error::StsBadArg, ("%s: solver must be SOLVEPNP_POLY4, SOLVEPNP_GAO_TANG or SOLVEPNP_P3P_E3Q3 (got %d)", kFunc, p.solver));
-    if (!(p.threshold > 0) || !std::isfinite(p.threshold))
-        CV_Error_(Error::StsOutOfRange, ("%s: reprojectionError (threshold) must be a positive number of pixels (got %g)",
-                                         kFunc, p.threshold));
-    if (!(p.confidence > 0 && p.confidence < 1))
-        CV_Error_(Error::StsOutOfRange, ("%s: confidence must be in (0, 1) (got %g)", kFunc, p.confidence));
-    if (p.maxIterations <= 0)
-        CV_Error_(Error::StsOutOfRange, ("%s: iterationsCount (maxIterations) must be positive (got %d)", kFunc,
-                                         p.maxIterations));
-    if (p.seedsPerFamily < 1 || p.seedsPerFamily > 16)
-        CV_Error_(Error::StsOutOfRange, ("%s: seedsPerFamily must be in 1..16 (got %d)", kFunc, p.seedsPerFamily));
-    if (std::isnan(p.seedRejection) || std::isnan(p.unitingTolerance))
-        CV_Error_(Error::StsOutOfRange, ("%s: seedRejection and unitingTolerance must be numbers (<= 0: off)", kFunc));
-    if (p.finalLoss != REFINE_LOSS_TRIVIAL && p.finalLoss != REFINE_LOSS_HUBER && p.finalLoss != REFINE_LOSS_CAUCHY)
-        CV_Error_(Error::StsBadArg, ("%s: finalLoss must be a RefineLoss (got %d)", kFunc, p.finalLoss));
-    if (p.finalLoss != REFINE_LOSS_TRIVIAL && !(p.finalLossScale > 0 && std::isfinite(p.finalLossScale)))
-        CV_Error_(Error::StsOutOfRange, ("%s: finalLossScale must be a positive number of pixels (got %g)", kFunc,
-                                         p.finalLossScale));
+    detail::checkRansacParams(kFunc, p);
 }
 
 void checkInliersOutput(OutputArray inliers)
