@@ -31,6 +31,7 @@ __all__ = sorted(_poly4.CONSTANTS) + [
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "solveP3P", "solve3Q3", "e3q3Case", "solve3Q3Batch", "solveP3PBatch", "patch_cv2", "unpatch_cv2",
+    "solveP4Pf", "solvePnPf", "solvePnPfRansac", "calibrateHandEyeKnownTranslation",
 ]
 
 setP4PBatchPath = _poly4.setP4PBatchPath
@@ -185,6 +186,57 @@ def e3q3Case(coefficients):
 .   @brief The case of E3Q3, 1..8 for I..VIII, that solve3Q3 solves these quadrics by (0 for a zero quadric).
     """
     return _poly4.e3q3Case(coefficients)
+
+
+def solveP4Pf(objectPoints, imagePoints, principalPoint=(0.0, 0.0)):
+    """solveP4Pf(objectPoints, imagePoints[, principalPoint]) -> n, rvecs, tvecs, focals
+.   @brief Every pose and focal length of a square-pixel camera that sees 4 points where they are (P4Pf
+.   on E3Q3), for a photo whose focal length is not known.
+.
+.   objectPoints (4, 3), imagePoints (4, 2) in pixels, any layout cv2.solvePnP takes; principalPoint
+.   (x, y) in pixels, the image centre for most cameras.
+.   @return n (0..8, best first); rvecs, tvecs tuples of (3, 1) float64; focals (n, 1) float64, pixels.
+.   Coplanar points give at most one solution (through their homography); degenerate geometry gives 0.
+    """
+    return _poly4.solveP4Pf(objectPoints, imagePoints, principalPoint)
+
+
+def solvePnPf(objectPoints, imagePoints, principalPoint=(0.0, 0.0)):
+    """solvePnPf(objectPoints, imagePoints[, principalPoint]) -> retval, rvec, tvec, focal
+.   @brief The pose and focal length that best reproject N >= 4 points (no outliers): P4Pf on up to 16
+.   four-point subsets, the best refined on every point by Levenberg-Marquardt (Ceres).
+.
+.   @return retval; rvec, tvec (3, 1) float64; focal in pixels (zeros and 0 when nothing is found).
+    """
+    return _poly4.solvePnPf(objectPoints, imagePoints, principalPoint)
+
+
+def solvePnPfRansac(objectPoints, imagePoints, principalPoint=(0.0, 0.0), params=None):
+    """solvePnPfRansac(objectPoints, imagePoints[, principalPoint[, params]]) -> retval, rvec, tvec, focal, inliers
+.   @brief solvePnPf with outliers: LO-MSAC on P4Pf's four-point samples. Of params (a
+.   poly4.RansacParams, defaults if None): threshold, confidence, maxIterations, randomSeed,
+.   localOptimization, finalLoss and finalLossScale.
+.
+.   @return retval; rvec, tvec (3, 1) float64; focal; inliers (K, 1) int32, or None when nothing is found.
+    """
+    if params is None:
+        params = RansacParams()
+    elif not isinstance(params, _poly4.RansacParams):
+        raise _error("poly4.solvePnPfRansac", "params must be a poly4.RansacParams")
+    return _poly4.solvePnPfRansac(objectPoints, imagePoints, principalPoint, params)
+
+
+def calibrateHandEyeKnownTranslation(R_A, t_A, t_B):
+    """calibrateHandEyeKnownTranslation(R_A, t_A, t_B) -> n, R_Xs, t_Xs
+.   @brief Hand-eye calibration when the gripper's rotations are unknown, only its translations (E3Q3).
+.
+.   R_A: the camera's rotation in each motion (3x3, or a Rodrigues vector), t_A its translation, with
+.   x_cam1 = R_A x_cam2 + t_A (A = T_1 T_2^-1 for camera poses T_k of a fixed target); t_B: the
+.   gripper's translation in each motion, in its first station's frame, R_1^T (p_2 - p_1).
+.   @return n; R_Xs tuple of (3, 3), t_Xs tuple of (3, 1) float64, x_cam = R_X x_grip + t_X. Two
+.   motions: every solution (up to 8); more: one, refined on all motions. 0 for parallel rotation axes.
+    """
+    return _poly4.calibrateHandEyeKnownTranslation(R_A, t_A, t_B)
 
 
 class RansacParams(_poly4.RansacParams):

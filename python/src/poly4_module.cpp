@@ -403,6 +403,87 @@ void registerE3Q3(py::module_& m)
         py::arg("objectPoints"), py::arg("imagePoints"), py::arg("cameraMatrix"), py::arg("distCoeffs"), py::arg("flags"));
 }
 
+// P4Pf (a pose with an unknown focal length) and hand-eye calibration with known translation, on E3Q3
+cv::Point2d toPoint2d(py::handle obj, const char* func, const char* name)
+{
+    py::object keep;
+    const cv::Mat m = toMat(obj, func, name, false, keep);
+    if (m.total() * m.channels() != 2)
+        badArgument(func, std::string(name) + " must hold 2 numbers (x, y), pixels");
+    cv::Mat v;
+    m.reshape(1, 1).convertTo(v, CV_64F);
+    return cv::Point2d(v.at<double>(0), v.at<double>(1));
+}
+
+// a list (or an array whose first axis runs over the entries) of arrays
+std::vector<cv::Mat> toMats(py::handle obj, const char* func, const char* name, std::vector<py::object>& keep)
+{
+    if (obj.is_none() || py::isinstance<py::str>(obj) || !py::isinstance<py::sequence>(obj) &&
+                                                              !py::isinstance<py::array>(obj))
+        badArgument(func, std::string(name) + " must be a list of arrays, one per motion");
+    std::vector<cv::Mat> out;
+    for (py::handle item : obj)
+    {
+        keep.emplace_back();
+        out.push_back(toMat(item, func, name, false, keep.back()));
+    }
+    return out;
+}
+
+py::tuple arrays(const std::vector<cv::Mat>& mats, int rows)
+{
+    py::list out;
+    for (const cv::Mat& m : mats)
+        out.append(matToArray(m.reshape(1, rows)));
+    return py::tuple(out);
+}
+
+void registerFocalAndHandEye(py::module_& m)
+{
+    m.def("solveP4Pf", [](py::handle o, py::handle i, py::handle pp) -> py::tuple {
+        const char* func = "poly4.solveP4Pf";
+        py::object keep[2];
+        const cv::Mat X = toMat(o, func, "objectPoints", false, keep[0]);
+        const cv::Mat x = toMat(i, func, "imagePoints", false, keep[1]);
+        const cv::Point2d c = toPoint2d(pp, func, "principalPoint");
+        std::vector<cv::Mat> rvecs, tvecs;
+        cv::Mat focals;
+        const int n = withoutGil([&] { return cv::poly4::solveP4Pf(X, x, rvecs, tvecs, focals, c); });
+        return py::make_tuple(n, arrays(rvecs, 3), arrays(tvecs, 3), matToArray(focals.reshape(1, n)));
+    });
+    m.def("solvePnPf", [](py::handle o, py::handle i, py::handle pp) -> py::tuple {
+        const char* func = "poly4.solvePnPf";
+        py::object keep[2];
+        const cv::Mat X = toMat(o, func, "objectPoints", false, keep[0]);
+        const cv::Mat x = toMat(i, func, "imagePoints", false, keep[1]);
+        const cv::Point2d c = toPoint2d(pp, func, "principalPoint");
+        cv::Mat r, t;
+        double f = 0;
+        const bool ok = withoutGil([&] { return cv::poly4::solvePnPf(X, x, c, r, t, f); });
+        return py::make_tuple(ok, matToArray(r), matToArray(t), f);
+    });
+    m.def("solvePnPfRansac", [](py::handle o, py::handle i, py::handle pp, const cv::poly4::RansacParams& params) {
+        const char* func = "poly4.solvePnPfRansac";
+        py::object keep[2];
+        const cv::Mat X = toMat(o, func, "objectPoints", false, keep[0]);
+        const cv::Mat x = toMat(i, func, "imagePoints", false, keep[1]);
+        const cv::Point2d c = toPoint2d(pp, func, "principalPoint");
+        cv::Mat r, t, inliers;
+        double f = 0;
+        const bool ok = withoutGil([&] { return cv::poly4::solvePnPfRansac(X, x, c, r, t, f, inliers, params); });
+        return py::make_tuple(ok, matToArray(r), matToArray(t), f, ok ? py::object(matToArray(inliers)) : py::none());
+    });
+    m.def("calibrateHandEyeKnownTranslation", [](py::handle ra, py::handle ta, py::handle tb) -> py::tuple {
+        const char* func = "poly4.calibrateHandEyeKnownTranslation";
+        std::vector<py::object> keep;
+        const std::vector<cv::Mat> RA = toMats(ra, func, "R_A", keep), tA = toMats(ta, func, "t_A", keep),
+                                   tB = toMats(tb, func, "t_B", keep);
+        std::vector<cv::Mat> RX, tX;
+        const int n = withoutGil([&] { return cv::poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX); });
+        return py::make_tuple(n, arrays(RX, 3), arrays(tX, 3));
+    });
+}
+
 // the POLY4 RANSAC: its parameter and statistics structs, and the call (cv2's flag and overload
 // routing is in poly4/__init__.py)
 void registerRansac(py::module_& m)
@@ -620,6 +701,7 @@ PYBIND11_MODULE(_poly4, m)
     registerConstants(m);
     registerPnP(m);
     registerE3Q3(m);
+    registerFocalAndHandEye(m);
     registerRansac(m);
     registerRefine(m);
     registerTags(m);
