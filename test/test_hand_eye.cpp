@@ -148,6 +148,45 @@ TEST(Poly4_HandEye_API, more_motions_give_one_least_squares_solution)
     EXPECT_LT(errors[errors.size() / 2], 1.0);
 }
 
+TEST(Poly4_HandEye_API, nearly_parallel_axes_under_noise_still_give_an_estimate)
+{
+    // rotation axes 5-10 degrees apart: the true solution has a close neighbour, and noise often turns
+    // the two into a complex pair (no exact solution); the least-squares fallback gives an estimate
+    RNG rng(17);
+    int exact = 0;
+    for (int k = 0; k < 200; k++)
+    {
+        HandEyeScene s = randomHandEyeScene(rng, 2);
+        Vec3d a(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1));
+        a = normalize(a);
+        const Vec3d b = normalize(a.cross(Vec3d(1, 0, 0)));
+        const double apart = rng.uniform(5.0, 10.0) * CV_PI / 180;
+        const Vec3d axes[2] = {a, std::cos(apart) * a + std::sin(apart) * b};
+        std::vector<Matx33d> RA(2);
+        std::vector<Vec3d> tA(2);
+        for (int i = 0; i < 2; i++)
+        {
+            Matx33d RB;
+            Rodrigues(axes[i] * rng.uniform(0.5, 1.5), RB);
+            RA[i] = s.RX * RB * s.RX.t();
+            tA[i] = s.RX * s.tB[i] + s.tX - RA[i] * s.tX + Vec3d(rng.gaussian(1e-3), rng.gaussian(1e-3), rng.gaussian(1e-3));
+        }
+        std::vector<Mat> RX, tX;
+        const int n = poly4::calibrateHandEyeKnownTranslation(RA, tA, s.tB, RX, tX);
+        ASSERT_GE(n, 1);
+        double best = HUGE_VAL;
+        for (int i = 0; i < n; i++)
+        {
+            Vec3d r;
+            Rodrigues(Matx33d(RX[i]) * s.RX.t(), r);
+            best = std::min(best, cv::norm(r) * 180 / CV_PI);
+        }
+        exact += best < 10;
+    }
+    // 1 mm of noise with axes this close: most estimates within 10 degrees (measured: 188 of 200)
+    EXPECT_GE(exact, 180);
+}
+
 TEST(Poly4_HandEye_API, bad_input_is_named)
 {
     RNG rng(16);

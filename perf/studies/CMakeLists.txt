@@ -38,3 +38,19 @@ if(TARGET poly4_poselib_peer)
   target_link_libraries(poly4_e3q3_study PRIVATE poly4_poselib_peer)
   target_compile_definitions(poly4_e3q3_study PRIVATE POLY4_HAVE_POSELIB)
 endif()
+
+# P4Pf on random scenes: completeness, error histograms and the focal error under noise (E3Q3's, and
+# PoseLib's p4pf where perf/ builds it)
+add_executable(poly4_p4pf_study p4pf_study.cpp)
+target_include_directories(poly4_p4pf_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_p4pf_study PRIVATE opencv_poly4)
+if(TARGET poly4_poselib_peer)
+  target_link_libraries(poly4_p4pf_study PRIVATE poly4_poselib_peer)
+  target_compile_definitions(poly4_p4pf_study PRIVATE POLY4_HAVE_POSELIB)
+endif()
+
+# the E3Q3 appendix's hand-eye experiments (A.3, Figs. 1-2): a simulated arm, a 16 x 16 grid, camera
+# poses by solvePnP; E3Q3-HEC beside cv::calibrateHandEye given the gripper rotations
+add_executable(poly4_hand_eye_study hand_eye_study.cpp)
+target_include_directories(poly4_hand_eye_study PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(poly4_hand_eye_study PRIVATE opencv_poly4)

@@ -3,6 +3,7 @@
 #include "precomp.hpp"
 #include "estimator/hand_eye_motions.hpp"
 #include "refine/focal_and_hand_eye.hpp"
+#include "solvers/e3q3/hand_eye.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
@@ -31,12 +32,67 @@ std::vector<std::pair<int, int>> pairsOf(int motions)
     return pairs;
 }
 
+// the translation that best fits every motion's (119) for the rotation R: (R_A^i - I) t = R t_B^i - t_A^i
+Vec3d bestTranslation(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, const Matx33d& R)
+{
+    Mat G(3 * motions, 3, CV_64F), b(3 * motions, 1, CV_64F);
+    for (int i = 0; i < motions; i++)
+    {
+        const Matx33d d = RA[i] - Matx33d::eye();
+        const Vec3d r = R * tB[i] - tA[i];
+        for (int j = 0; j < 3; j++)
+        {
+            for (int k = 0; k < 3; k++)
+                G.at<double>(3 * i + j, k) = d(j, k);
+            b.at<double>(3 * i + j) = r[j];
+        }
+    }
+    Vec3d t;
+    solve(G, b, t, DECOMP_SVD);
+    return t;
+}
+
+// where noise turns the true solution and a close one (nearly parallel rotation axes) into a complex
+// pair, no exact solution is left: least squares on (119) from the 24 rotations of the cube, the best kept
+void leastSquaresHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d& RX, Vec3d& tX)
+{
+    double best = HUGE_VAL;
+    for (int a = 0; a < 6; a++)
+        for (int q = 0; q < 4; q++)
+        {
+            // the face a turned to +z, then a quarter turn q about z
+            static const Vec3d faces[6] = {Vec3d(0, 0, 0), Vec3d(CV_PI, 0, 0), Vec3d(CV_PI / 2, 0, 0),
+                                           Vec3d(-CV_PI / 2, 0, 0), Vec3d(0, CV_PI / 2, 0), Vec3d(0, -CV_PI / 2, 0)};
+            Matx33d Rf, Rq;
+            Rodrigues(faces[a], Rf);
+            Rodrigues(Vec3d(0, 0, q * CV_PI / 2), Rq);
+            Matx33d R = Rq * Rf;
+            Vec3d t = bestTranslation(RA, tA, tB, motions, R);
+            refineHandEye(RA, tA, tB, motions, R, t);
+            const double e = handEyeSquaredError(RA, tA, tB, motions, R, t);
+            if (e < best)
+            {
+                best = e;
+                RX = R;
+                tX = t;
+            }
+        }
+}
+
 }  // namespace
 
 int estimateHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d* RX, Vec3d* tX)
 {
+    if (!e3q3::detail::independentRotationAxes(RA, motions))
+        return 0;
     if (motions == 2)
-        return e3q3::handEyeKnownTranslation(RA, tA, tB, RX, tX);
+    {
+        const int n = e3q3::handEyeKnownTranslation(RA, tA, tB, RX, tX);
+        if (n > 0)
+            return n;
+        leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]);
+        return 1;
+    }
     double best = HUGE_VAL;
     for (const auto& pair : pairsOf(motions))
     {
@@ -56,9 +112,10 @@ int estimateHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int mot
             }
         }
     }
-    if (!std::isfinite(best))
-        return 0;
-    refineHandEye(RA, tA, tB, motions, RX[0], tX[0]);
+    if (std::isfinite(best))
+        refineHandEye(RA, tA, tB, motions, RX[0], tX[0]);
+    else
+        leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]);
     return 1;
 }
 

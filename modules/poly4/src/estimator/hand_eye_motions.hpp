@@ -9,8 +9,10 @@ namespace cv { namespace poly4 { namespace detail {
 
 /** Two motions: every solution of e3q3::handEyeKnownTranslation. More: the minimal solutions of pairs of
 motions (every pair up to 12 motions, 64 pairs spread over the sequence beyond), the one with the least
-squared residual of (119) over all motions, refined on all of them by refineHandEye; 1 solution, or 0
-where no pair has one. RX, tX hold up to e3q3::kMaxSolutions. */
+squared residual of (119) over all motions, refined on all of them by refineHandEye; 1 solution. Where
+noise leaves no exact solution (two nearly parallel rotation axes), the least-squares solution of (119)
+from 24 starts; 0 only where no two rotation axes differ (or a rotation is the identity). RX, tX hold up
+to e3q3::kMaxSolutions. */
 int estimateHandEye(const Matx33d* cameraRotations, const Vec3d* cameraTranslations,
                     const Vec3d* gripperTranslations, int motions, Matx33d* RX, Vec3d* tX);
 

@@ -10,6 +10,7 @@
 // with a second Q, keeping the frame with more solutions, then the better conditioned.
 #include "precomp.hpp"
 #include "opencv2/poly4/e3q3.hpp"
+#include "solvers/e3q3/hand_eye.hpp"
 
 namespace cv { namespace poly4 { namespace e3q3 {
 
@@ -120,6 +121,20 @@ bool finite(const Vec3d& v)
 }
 
 }  // namespace
+
+namespace detail {
+
+bool independentRotationAxes(const Matx33d* cameraRotations, int motions)
+{
+    Mat G(3 * motions, 3, CV_64F);
+    for (int i = 0; i < motions; i++)
+        Mat(cameraRotations[i] - Matx33d::eye()).copyTo(G.rowRange(3 * i, 3 * i + 3));
+    Mat w;
+    SVD::compute(G, w, SVD::NO_UV);
+    return w.at<double>(2) > kRankTolerance * w.at<double>(0);
+}
+
+}  // namespace detail
 
 int handEyeKnownTranslation(const Matx33d cameraRotations[2], const Vec3d cameraTranslations[2],
                             const Vec3d gripperTranslations[2], Matx33d rotations[kMaxSolutions],
