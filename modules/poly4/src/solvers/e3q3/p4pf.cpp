@@ -19,7 +19,8 @@ namespace detail {
 
 namespace {
 
-const double kCoplanar = 1e-9;    // the smallest singular value of the centred points, relative
+const double kCoplanar = 1e-9;    // the tetrahedron's volume below this of its edges' product: coplanar
+const int kPolarSteps = 12;       // Newton steps toward the nearest rotation
 const double kSingularB = 1e-12;  // |det B| relative to the product of its rows' norms
 const double kAspect = 2.0;       // f_x / f_y beyond this (or its inverse) is not a square-pixel camera
 
@@ -170,21 +171,37 @@ bool normalizeP4Pf(const Vec3d X[4], const Vec2d u[4], NormalizedP4Pf& p)
 
 bool isCoplanar(const NormalizedP4Pf& p)
 {
-    Matx<double, 4, 3> centred;
-    for (int i = 0; i < 4; i++)
-        for (int k = 0; k < 3; k++)
-            centred(i, k) = p.X[i][k];
-    Matx<double, 3, 1> w;
-    SVD::compute(centred, w, SVD::NO_UV);
-    return !(w(2) > kCoplanar * w(0));
+    // the tetrahedron's volume against its edges' lengths (the points are centred and of RMS radius 1)
+    const Vec3d a = p.X[1] - p.X[0], b = p.X[2] - p.X[0], c = p.X[3] - p.X[0];
+    return !(std::abs(a.dot(b.cross(c))) > kCoplanar * norm(a) * norm(b) * norm(c));
 }
 
 Matx33d nearestRotation(const Matx33d& r)
 {
+    // the orthogonal factor of the polar decomposition by Newton's iteration, R <- (R + R^-T) / 2, which
+    // converges quadratically from a matrix of positive determinant; the SVD where it does not
+    Matx33d q = r;
+    for (int k = 0; k < kPolarSteps; k++)
+    {
+        const double d = determinant(q);
+        if (!(d > 0))
+            break;
+        // R^-T = cofactor(R) / det R
+        const Matx33d cof(q(1, 1) * q(2, 2) - q(1, 2) * q(2, 1), q(1, 2) * q(2, 0) - q(1, 0) * q(2, 2),
+                          q(1, 0) * q(2, 1) - q(1, 1) * q(2, 0), q(0, 2) * q(2, 1) - q(0, 1) * q(2, 2),
+                          q(0, 0) * q(2, 2) - q(0, 2) * q(2, 0), q(0, 1) * q(2, 0) - q(0, 0) * q(2, 1),
+                          q(0, 1) * q(1, 2) - q(0, 2) * q(1, 1), q(0, 2) * q(1, 0) - q(0, 0) * q(1, 2),
+                          q(0, 0) * q(1, 1) - q(0, 1) * q(1, 0));
+        const Matx33d next = 0.5 * (q + cof * (1 / d));
+        const double change = norm(next - q, NORM_INF);
+        q = next;
+        if (change < 1e-15)
+            return q;
+    }
     Matx31d w;
     Matx33d u, vt;
     SVD::compute(r, w, u, vt, SVD::FULL_UV);
-    Matx33d q = u * vt;
+    q = u * vt;
     if (determinant(q) < 0)
     {
         for (int k = 0; k < 3; k++)

@@ -30,7 +30,7 @@ struct NormalizedSolution
 //! false for non-finite input, coincident object points or image points all at the principal point
 bool normalizeP4Pf(const Vec3d X[4], const Vec2d u[4], NormalizedP4Pf& p);
 
-//! true where the centred object points' smallest singular value is below 1e-9 of the largest
+//! true where the points' tetrahedron has a volume below 1e-9 of the product of its edges from the first point
 bool isCoplanar(const NormalizedP4Pf& p);
 
 //! the 3Q3 of three orthogonality constraints (non-coplanar points); the solutions in front, f_x / f_y within 2x

@@ -3,6 +3,7 @@
 // the nearest rotation to the projection's rows and f the mean of their norms; under noise these do
 // not reproject the points as well as the pose and focal length that minimise the error.
 #include "precomp.hpp"
+#include "geometry/rotation.hpp"
 #include "solvers/e3q3/p4pf.hpp"
 
 namespace cv { namespace poly4 { namespace e3q3 { namespace detail {
@@ -10,7 +11,7 @@ namespace cv { namespace poly4 { namespace e3q3 { namespace detail {
 namespace {
 
 const int kSteps = 6;
-const double kTinyStep = 1e-14;  // a step this small (relative) ends the iteration
+const double kSmallGain = 1e-4;  // a step that lowers the error by less than this fraction ends the iteration
 
 // the squared reprojection error; +inf where a point is not in front
 double cost(const NormalizedP4Pf& p, const Matx33d& R, const Vec3d& t, double f)
@@ -27,12 +28,16 @@ double cost(const NormalizedP4Pf& p, const Matx33d& R, const Vec3d& t, double f)
     return c;
 }
 
-// the normal equations J^T J and J^T r in (omega, t, f), omega the rotation's left increment
-void normalEquations(const NormalizedP4Pf& p, const NormalizedSolution& s, Matx<double, 7, 7>& jtj,
-                     Vec<double, 7>& jtr)
+// the normal equations J^T J (its upper triangle) and J^T r in (omega, t, f), omega the rotation's
+// left increment
+void normalEquations(const NormalizedP4Pf& p, const NormalizedSolution& s, double jtj[7][7], double jtr[7])
 {
-    jtj = Matx<double, 7, 7>::zeros();
-    jtr = Vec<double, 7>::all(0);
+    for (int a = 0; a < 7; a++)
+    {
+        jtr[a] = 0;
+        for (int b = a; b < 7; b++)
+            jtj[a][b] = 0;
+    }
     for (int i = 0; i < 4; i++)
     {
         const Vec3d y = s.R * p.X[i], x = y + s.t;
@@ -41,12 +46,48 @@ void normalEquations(const NormalizedP4Pf& p, const NormalizedSolution& s, Matx<
         // d(f x / z) / dx = f (1 / z, 0, -x / z^2); dx / domega = -[y]x; dx / dt = I
         const Vec3d gx(s.f * iz, 0, -s.f * px * iz), gy(0, s.f * iz, -s.f * py * iz);
         const Vec3d wx = y.cross(gx), wy = y.cross(gy);  // g^T (-[y]x) = (y x g)^T
-        const Vec<double, 7> jx(wx[0], wx[1], wx[2], gx[0], gx[1], gx[2], px);
-        const Vec<double, 7> jy(wy[0], wy[1], wy[2], gy[0], gy[1], gy[2], py);
+        const double jx[7] = {wx[0], wx[1], wx[2], gx[0], gx[1], gx[2], px};
+        const double jy[7] = {wy[0], wy[1], wy[2], gy[0], gy[1], gy[2], py};
         const double rx = s.f * px - p.u[i][0], ry = s.f * py - p.u[i][1];
-        jtj += jx * jx.t() + jy * jy.t();
-        jtr += rx * jx + ry * jy;
+        for (int a = 0; a < 7; a++)
+        {
+            jtr[a] += rx * jx[a] + ry * jy[a];
+            for (int b = a; b < 7; b++)
+                jtj[a][b] += jx[a] * jx[b] + jy[a] * jy[b];
+        }
     }
+}
+
+// solves J^T J d = -J^T r by Cholesky on the upper triangle; false where J^T J is not positive definite
+bool solveNormal(double a[7][7], const double b[7], double d[7])
+{
+    for (int j = 0; j < 7; j++)
+    {
+        for (int k = 0; k < j; k++)
+            for (int i = j; i < 7; i++)
+                a[j][i] -= a[k][j] * a[k][i];
+        if (!(a[j][j] > 1e-300))
+            return false;
+        const double r = 1 / std::sqrt(a[j][j]);
+        for (int i = j; i < 7; i++)
+            a[j][i] *= r;  // row j of U, J^T J = U^T U
+    }
+    double y[7];
+    for (int i = 0; i < 7; i++)
+    {
+        double v = -b[i];
+        for (int k = 0; k < i; k++)
+            v -= a[k][i] * y[k];
+        y[i] = v / a[i][i];
+    }
+    for (int i = 6; i >= 0; i--)
+    {
+        double v = y[i];
+        for (int k = i + 1; k < 7; k++)
+            v -= a[i][k] * d[k];
+        d[i] = v / a[i][i];
+    }
+    return true;
 }
 
 }  // namespace
@@ -56,15 +97,11 @@ void polishP4Pf(const NormalizedP4Pf& p, NormalizedSolution& s)
     double c = cost(p, s.R, s.t, s.f);
     for (int step = 0; step < kSteps && c > 0 && std::isfinite(c); step++)
     {
-        Matx<double, 7, 7> jtj;
-        Vec<double, 7> jtr;
+        double jtj[7][7], jtr[7], d[7];
         normalEquations(p, s, jtj, jtr);
-        Vec<double, 7> d;
-        if (!solve(jtj, -jtr, d, DECOMP_CHOLESKY))
+        if (!solveNormal(jtj, jtr, d))
             break;
-        Matx33d dR;
-        Rodrigues(Vec3d(d[0], d[1], d[2]), dR);
-        const Matx33d R = dR * s.R;
+        const Matx33d R = cv::poly4::detail::rotationOf(d) * s.R;
         const Vec3d t = s.t + Vec3d(d[3], d[4], d[5]);
         const double f = s.f + d[6];
         const double next = cost(p, R, t, f);
@@ -73,8 +110,9 @@ void polishP4Pf(const NormalizedP4Pf& p, NormalizedSolution& s)
         s.R = R;
         s.t = t;
         s.f = f;
+        const bool converged = next > (1 - kSmallGain) * c;
         c = next;
-        if (norm(d) < kTinyStep * (1 + norm(s.t) + s.f))
+        if (converged)
             break;
     }
     s.residual = c;
