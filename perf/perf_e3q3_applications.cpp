@@ -59,6 +59,27 @@ void solveP4PfRows(benchmark::State& state)
     }
 }
 
+// the batch, per problem
+void solveP4PfBatchRows(benchmark::State& state)
+{
+    const auto& scenes = focalScenes(4, 0.5);
+    const int n = static_cast<int>(scenes.size());
+    Mat X(n, 12, CV_64F), u(n, 8, CV_64F);
+    for (int r = 0; r < n; r++)
+        for (int i = 0; i < 4; i++)
+        {
+            for (int k = 0; k < 3; k++)
+                X.at<double>(r, 3 * i + k) = scenes[r].X[i][k];
+            u.at<double>(r, 2 * i) = scenes[r].u[i][0];
+            u.at<double>(r, 2 * i + 1) = scenes[r].u[i][1];
+        }
+    Mat poses, counts;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(poly4::solveP4PfBatch(X, u, poses, counts));
+    state.counters["ns_per_problem"] =
+        benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void solvePnPfRows(benchmark::State& state)
 {
     const auto& scenes = focalScenes(static_cast<int>(state.range(0)), 0.5);
@@ -201,6 +222,7 @@ const int registered = [] {
     asMedian(benchmark::RegisterBenchmark("P4Pf/minimal/algo:PoseLib_p4pf", poselibP4PfRows));
 #endif
     asMedian(benchmark::RegisterBenchmark("P4Pf/solveP4Pf/algo:E3Q3", solveP4PfRows));
+    asMedian(benchmark::RegisterBenchmark("P4Pf/solveP4PfBatch/problems:256/algo:E3Q3", solveP4PfBatchRows));
     asMedian(benchmark::RegisterBenchmark("PnPf/solvePnPf/algo:E3Q3", solvePnPfRows)->ArgName("n")->Arg(20)->Arg(100));
     asMedian(benchmark::RegisterBenchmark("PnPf/solvePnPfRansac/outliers:30/algo:E3Q3", solvePnPfRansacRows)
                  ->ArgName("n")->Arg(100)->Arg(1000));

@@ -2,6 +2,7 @@
 // path the machine runs (the case VIII elimination is the dispatch table's kernel), with bad input named.
 #include "test_precomp.hpp"
 #include "e3q3_systems.hpp"
+#include "p4pf_scenes.hpp"
 #include "random_quads.hpp"
 
 namespace opencv_test { namespace {
@@ -126,6 +127,69 @@ TEST(Poly4_E3Q3_Batch, bad_input_is_named)
     // empty batches are empty, not errors
     EXPECT_EQ(poly4::solve3Q3Batch(Mat(), solutions, counts), 0);
     EXPECT_EQ(solutions.rows, 0);
+}
+
+TEST(Poly4_E3Q3_Batch, solveP4PfBatch_is_solveP4Pf_row_for_row_on_every_path)
+{
+    RestorePath restore;
+    RNG rng(78);
+    const int n = 203;
+    Mat X(n, 12, CV_64F), u(n, 8, CV_64F);
+    for (int r = 0; r < n; r++)
+    {
+        // noisy, noise-free and coplanar rows: every branch (the fallback triples, the homography)
+        const poly4_data::FocalScene s = poly4_data::randomFocalScene(rng, 4, r % 3 == 0 ? 0.0 : 1.0, r % 7 == 0);
+        for (int i = 0; i < 4; i++)
+        {
+            for (int k = 0; k < 3; k++)
+                X.at<double>(r, 3 * i + k) = s.X[i][k];
+            u.at<double>(r, 2 * i) = s.u[i][0];
+            u.at<double>(r, 2 * i + 1) = s.u[i][1];
+        }
+    }
+    for (int path : kPaths)
+    {
+        if (!poly4::isP4PBatchPathSupported(path))
+            continue;
+        poly4::setP4PBatchPath(path);
+        Mat poses, counts;
+        const int total = poly4::solveP4PfBatch(X, u, poses, counts);
+        ASSERT_EQ(poses.size(), Size(104, n));
+        int sum = 0;
+        for (int r = 0; r < n; r++)
+        {
+            Vec3d Xr[4];
+            Vec2d ur[4];
+            for (int i = 0; i < 4; i++)
+            {
+                Xr[i] = Vec3d(X.ptr<double>(r) + 3 * i);
+                ur[i] = Vec2d(u.ptr<double>(r) + 2 * i);
+            }
+            Matx33d R[8];
+            Vec3d t[8];
+            double f[8];
+            const int k = poly4::e3q3::solveP4Pf(Xr, ur, R, t, f);
+            ASSERT_EQ(counts.at<int>(r), k) << "row " << r << " on " << poly4::p4pBatchPathName(path);
+            sum += k;
+            for (int s = 0; s < k; s++)
+            {
+                const double* row = poses.ptr<double>(r) + 13 * s;
+                for (int j = 0; j < 9; j++)
+                    EXPECT_NEAR(row[j], R[s].val[j], 1e-9) << r;
+                for (int j = 0; j < 3; j++)
+                    EXPECT_NEAR(row[9 + j], t[s][j], 1e-9 * (1 + cv::norm(t[s]))) << r;
+                EXPECT_NEAR(row[12], f[s], 1e-9 * f[s]) << r;
+            }
+            for (int j = 13 * k; j < 104; j++)
+                EXPECT_EQ(poses.at<double>(r, j), 0.0);
+        }
+        EXPECT_EQ(total, sum);
+    }
+    Mat poses, counts;
+    Mat bad = X.clone();
+    bad.at<double>(5, 7) = NAN;
+    EXPECT_THROW(poly4::solveP4PfBatch(bad, u, poses, counts), cv::Exception);
+    EXPECT_THROW(poly4::solveP4PfBatch(X, u.rowRange(0, 10), poses, counts), cv::Exception);
 }
 
 }}  // namespace opencv_test

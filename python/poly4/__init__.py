@@ -31,7 +31,7 @@ __all__ = sorted(_poly4.CONSTANTS) + [
     "p4pBatchPoses", "setP4PBatchPath", "getP4PBatchPath", "getRequestedP4PBatchPath",
     "isP4PBatchPathSupported", "p4pBatchPathName",
     "solveP3P", "solve3Q3", "e3q3Case", "solve3Q3Batch", "solveP3PBatch", "patch_cv2", "unpatch_cv2",
-    "solveP4Pf", "solvePnPf", "solvePnPfRansac", "calibrateHandEyeKnownTranslation",
+    "solveP4Pf", "solvePnPf", "solvePnPfRansac", "solveP4PfBatch", "calibrateHandEyeKnownTranslation",
 ]
 
 setP4PBatchPath = _poly4.setP4PBatchPath
@@ -199,6 +199,15 @@ def solveP4Pf(objectPoints, imagePoints, principalPoint=(0.0, 0.0)):
 .   Coplanar points give at most one solution (through their homography); degenerate geometry gives 0.
     """
     return _poly4.solveP4Pf(objectPoints, imagePoints, principalPoint)
+
+
+def solveP4PfBatch(objectQuads, imageQuads):
+    """solveP4PfBatch(objectQuads, imageQuads) -> total, poses, counts
+.   @brief P4Pf for N problems at once: objectQuads (N, 12), imageQuads (N, 8) in pixels relative to the
+.   principal point; poses (N, 104) float64, up to eight of (R row-major, t, f) per row, best first, then
+.   zeros; counts (N, 1) int32. Row for row solveP4Pf's solutions.
+    """
+    return _poly4.solveP4PfBatch(objectQuads, imageQuads)
 
 
 def solvePnPf(objectPoints, imagePoints, principalPoint=(0.0, 0.0)):

@@ -381,6 +381,14 @@ void registerE3Q3(py::module_& m)
         const int total = withoutGil([&] { return cv::poly4::solveP3PBatch(X, L, poses, counts); });
         return py::make_tuple(total, matToArray(poses), matToArray(counts));
     });
+    m.def("solveP4PfBatch", [](py::handle o, py::handle i) -> py::tuple {
+        py::object keep[2];
+        const cv::Mat X = toMat(o, "poly4.solveP4PfBatch", "objectQuads", false, keep[0]);
+        const cv::Mat u = toMat(i, "poly4.solveP4PfBatch", "imageQuads", false, keep[1]);
+        cv::Mat poses, counts;
+        const int total = withoutGil([&] { return cv::poly4::solveP4PfBatch(X, u, poses, counts); });
+        return py::make_tuple(total, matToArray(poses), matToArray(counts));
+    });
     m.def("e3q3Case", [](py::handle c) {
         py::object keep;
         const cv::Mat C = toMat(c, "poly4.e3q3Case", "coefficients", false, keep);

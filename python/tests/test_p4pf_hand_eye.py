@@ -33,6 +33,22 @@ def test_solveP4Pf_finds_the_pose_and_focal_length():
         assert min(pose_error(r, tv, fo, R, t, f) for r, tv, fo in zip(rvecs, tvecs, focals[:, 0])) < tol
 
 
+def test_solveP4PfBatch_is_solveP4Pf_row_for_row():
+    rng = np.random.default_rng(6)
+    scenes = [focal_scene(rng, 4, 0.5, pp=(0.0, 0.0)) for _ in range(40)]
+    X = np.array([s[0].ravel() for s in scenes])
+    x = np.array([s[1].ravel() for s in scenes])
+    total, poses, counts = poly4.solveP4PfBatch(X, x)
+    assert poses.shape == (40, 104) and counts.dtype == np.int32 and total == counts.sum()
+    for r in range(40):
+        n, rvecs, tvecs, focals = poly4.solveP4Pf(X[r].reshape(4, 3), x[r].reshape(4, 2))
+        assert counts[r, 0] == n
+        for s in range(n):
+            R, _ = cv2.Rodrigues(rvecs[s])
+            assert np.allclose(poses[r, 13 * s:13 * s + 9], R.ravel(), atol=1e-9)
+            assert np.allclose(poses[r, 13 * s + 12], focals[s, 0], rtol=1e-9)
+
+
 def test_solvePnPf_and_its_ransac():
     rng = np.random.default_rng(2)
     X, x, R, t, f, pp = focal_scene(rng, 60, 0.5)

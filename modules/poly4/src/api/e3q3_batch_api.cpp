@@ -89,4 +89,24 @@ int solveP3PBatch(InputArray objectTriples, InputArray rayTriples, OutputArray p
     return total;
 }
 
+int solveP4PfBatch(InputArray objectQuads, InputArray imageQuads, OutputArray poses, OutputArray counts)
+{
+    const char* func = "poly4::solveP4PfBatch";
+    const Mat X = rowsOf(objectQuads, 12, func, "objectQuads"), u = rowsOf(imageQuads, 8, func, "imageQuads");
+    if (X.rows != u.rows)
+        CV_Error_(Error::StsUnmatchedSizes, ("%s: %d object quads but %d image quads", func, X.rows, u.rows));
+    const int n = X.rows;
+    Mat T, C;
+    createOutputs(poses, counts, n, 104, func, T, C);
+    std::vector<int> totals(n / detail::kBatchChunk + 1, 0);
+    detail::forEachBatchRange(n, [&](int begin, int end) {
+        totals[begin / detail::kBatchChunk] = detail::solveP4PfRows(X.ptr<double>(begin), u.ptr<double>(begin),
+                                                                    end - begin, T.ptr<double>(begin), C.ptr<int>(begin));
+    });
+    int total = 0;
+    for (int t : totals)
+        total += t;
+    return total;
+}
+
 }}  // namespace cv::poly4

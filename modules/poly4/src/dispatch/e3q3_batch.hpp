@@ -14,6 +14,12 @@ int solve3Q3Rows(const double* coefficients, int n, double* solutions, int* coun
 zeros past counts[r]. Exactly e3q3::solveP3P's poses, row for row. Returns the total. */
 int solveP3PRows(const double* objectTriples, const double* rayTriples, int n, double* poses, int* counts);
 
+/** n P4Pf problems (objectQuads: 12 doubles a row, imageQuads: 8, pixels relative to the principal
+point); poses[104 r ..]: up to 8 x (R row-major, t, f), zeros past counts[r]. The orthogonality triples
+of the non-coplanar rows go to solve3Q3Rows together; exactly e3q3::solveP4Pf's solutions, row for
+row. Returns the total. */
+int solveP4PfRows(const double* objectQuads, const double* imageQuads, int n, double* poses, int* counts);
+
 }}}  // namespace cv::poly4::detail
 
 #endif

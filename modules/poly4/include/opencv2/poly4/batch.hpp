@@ -90,6 +90,15 @@ then zeros.
 @return the total number of poses. */
 CV_EXPORTS int solveP3PBatch(InputArray objectTriples, InputArray rayTriples, OutputArray poses, OutputArray counts);
 
+/** @brief P4Pf on E3Q3 for N problems at once (e3q3::solveP4Pf row by row): the three-quadric systems
+of all rows go to solve3Q3Batch's core together.
+@param objectQuads N x 12 (or any N * 12 values, CV_64F or CV_32F): four object points a row.
+@param imageQuads N x 8: their image points in pixels, relative to the principal point.
+@param poses output N x 104 CV_64F: up to 8 x (R row-major, t, f) a row, best first, then zeros.
+@param counts output N x 1 CV_32S.
+@return the total number of solutions. NaN or Inf raise cv::Exception naming the row. */
+CV_EXPORTS int solveP4PfBatch(InputArray objectQuads, InputArray imageQuads, OutputArray poses, OutputArray counts);
+
 /** @brief Forces a path of the batch core for this process (for tests and benchmarks);
 P4P_BATCH_AUTO restores the default. The environment variable POLY4_BATCH_PATH (scalar, simd128,
 avx2, avx512, avx512_256 or auto), read once at the first call, sets the initial choice. The choice covers the

@@ -10,7 +10,6 @@
 #include "opencv2/poly4/e3q3.hpp"
 #include "solvers/e3q3/p4pf.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 
 namespace cv { namespace poly4 { namespace e3q3 {
@@ -24,7 +23,6 @@ const int kPolarSteps = 12;       // Newton steps toward the nearest rotation
 const double kSingularB = 1e-12;  // |det B| relative to the product of its rows' norms
 const double kAspect = 2.0;       // f_x / f_y beyond this (or its inverse) is not a square-pixel camera
 
-using Matrix84 = Eigen::Matrix<double, 8, 4>;
 using Matrix34 = Eigen::Matrix<double, 3, 4>;
 
 // the three quadrics a . b of two affine maps g -> A [g, 1], in Eq. 1's monomial order
@@ -44,7 +42,7 @@ void productQuadric(const Matrix34& a, const Matrix34& b, double c[10])
 }
 
 // the null space of the third rows (124), and D of (126); false where B is singular
-bool parametrize(const NormalizedP4Pf& p, Matrix84& nullSpace, Eigen::Matrix4d& d)
+bool parametrize(const NormalizedP4Pf& p, Eigen::Matrix<double, 8, 4>& nullSpace, Eigen::Matrix4d& d)
 {
     Eigen::Matrix<double, 8, 4> mt;  // M^T: column i is point i's third-row equation
     for (int i = 0; i < 4; i++)
@@ -73,7 +71,7 @@ bool parametrize(const NormalizedP4Pf& p, Matrix84& nullSpace, Eigen::Matrix4d& 
 }
 
 // the pose and focal lengths of one solution g; false unless all four points are in front
-bool poseOf(const NormalizedP4Pf& p, const Matrix84& n, const Eigen::Matrix4d& d, const double g[3],
+bool poseOf(const NormalizedP4Pf& p, const Eigen::Matrix<double, 8, 4>& n, const Eigen::Matrix4d& d, const double g[3],
             NormalizedSolution& s)
 {
     const Eigen::Vector4d a(g[0], g[1], g[2], 1);
@@ -107,36 +105,51 @@ bool poseOf(const NormalizedP4Pf& p, const Matrix84& n, const Eigen::Matrix4d& d
 
 }  // namespace
 
-int solveNormalizedGeneral(const NormalizedP4Pf& p, NormalizedSolution out[kMaxSolutions])
+bool buildP4PfSystem(const NormalizedP4Pf& p, P4PfSystem& sys)
 {
-    Matrix84 n;
-    Eigen::Matrix4d d;
-    if (!parametrize(p, n, d))
-        return 0;
-    const Matrix34 r1 = n.block<4, 4>(0, 0).topRows<3>(), r2 = n.block<4, 4>(4, 0).topRows<3>();
-    const Matrix34 r3 = d.topRows<3>();
-    // the four constraints: r1.r2, r1.r3, r2.r3 and |r1|^2 - |r2|^2
-    double q[4][10], n1[10], n2[10];
-    productQuadric(r1, r2, q[0]);
-    productQuadric(r1, r3, q[1]);
-    productQuadric(r2, r3, q[2]);
+    if (!parametrize(p, sys.nullSpace, sys.d))
+        return false;
+    const Matrix34 r1 = sys.nullSpace.block<4, 4>(0, 0).topRows<3>(), r2 = sys.nullSpace.block<4, 4>(4, 0).topRows<3>();
+    const Matrix34 r3 = sys.d.topRows<3>();
+    double n1[10], n2[10];
+    productQuadric(r1, r2, sys.constraints[0]);
+    productQuadric(r1, r3, sys.constraints[1]);
+    productQuadric(r2, r3, sys.constraints[2]);
     productQuadric(r1, r1, n1);
     productQuadric(r2, r2, n2);
     for (int m = 0; m < 10; m++)
-        q[3][m] = n1[m] - n2[m];
-    // the three orthogonality constraints first; where noise leaves them no admissible real solution
-    // (their true solution and a spurious one meet and turn complex), each with the norms instead
-    const int triples[3][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}};
+        sys.constraints[3][m] = n1[m] - n2[m];
+    return true;
+}
+
+void tripleCoefficients(const P4PfSystem& sys, int triple, double c[30])
+{
+    static const int triples[kTriples][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}};
+    for (int l = 0; l < 3; l++)
+        std::copy(sys.constraints[triples[triple][l]], sys.constraints[triples[triple][l]] + 10, c + 10 * l);
+}
+
+int admissibleSolutions(const NormalizedP4Pf& p, const P4PfSystem& sys, const double* g, int k,
+                        NormalizedSolution out[kMaxSolutions])
+{
     int found = 0;
-    for (int tr = 0; tr < 3 && found == 0; tr++)
+    for (int i = 0; i < k; i++)
+        if (poseOf(p, sys.nullSpace, sys.d, g + 3 * i, out[found]))
+            found++;
+    return found;
+}
+
+int solveNormalizedGeneral(const NormalizedP4Pf& p, NormalizedSolution out[kMaxSolutions])
+{
+    P4PfSystem sys;
+    if (!buildP4PfSystem(p, sys))
+        return 0;
+    int found = 0;
+    for (int triple = 0; triple < kTriples && found == 0; triple++)
     {
         double c[30], g[3 * kMaxSolutions];
-        for (int l = 0; l < 3; l++)
-            std::copy(q[triples[tr][l]], q[triples[tr][l]] + 10, c + 10 * l);
-        const int k = solve(c, g);
-        for (int i = 0; i < k; i++)
-            if (poseOf(p, n, d, g + 3 * i, out[found]))
-                found++;
+        tripleCoefficients(sys, triple, c);
+        found = admissibleSolutions(p, sys, g, solve(c, g), out);
     }
     return found;
 }
@@ -219,25 +232,18 @@ bool allInFront(const NormalizedP4Pf& p, const NormalizedSolution& s)
     return true;
 }
 
-}  // namespace detail
-
-int solveP4Pf(const Vec3d objectPoints[4], const Vec2d imagePoints[4], Matx33d rotations[kMaxSolutions],
-              Vec3d translations[kMaxSolutions], double focals[kMaxSolutions])
+int finishP4Pf(const NormalizedP4Pf& p, NormalizedSolution s[kMaxSolutions], int k, Matx33d rotations[kMaxSolutions],
+               Vec3d translations[kMaxSolutions], double focals[kMaxSolutions])
 {
-    detail::NormalizedP4Pf p;
-    if (!detail::normalizeP4Pf(objectPoints, imagePoints, p))
-        return 0;
-    detail::NormalizedSolution s[kMaxSolutions];
-    const int k = detail::isCoplanar(p) ? detail::solveNormalizedPlanar(p, s) : detail::solveNormalizedGeneral(p, s);
     int found = 0;
     for (int i = 0; i < k; i++)
     {
-        detail::polishP4Pf(p, s[i]);
-        if (detail::allInFront(p, s[i]) && s[i].f > 0 && std::isfinite(s[i].f))
+        polishP4Pf(p, s[i]);
+        if (allInFront(p, s[i]) && s[i].f > 0 && std::isfinite(s[i].f))
             s[found++] = s[i];
     }
     // the fourth constraint decides: the polished reprojection error, then the algebraic aspect ratio
-    std::sort(s, s + found, [](const detail::NormalizedSolution& a, const detail::NormalizedSolution& b) {
+    std::sort(s, s + found, [](const NormalizedSolution& a, const NormalizedSolution& b) {
         return a.residual < b.residual || (a.residual == b.residual && a.aspectError < b.aspectError);
     });
     for (int i = 0; i < found; i++)
@@ -248,6 +254,19 @@ int solveP4Pf(const Vec3d objectPoints[4], const Vec2d imagePoints[4], Matx33d r
         focals[i] = s[i].f * p.imageScale;
     }
     return found;
+}
+
+}  // namespace detail
+
+int solveP4Pf(const Vec3d objectPoints[4], const Vec2d imagePoints[4], Matx33d rotations[kMaxSolutions],
+              Vec3d translations[kMaxSolutions], double focals[kMaxSolutions])
+{
+    detail::NormalizedP4Pf p;
+    if (!detail::normalizeP4Pf(objectPoints, imagePoints, p))
+        return 0;
+    detail::NormalizedSolution s[kMaxSolutions];
+    const int k = detail::isCoplanar(p) ? detail::solveNormalizedPlanar(p, s) : detail::solveNormalizedGeneral(p, s);
+    return detail::finishP4Pf(p, s, k, rotations, translations, focals);
 }
 
 }}}  // namespace cv::poly4::e3q3

@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include "opencv2/poly4/e3q3.hpp"
 
+#include <Eigen/Dense>
+
 namespace cv { namespace poly4 { namespace e3q3 { namespace detail {
 
 //! the object centred and scaled to an RMS radius of 1, the image points divided by their mean norm
@@ -26,6 +28,31 @@ struct NormalizedSolution
     double aspectError = 0;  //!< |log(f_x / f_y)| of the algebraic solution: the fourth constraint's miss
     double residual = 0;     //!< the sum of the squared reprojection errors (normalized image units)
 };
+
+//! the parametrization (124)-(126) and the four constraints on the rows of P, quadrics in g
+struct P4PfSystem
+{
+    Eigen::Matrix<double, 8, 4> nullSpace;  //!< (p1, p2) = nullSpace [g, 1]
+    Eigen::Matrix4d d;                      //!< p3 = d [g, 1]
+    double constraints[4][10];              //!< r1.r2, r1.r3, r2.r3, |r1|^2 - |r2|^2 in Eq. 1's monomials
+};
+
+//! the constraint triples tried in turn: the three orthogonalities, then each of two with the norms
+const int kTriples = 3;
+
+//! the system of non-coplanar points; false where B of (125) is singular
+bool buildP4PfSystem(const NormalizedP4Pf& p, P4PfSystem& sys);
+
+//! the 3Q3 of triple 0..kTriples-1
+void tripleCoefficients(const P4PfSystem& sys, int triple, double c[30]);
+
+//! the poses of the k solutions g (3 each) with f_x / f_y within 2x and the points in front
+int admissibleSolutions(const NormalizedP4Pf& p, const P4PfSystem& sys, const double* g, int k,
+                        NormalizedSolution out[kMaxSolutions]);
+
+//! polishes the k solutions, keeps those in front with f > 0, best first, in the caller's units
+int finishP4Pf(const NormalizedP4Pf& p, NormalizedSolution s[kMaxSolutions], int k, Matx33d rotations[kMaxSolutions],
+               Vec3d translations[kMaxSolutions], double focals[kMaxSolutions]);
 
 //! false for non-finite input, coincident object points or image points all at the principal point
 bool normalizeP4Pf(const Vec3d X[4], const Vec2d u[4], NormalizedP4Pf& p);
