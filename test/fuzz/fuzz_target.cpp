@@ -439,11 +439,73 @@ void fuzzSolveP3P(FuzzInput& in, const Problem& p)
     }
 }
 
+// solveP4Pf (4 points), solvePnPf and solvePnPfRansac on the problem, the principal point from its
+// camera matrix: poses finite with the points in front and a positive focal length
+void fuzzFocal(FuzzInput& in, const Problem& p)
+{
+    const cv::Point2d pp(p.Kvalues(0, 2), p.Kvalues(1, 2));
+    const int which = in.pick(3);
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::Mat rvec, tvec, focals, inliers;
+    double f = 0;
+    if (which == 0)
+    {
+        const int k = cv::poly4::solveP4Pf(p.object, p.image, rvecs, tvecs, focals, pp);
+        require(k >= 0 && k <= 8 && static_cast<int>(rvecs.size()) == k && focals.total() == static_cast<size_t>(k),
+                "solveP4Pf: a wrong count");
+        for (int i = 0; i < k; i++)
+        {
+            require(finite(rvecs[i]) && finite(tvecs[i]) && focals.at<double>(i) > 0, "solveP4Pf: a non-finite solution");
+            require(inFront(p, rvecs[i], tvecs[i]), "solveP4Pf returned a pose with a point behind the camera");
+        }
+        return;
+    }
+    cv::poly4::RansacParams params;
+    params.threshold = in.pick(8) == 7 ? in.number() : 3.0;
+    params.maxIterations = in.pick(8) == 0 ? in.int32() % 1000 : in.pick(60);  // (negative and zero: refused)
+    params.localOptimization = in.pick(2);
+    const bool ok = which == 1 ? cv::poly4::solvePnPf(p.object, p.image, pp, rvec, tvec, f)
+                               : cv::poly4::solvePnPfRansac(p.object, p.image, pp, rvec, tvec, f, inliers, params);
+    require(finite(rvec) && finite(tvec) && std::isfinite(f), "solvePnPf: non-finite outputs");
+    require(!ok || f > 0, "solvePnPf: success with a focal length <= 0");
+    if (ok && which == 2)
+        checkInliers(inliers, p.count);
+}
+
+// calibrateHandEyeKnownTranslation on 1-4 fuzzed motions (rotation vectors, or 3x3 matrices that may
+// not be rotations): a cv::Exception for bad input, or finite rotations and translations
+void fuzzHandEye(FuzzInput& in)
+{
+    const int motions = 1 + in.pick(4);
+    const bool matrices = in.pick(2);
+    std::vector<cv::Mat> RA, tA, tB;
+    for (int i = 0; i < motions; i++)
+    {
+        const cv::Vec3d r(in.unit() * 3, in.unit() * 3, in.unit() * 3);
+        cv::Matx33d R;
+        cv::Rodrigues(r, R);
+        if (matrices && in.pick(8) == 0)
+            R(in.pick(3), in.pick(3)) += in.number();
+        RA.push_back(matrices ? cv::Mat(R, true) : cv::Mat(r, true));
+        tA.push_back((cv::Mat_<double>(3, 1) << in.number(), in.unit(), in.unit()));
+        tB.push_back((cv::Mat_<double>(3, 1) << in.unit(), in.number(), in.unit()));
+    }
+    std::vector<cv::Mat> RX, tX;
+    const int k = cv::poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX);
+    require(k >= 0 && k <= 8 && static_cast<int>(RX.size()) == k && static_cast<int>(tX.size()) == k,
+            "calibrateHandEyeKnownTranslation: a wrong count");
+    for (int i = 0; i < k; i++)
+    {
+        require(finite(RX[i]) && finite(tX[i]), "calibrateHandEyeKnownTranslation: a non-finite solution");
+        require(std::abs(cv::determinant(RX[i]) - 1) < 1e-6, "calibrateHandEyeKnownTranslation: R_X not a rotation");
+    }
+}
+
 int fuzzOneInput(const uint8_t* data, size_t size)
 {
     FuzzInput in(data, size);
     // (pick(n) is a byte modulo n: the regressions, which write choices below 8, keep their entries)
-    const int entry = in.pick(10);
+    const int entry = in.pick(kFuzzEntries);
     const auto start = std::chrono::steady_clock::now();
     try
     {
@@ -451,6 +513,8 @@ int fuzzOneInput(const uint8_t* data, size_t size)
             fuzzSquareTag(in);
         else if (entry == 8)
             fuzzSolve3Q3(in);
+        else if (entry == 11)
+            fuzzHandEye(in);
         else
         {
             const Problem p = problem(in);
@@ -463,6 +527,7 @@ int fuzzOneInput(const uint8_t* data, size_t size)
             case 4:
             case 5: fuzzRansac(in, p); break;
             case 9: fuzzSolveP3P(in, p); break;
+            case 10: fuzzFocal(in, p); break;
             default: fuzzBatch(in, p); break;
             }
         }
@@ -476,6 +541,7 @@ int fuzzOneInput(const uint8_t* data, size_t size)
     }
     fuzzStats().calls[entry]++;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fuzzStats().seconds[entry] += seconds;
     require(seconds < secondsPerCall(), "a call took longer than the time bound");
     return 0;
 }

@@ -8,11 +8,15 @@
 
 namespace poly4_fuzz {
 
-//! What the calls did: per entry point (solvePnP, Generic x2, RefineCeres, RANSAC x2, batch, square
-//! tag, solve3Q3, solveP3P), and how many raised cv::Exception.
+//! the entries an input picks among: solvePnP, Generic x2, RefineCeres, RANSAC x2, batch, square tag,
+//! solve3Q3, solveP3P, P4Pf (solveP4Pf, solvePnPf, solvePnPfRansac), hand-eye
+const int kFuzzEntries = 12;
+
+//! What the calls did: per entry, and how many raised cv::Exception.
 struct FuzzStats
 {
-    long long calls[10] = {};
+    long long calls[kFuzzEntries] = {};
+    double seconds[kFuzzEntries] = {};  //!< the time the calls of each entry took
     long long refused = 0;
 };
 FuzzStats& fuzzStats();

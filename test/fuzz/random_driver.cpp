@@ -172,10 +172,14 @@ int main(int argc, char** argv)
     const poly4_fuzz::FuzzStats& s = poly4_fuzz::fuzzStats();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("poly4_fuzz_driver: %lld inputs replayed, %lld random runs (seed %llu) in %.1f s; calls: solvePnP %lld, "
-                "Generic %lld, RefineCeres %lld, RANSAC %lld, batch %lld, square tag %lld, solve3Q3 %lld, solveP3P %lld; "
+                "Generic %lld, RefineCeres %lld, RANSAC %lld, batch %lld, square tag %lld, solve3Q3 %lld, solveP3P %lld, "
+                "P4Pf %lld, hand-eye %lld; "
                 "%lld raised cv::Exception; "
                 "no oracle violated\n",
                 replayed, done, o.seed, elapsed, s.calls[0], s.calls[1] + s.calls[2], s.calls[3], s.calls[4] + s.calls[5],
-                s.calls[6], s.calls[7], s.calls[8], s.calls[9], s.refused);
+                s.calls[6], s.calls[7], s.calls[8], s.calls[9], s.calls[10], s.calls[11], s.refused);
+    if (std::getenv("POLY4_FUZZ_TIMES"))
+        for (int e = 0; e < poly4_fuzz::kFuzzEntries; e++)
+            std::printf("  entry %d: %lld calls, %.2f s\n", e, s.calls[e], s.seconds[e]);
     return 0;
 }

@@ -375,7 +375,8 @@ CV_EXPORTS_W bool solvePnPf(InputArray objectPoints, InputArray imagePoints, Poi
 /** @brief solvePnPf with outliers: LO-MSAC on P4Pf's four-point samples. Of params, threshold,
 confidence, maxIterations, randomSeed, localOptimization and finalLoss / finalLossScale apply; each
 sample is solved by P4Pf, so log(1 - confidence) / log(1 - w^4) samples are needed at an inlier ratio
-w (71 at 50% outliers for 0.99: raise maxIterations, 100 by default, for more outliers). inliers gets the indices (N x 1 CV_32S) whose reprojection error is below the threshold.
+w (71 at 50% outliers for 0.99: raise maxIterations, 100 by default, for more outliers; at most 20000
+run). inliers gets the indices (N x 1 CV_32S) whose reprojection error is below the threshold.
 Returns false where no sample gives 4 inliers. */
 CV_EXPORTS_W bool solvePnPfRansac(InputArray objectPoints, InputArray imagePoints, Point2d principalPoint,
                                   OutputArray rvec, OutputArray tvec, CV_OUT double& focalLength,

@@ -12,6 +12,9 @@ namespace {
 const int kSubsets = 16;        // four-point subsets tried by estimateFocalPose
 const int kScoredPoints = 64;   // points a candidate is scored on
 const int kSampleTries = 100;   // draws of four distinct points before a sample is given up
+// at most this many samples, whatever maxIterations says: 0.999 confidence down to 14% inliers, and a
+// bound of about half a second on a call that finds no consensus
+const int kMaxSamples = 20000;
 
 struct Points
 {
@@ -154,7 +157,7 @@ bool ransacFocalPose(const Vec3d* X, const Vec2d* u, int n, const RansacParams& 
     const double threshold2 = params.threshold * params.threshold;
     RNG rng(static_cast<uint64>(static_cast<unsigned>(params.randomSeed)));
     double best = HUGE_VAL;
-    int needed = std::min(params.maxIterations, 1000000);
+    int needed = std::min(params.maxIterations, kMaxSamples);
     stats = RansacStats();
     for (int it = 0; it < needed; it++)
     {

@@ -23,7 +23,8 @@ best refined on all points. false where no subset has a solution. */
 bool estimateFocalPose(const Vec3d* objectPoints, const Vec2d* imagePoints, int n, FocalPose& pose);
 
 /** LO-MSAC on four-point samples: each minimal solution scored by the truncated squared error at
-params.threshold, the adaptive termination at params.confidence (at most params.maxIterations samples),
+params.threshold, the adaptive termination at params.confidence (at most params.maxIterations samples,
+and 20000),
 each new best refined on its inliers (params.localOptimization), the final one on its inliers with
 params.finalLoss. inliers: the indices with error below the threshold at the returned pose. false
 where no sample has a solution with 4 inliers. */

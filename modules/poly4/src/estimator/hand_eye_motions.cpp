@@ -11,6 +11,8 @@ namespace {
 
 const int kAllPairsUpTo = 12;  // motions up to which every pair is solved
 const int kSpreadPairs = 64;   // pairs solved beyond that
+const int kStartSteps = 15;    // Levenberg-Marquardt steps from each start of the least-squares fallback
+const int kFinalSteps = 100;   // and from the best of them
 
 // the pairs of motions to solve: every pair, or pairs (i, j) spread over the sequence
 std::vector<std::pair<int, int>> pairsOf(int motions)
@@ -53,23 +55,23 @@ Vec3d bestTranslation(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int m
 }
 
 // where noise turns the true solution and a close one (nearly parallel rotation axes) into a complex
-// pair, no exact solution is left: least squares on (119) from the 24 rotations of the cube, the best kept
-void leastSquaresHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d& RX, Vec3d& tX)
+// pair, no exact solution is left: Levenberg-Marquardt on (119) from the 24 rotations of the cube, the
+// best of them refined to convergence
+bool leastSquaresHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d& RX, Vec3d& tX)
 {
+    static const Vec3d faces[6] = {Vec3d(0, 0, 0), Vec3d(CV_PI, 0, 0), Vec3d(CV_PI / 2, 0, 0),
+                                   Vec3d(-CV_PI / 2, 0, 0), Vec3d(0, CV_PI / 2, 0), Vec3d(0, -CV_PI / 2, 0)};
     double best = HUGE_VAL;
     for (int a = 0; a < 6; a++)
         for (int q = 0; q < 4; q++)
         {
             // the face a turned to +z, then a quarter turn q about z
-            static const Vec3d faces[6] = {Vec3d(0, 0, 0), Vec3d(CV_PI, 0, 0), Vec3d(CV_PI / 2, 0, 0),
-                                           Vec3d(-CV_PI / 2, 0, 0), Vec3d(0, CV_PI / 2, 0), Vec3d(0, -CV_PI / 2, 0)};
             Matx33d Rf, Rq;
             Rodrigues(faces[a], Rf);
             Rodrigues(Vec3d(0, 0, q * CV_PI / 2), Rq);
             Matx33d R = Rq * Rf;
             Vec3d t = bestTranslation(RA, tA, tB, motions, R);
-            refineHandEye(RA, tA, tB, motions, R, t);
-            const double e = handEyeSquaredError(RA, tA, tB, motions, R, t);
+            const double e = descendHandEye(RA, tA, tB, motions, R, t, kStartSteps);
             if (e < best)
             {
                 best = e;
@@ -77,21 +79,21 @@ void leastSquaresHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, in
                 tX = t;
             }
         }
+    if (!std::isfinite(best))
+        return false;
+    descendHandEye(RA, tA, tB, motions, RX, tX, kFinalSteps);
+    return true;
 }
 
-}  // namespace
-
-int estimateHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d* RX, Vec3d* tX)
+// the solutions of the motions with translations of at most 1 (scaled by their largest component)
+int estimateScaled(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d* RX, Vec3d* tX)
 {
-    if (!e3q3::detail::independentRotationAxes(RA, motions))
-        return 0;
     if (motions == 2)
     {
         const int n = e3q3::handEyeKnownTranslation(RA, tA, tB, RX, tX);
         if (n > 0)
             return n;
-        leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]);
-        return 1;
+        return leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]) ? 1 : 0;
     }
     double best = HUGE_VAL;
     for (const auto& pair : pairsOf(motions))
@@ -113,10 +115,44 @@ int estimateHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int mot
         }
     }
     if (std::isfinite(best))
+    {
         refineHandEye(RA, tA, tB, motions, RX[0], tX[0]);
-    else
-        leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]);
-    return 1;
+        return 1;
+    }
+    return leastSquaresHandEye(RA, tA, tB, motions, RX[0], tX[0]) ? 1 : 0;
+}
+
+}  // namespace
+
+int estimateHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d* RX, Vec3d* tX)
+{
+    if (!e3q3::detail::independentRotationAxes(RA, motions))
+        return 0;
+    // the translations scaled to at most 1: their squares neither overflow nor underflow
+    double scale = 0;
+    for (int i = 0; i < motions; i++)
+        for (int k = 0; k < 3; k++)
+            scale = std::max(scale, std::max(std::abs(tA[i][k]), std::abs(tB[i][k])));
+    if (!(scale > 0) || !std::isfinite(scale))
+        return 0;
+    std::vector<Vec3d> a(tA, tA + motions), b(tB, tB + motions);
+    for (int i = 0; i < motions; i++)
+    {
+        a[i] *= 1 / scale;
+        b[i] *= 1 / scale;
+    }
+    const int n = estimateScaled(RA, a.data(), b.data(), motions, RX, tX);
+    int kept = 0;
+    for (int s = 0; s < n; s++)
+    {
+        const Vec3d t = tX[s] * scale;
+        if (std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]))  // (beyond DBL_MAX: dropped)
+        {
+            RX[kept] = RX[s];
+            tX[kept++] = t;
+        }
+    }
+    return kept;
 }
 
 }}}  // namespace cv::poly4::detail

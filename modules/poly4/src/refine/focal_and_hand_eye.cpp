@@ -1,5 +1,6 @@
 // Ceres least squares for solvePnPf (pose and focal length) and for hand-eye calibration on many motions.
 #include "precomp.hpp"
+#include "geometry/rotation.hpp"
 #include "refine/focal_and_hand_eye.hpp"
 
 #include <ceres/ceres.h>
@@ -134,6 +135,55 @@ void refineHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int moti
         RX = R;
         tX = T;
     }
+}
+
+double descendHandEye(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, Matx33d& RX, Vec3d& tX,
+                      int iterations)
+{
+    double cost = handEyeSquaredError(RA, tA, tB, motions, RX, tX), lambda = 1e-3;
+    for (int it = 0; it < iterations && cost > 0 && std::isfinite(cost); it++)
+    {
+        // r_i = R_A t + t_A - R t_B - t: dr / domega = [R t_B]x (R <- exp(omega) R), dr / dt = R_A - I
+        Matx66d jtj = Matx66d::zeros();
+        Vec6d jtr;
+        for (int i = 0; i < motions; i++)
+        {
+            const Vec3d v = RX * tB[i], r = RA[i] * tX + tA[i] - v - tX;
+            const Matx33d dw(0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0), dt = RA[i] - Matx33d::eye();
+            Matx<double, 3, 6> J;
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++)
+                {
+                    J(a, b) = dw(a, b);
+                    J(a, 3 + b) = dt(a, b);
+                }
+            jtj += J.t() * J;
+            jtr += J.t() * r;
+        }
+        Matx66d damped = jtj;
+        for (int k = 0; k < 6; k++)
+            damped(k, k) += lambda * (jtj(k, k) + 1e-12);
+        Vec6d d;
+        if (!solve(damped, -jtr, d, DECOMP_CHOLESKY))
+            break;
+        const double w[3] = {d[0], d[1], d[2]};
+        const Matx33d R = rotationOf(w) * RX;
+        const Vec3d t = tX + Vec3d(d[3], d[4], d[5]);
+        const double next = handEyeSquaredError(RA, tA, tB, motions, R, t);
+        if (next < cost)
+        {
+            const bool converged = next > (1 - 1e-10) * cost;
+            RX = R;
+            tX = t;
+            cost = next;
+            lambda = std::max(lambda * 0.1, 1e-12);
+            if (converged)
+                break;
+        }
+        else
+            lambda *= 10;
+    }
+    return cost;
 }
 
 double handEyeSquaredError(const Matx33d* RA, const Vec3d* tA, const Vec3d* tB, int motions, const Matx33d& RX,

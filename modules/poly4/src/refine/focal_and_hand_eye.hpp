@@ -22,6 +22,12 @@ over R_X (angle-axis) and t_X, from the given X, in place. */
 void refineHandEye(const Matx33d* cameraRotations, const Vec3d* cameraTranslations, const Vec3d* gripperTranslations,
                    int motions, Matx33d& RX, Vec3d& tX);
 
+/** Levenberg-Marquardt on the same residuals without Ceres (6 unknowns, dense normal equations), for the
+many starts of a global search: at most `iterations` steps, from R and t in place. Returns the final
+sum of squared residuals. */
+double descendHandEye(const Matx33d* cameraRotations, const Vec3d* cameraTranslations, const Vec3d* gripperTranslations,
+                      int motions, Matx33d& RX, Vec3d& tX, int iterations);
+
 //! the sum of the squared residuals of (119) over the motions
 double handEyeSquaredError(const Matx33d* cameraRotations, const Vec3d* cameraTranslations,
                            const Vec3d* gripperTranslations, int motions, const Matx33d& RX, const Vec3d& tX);
