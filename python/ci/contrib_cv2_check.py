@@ -132,6 +132,59 @@ class Comparison:
         self.same("e3q3Case", poly4.e3q3Case(coefficients), self.contrib.e3q3Case(coefficients))
         self.count("solve3Q3", len(ours) > 0)
 
+    def focal(self, scene):
+        """solveP4Pf on the first four points, solvePnPf and solvePnPfRansac on all of them (the principal
+        point of K)"""
+        name, obj, img, K, _ = scene
+        pp = (K[0, 2], K[1, 2])
+        ours = poly4.solveP4Pf(obj[:4], img[:4], pp)
+        theirs = self.contrib.solveP4Pf(obj[:4], img[:4], principalPoint=pp)
+        if self.same("solveP4Pf, %s: count" % name, ours[0], theirs[0]):
+            self.same("solveP4Pf, %s: solutions" % name, list(ours[1]) + list(ours[2]) + [ours[3].ravel()],
+                      list(theirs[1]) + list(theirs[2]) + [np.ravel(theirs[3])])
+        self.count("solveP4Pf", ours[0] > 0 and ours[0] == theirs[0])
+        ours = poly4.solvePnPf(obj, img, pp)
+        theirs = self.contrib.solvePnPf(obj, img, pp)
+        if self.same("solvePnPf, %s: retval" % name, ours[0], theirs[0]):
+            self.same("solvePnPf, %s: pose" % name, [ours[1], ours[2], ours[3]], [theirs[1], theirs[2], theirs[3]])
+        self.count("solvePnPf", ours[0] and theirs[0])
+        params = poly4.RansacParams(threshold=3.0, maxIterations=300)
+        ours = poly4.solvePnPfRansac(obj, img, pp, params)
+        theirs = self.contrib.solvePnPfRansac(obj, img, pp, params=self.contrib_params(params))
+        if self.same("solvePnPfRansac, %s: retval" % name, ours[0], theirs[0]) and ours[0]:
+            self.same("solvePnPfRansac, %s: pose" % name, [ours[1], ours[2], ours[3], ours[4]],
+                      [theirs[1], theirs[2], theirs[3], np.asarray(theirs[4]).reshape(-1, 1)])
+        self.count("solvePnPfRansac", ours[0] and theirs[0])
+
+    def contrib_params(self, params):
+        p = self.contrib.RansacParams()
+        for field in ("threshold", "confidence", "maxIterations", "randomSeed", "localOptimization", "finalLoss",
+                      "finalLossScale"):
+            setattr(p, field, getattr(params, field))
+        return p
+
+    def hand_eye(self):
+        """two and five motions of a random X"""
+        rng = np.random.default_rng(8)
+        RX, _ = cv2.Rodrigues(rng.uniform(-2, 2, 3))
+        tX = rng.uniform(-0.2, 0.2, 3)
+        RA, tA, tB = [], [], []
+        for _ in range(5):
+            RB, _ = cv2.Rodrigues(rng.uniform(-1, 1, 3))
+            b = rng.uniform(-0.5, 0.5, 3)
+            A = RX @ RB @ RX.T
+            RA.append(A)
+            tA.append((RX @ b + tX - A @ tX).reshape(3, 1))
+            tB.append(b.reshape(3, 1))
+        for m in (2, 5):
+            ours = poly4.calibrateHandEyeKnownTranslation(RA[:m], tA[:m], tB[:m])
+            theirs = self.contrib.calibrateHandEyeKnownTranslation(RA[:m], tA[:m], tB[:m])
+            what = "calibrateHandEyeKnownTranslation, %d motions" % m
+            if self.same(what + ": count", ours[0], theirs[0]):
+                self.same(what + ": solutions", list(ours[1]) + list(ours[2]),
+                          [np.asarray(r).reshape(3, 3) for r in theirs[1]] + [np.asarray(t).reshape(3, 1) for t in theirs[2]])
+            self.count("calibrateHandEyeKnownTranslation", ours[0] > 0 and ours[0] == theirs[0])
+
     def square_tag(self):
         """estimateSquareTagPose on a tag of the bundled renders, with and without the image (the C++
         SquareTagPose struct through the generator against the package's)"""
@@ -179,7 +232,10 @@ def main():
             c.ransac_stats(scene)
         if len(scene[1]) == 4:
             c.p3p(scene)
+        if not scene[4].any():
+            c.focal(scene)
     c.e3q3()
+    c.hand_eye()
     c.square_tag()
     return c.report()
 

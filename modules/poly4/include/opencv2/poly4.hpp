@@ -389,8 +389,9 @@ gripper rotation R_B^i is unknown.
 from the camera's poses T_1, T_2 of a fixed target (x_cam = T x_target), A = T_1 T_2^-1.
 @param t_A camera translations of each motion.
 @param t_B the gripper's translation in each motion, in the gripper frame of the motion's first
-station: with the gripper's positions p_1, p_2 in the robot base and its (unknown, unused) rotation
-R_1 at the first, t_B = R_1^T (p_2 - p_1). (cv::calibrateHandEye needs R_1 and R_2 as well.)
+station: with the gripper's positions p_1, p_2 in the robot base and its rotation R_1 at the first,
+t_B = R_1^T (p_2 - p_1). The rotation at the second station is not needed (cv::calibrateHandEye needs
+every station's).
 @param R_X, t_X outputs: 3x3 and 3x1 CV_64F each. Two motions with different rotation axes give every
 solution (up to 8); more give one, the best pair's minimal solution refined on all motions in Ceres.
 @return their number; 0 where the rotation axes are parallel or a rotation is the identity. Fewer
