@@ -1,11 +1,10 @@
 // P4Pf and hand-eye calibration with known translation on E3Q3, per call, beside the peers on the same
 // data: PoseLib's p4pf (built with -DPOLY4_POSELIB_SOURCE_DIR=<a PoseLib checkout>), and
-// cv::calibrateHandEye (TSAI, PARK), which needs the gripper rotations as well. Names follow OpenCV's
+// cv::calibrateHandEye (TSAI, PARK), which needs the gripper rotations as well (OpenCV 4's calib3d; in
+// OpenCV 5 it is the calib module's, which poly4 does not depend on). Names follow OpenCV's
 // perf layout: P4Pf/<entry>/algo:<solver>, PnPf/<entry>/..., HandEye/<entry>/motions:<m>/algo:<solver>.
 #include "perf_precomp.hpp"
 #include "hand_eye_stations.hpp"
-
-#include <opencv2/calib3d.hpp>
 
 #include <map>
 
@@ -203,6 +202,7 @@ void calibrateHandEyeKnownTranslationRows(benchmark::State& state)
     }
 }
 
+#if CV_VERSION_MAJOR < 5
 void calibrateHandEyeRows(benchmark::State& state, HandEyeCalibrationMethod method)
 {
     const HandEyeData& d = handEyeData(static_cast<int>(state.range(0)));
@@ -215,6 +215,7 @@ void calibrateHandEyeRows(benchmark::State& state, HandEyeCalibrationMethod meth
         i = (i + 1) % d.RA.size();
     }
 }
+#endif
 
 const int registered = [] {
     asMedian(benchmark::RegisterBenchmark("P4Pf/minimal/algo:E3Q3", minimalP4PfRows));
@@ -229,10 +230,12 @@ const int registered = [] {
     asMedian(benchmark::RegisterBenchmark("HandEye/minimal/motions:2/algo:E3Q3", minimalHandEyeRows));
     asMedian(benchmark::RegisterBenchmark("HandEye/calibrateHandEyeKnownTranslation/algo:E3Q3",
                                           calibrateHandEyeKnownTranslationRows)->ArgName("motions")->Arg(2)->Arg(8));
+#if CV_VERSION_MAJOR < 5
     asMedian(benchmark::RegisterBenchmark("HandEye/calibrateHandEye/algo:TSAI", calibrateHandEyeRows, CALIB_HAND_EYE_TSAI)
                  ->ArgName("motions")->Arg(2)->Arg(8));
     asMedian(benchmark::RegisterBenchmark("HandEye/calibrateHandEye/algo:PARK", calibrateHandEyeRows, CALIB_HAND_EYE_PARK)
                  ->ArgName("motions")->Arg(2)->Arg(8));
+#endif
     return 0;
 }();
 

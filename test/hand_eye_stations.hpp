@@ -7,7 +7,7 @@
 
 #include "p4pf_scenes.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>
 
 namespace poly4_data {
 

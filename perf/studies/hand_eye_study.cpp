@@ -2,7 +2,8 @@
 // arm looks at a 16 x 16 planar grid from three stations (two motions); the camera's poses come from
 // the grid's image by solvePnP, the gripper's translations from the arm, its rotations not at all.
 // E3Q3-HEC (poly4::calibrateHandEyeKnownTranslation) recovers X; beside it, cv::calibrateHandEye (TSAI,
-// PARK) given the true gripper rotations it does not need here: what measured rotations would buy.
+// PARK) given the true gripper rotations it does not need here: what measured rotations would buy
+// (with OpenCV 4, whose calib3d has it).
 //
 // Errors, as the appendix measures them: the relative translation error |t_X - t_true| / |t_true| and
 // the rotation angle of R_X R_true^T. With two motions E3Q3-HEC returns every solution (up to 8); the
@@ -58,6 +59,7 @@ Errors e3q3(const Stations& s, const std::vector<Rigid>& targets)
     return best;
 }
 
+#if CV_VERSION_MAJOR < 5
 Errors opencv(const Stations& s, const std::vector<Rigid>& targets, HandEyeCalibrationMethod method)
 {
     std::vector<Mat> Rg, tg, Rt, tt;
@@ -75,12 +77,17 @@ Errors opencv(const Stations& s, const std::vector<Rigid>& targets, HandEyeCalib
     const Rigid X = camToGripper.inv();
     return errorsOf(X.R, X.t, s.X);
 }
+#endif
 
 const char* kMethods[] = {"E3Q3-HEC (no gripper rotations)", "cv TSAI (with them)", "cv PARK (with them)"};
 
 std::vector<Errors> runAll(const Stations& s, const std::vector<Rigid>& targets)
 {
+#if CV_VERSION_MAJOR < 5
     return {e3q3(s, targets), opencv(s, targets, CALIB_HAND_EYE_TSAI), opencv(s, targets, CALIB_HAND_EYE_PARK)};
+#else
+    return {e3q3(s, targets), Errors(), Errors()};  // (cv::calibrateHandEye: the calib module of OpenCV 5)
+#endif
 }
 
 int bin(double e)

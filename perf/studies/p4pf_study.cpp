@@ -130,25 +130,31 @@ void noiseFree(const std::vector<std::pair<std::string, Solver>>& solvers, int s
 void underNoise(const std::vector<std::pair<std::string, Solver>>& solvers, int scenes)
 {
     std::printf("\n### Under noise, %d scenes per level: the first solution's relative focal error\n\n"
-                "| noise, px | solver | no solution | median | p75 | p90 |\n|---|---|---|---|---|---|\n", scenes);
+                "| noise, px | solver | no solution | median | p75 | p90 | median where every solver has one |\n"
+                "|---|---|---|---|---|---|---|\n", scenes);
     for (double noise : {0.5, 1.0, 2.0})
     {
-        std::vector<std::vector<double>> errors(solvers.size());
+        std::vector<std::vector<double>> errors(solvers.size()), common(solvers.size());
         std::vector<int> none(solvers.size(), 0);
         RNG rng(99);
         for (int k = 0; k < scenes; k++)
         {
             const FocalScene s = poly4_data::randomFocalScene(rng, 4, noise);
+            bool all = true;
             for (size_t m = 0; m < solvers.size(); m++)
             {
                 const std::vector<Solution> sol = solvers[m].second(s);
                 none[m] += sol.empty();
+                all = all && !sol.empty();
                 errors[m].push_back(sol.empty() ? 1.0 : std::abs(sol[0].f - s.f) / s.f);
             }
+            for (size_t m = 0; all && m < solvers.size(); m++)
+                common[m].push_back(errors[m].back());
         }
         for (size_t m = 0; m < solvers.size(); m++)
-            std::printf("| %.1f | %s | %d | %.4f | %.4f | %.4f |\n", noise, solvers[m].first.c_str(), none[m],
-                        percentile(errors[m], 0.5), percentile(errors[m], 0.75), percentile(errors[m], 0.9));
+            std::printf("| %.1f | %s | %d | %.4f | %.4f | %.4f | %.4f |\n", noise, solvers[m].first.c_str(), none[m],
+                        percentile(errors[m], 0.5), percentile(errors[m], 0.75), percentile(errors[m], 0.9),
+                        common[m].empty() ? 1.0 : percentile(common[m], 0.5));
     }
 }
 
