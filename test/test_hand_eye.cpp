@@ -86,6 +86,15 @@ namespace opencv_test { namespace {
 using poly4_data::HandEyeScene;
 using poly4_data::randomHandEyeScene;
 
+// rotations as cv::calibrateHandEye takes them (OpenCV 5's InputArrayOfArrays has no vector<Matx33d>)
+std::vector<Mat> asMats(const std::vector<Matx33d>& rotations)
+{
+    std::vector<Mat> m;
+    for (const Matx33d& R : rotations)
+        m.push_back(Mat(R, true));
+    return m;
+}
+
 TEST(Poly4_HandEye_API, two_motions_as_matrices_or_rodrigues_vectors)
 {
     RNG rng(14);
@@ -138,7 +147,7 @@ TEST(Poly4_HandEye_API, more_motions_give_one_least_squares_solution)
         }
         std::vector<Mat> RX;
         std::vector<Vec3d> tX;
-        ASSERT_EQ(poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX), 1);
+        ASSERT_EQ(poly4::calibrateHandEyeKnownTranslation(asMats(RA), tA, tB, RX, tX), 1);
         Vec3d r;
         Rodrigues(Matx33d(RX[0]) * s.RX.t(), r);
         errors.push_back(cv::norm(r) * 180 / CV_PI);
@@ -172,7 +181,7 @@ TEST(Poly4_HandEye_API, nearly_parallel_axes_under_noise_still_give_an_estimate)
             tA[i] = s.RX * s.tB[i] + s.tX - RA[i] * s.tX + Vec3d(rng.gaussian(1e-3), rng.gaussian(1e-3), rng.gaussian(1e-3));
         }
         std::vector<Mat> RX, tX;
-        const int n = poly4::calibrateHandEyeKnownTranslation(RA, tA, s.tB, RX, tX);
+        const int n = poly4::calibrateHandEyeKnownTranslation(asMats(RA), tA, s.tB, RX, tX);
         ASSERT_GE(n, 1);
         double best = HUGE_VAL;
         for (int i = 0; i < n; i++)
@@ -196,7 +205,7 @@ TEST(Poly4_HandEye_API, bad_input_is_named)
     const auto message = [&](std::vector<Matx33d> RA, std::vector<Vec3d> tA, std::vector<Vec3d> tB) {
         try
         {
-            poly4::calibrateHandEyeKnownTranslation(RA, tA, tB, RX, tX);
+            poly4::calibrateHandEyeKnownTranslation(asMats(RA), tA, tB, RX, tX);
         }
         catch (const cv::Exception& e)
         {

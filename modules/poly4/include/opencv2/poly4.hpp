@@ -385,7 +385,8 @@ CV_EXPORTS_W bool solvePnPfRansac(InputArray objectPoints, InputArray imagePoint
 /** @brief Hand-eye calibration when the gripper's rotations are not known, only its translations
 (the appendix's A.3, on E3Q3). Finds X, x_cam = R_X x_grip + t_X, from AX = XB for motions i whose
 gripper rotation R_B^i is unknown.
-@param R_A camera rotations of each motion (3x3, or a Rodrigues vector), x_cam1 = R_A x_cam2 + t_A:
+@param R_A camera rotations of each motion (a vector of 3x3 Mats, or of Rodrigues vectors, as
+cv::calibrateHandEye takes them), x_cam1 = R_A x_cam2 + t_A:
 from the camera's poses T_1, T_2 of a fixed target (x_cam = T x_target), A = T_1 T_2^-1.
 @param t_A camera translations of each motion.
 @param t_B the gripper's translation in each motion, in the gripper frame of the motion's first
