@@ -139,7 +139,7 @@ class Comparison:
         pp = (K[0, 2], K[1, 2])
         ours = poly4.solveP4Pf(obj[:4], img[:4], pp)
         theirs = self.contrib.solveP4Pf(obj[:4], img[:4], principalPoint=pp)
-        if self.same("solveP4Pf, %s: count" % name, ours[0], theirs[0]):
+        if self.same("solveP4Pf, %s: count" % name, ours[0], theirs[0]) and ours[0] > 0:  # (4.6: None when empty)
             self.same("solveP4Pf, %s: solutions" % name, list(ours[1]) + list(ours[2]) + [ours[3].ravel()],
                       list(theirs[1]) + list(theirs[2]) + [np.ravel(theirs[3])])
         self.count("solveP4Pf", ours[0] > 0 and ours[0] == theirs[0])

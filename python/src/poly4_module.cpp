@@ -457,7 +457,7 @@ void registerFocalAndHandEye(py::module_& m)
         std::vector<cv::Mat> rvecs, tvecs;
         cv::Mat focals;
         const int n = withoutGil([&] { return cv::poly4::solveP4Pf(X, x, rvecs, tvecs, focals, c); });
-        return py::make_tuple(n, arrays(rvecs, 3), arrays(tvecs, 3), matToArray(focals.reshape(1, n)));
+        return py::make_tuple(n, arrays(rvecs, 3), arrays(tvecs, 3), n > 0 ? matToArray(focals.reshape(1, n)) : newDoubles(0, 1));
     });
     m.def("solvePnPf", [](py::handle o, py::handle i, py::handle pp) -> py::tuple {
         const char* func = "poly4.solvePnPf";

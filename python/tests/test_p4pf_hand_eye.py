@@ -63,6 +63,14 @@ def test_solvePnPf_and_its_ransac():
     assert set(inliers.ravel()) == set(range(60)) - set(bad)
 
 
+def test_no_solution_gives_empty_float64_outputs():
+    square = np.array([[-1, -1, 5], [1, -1, 5], [1, 1, 5], [-1, 1, 5]], np.float64)  # a plane seen head-on
+    image = np.array([[-100, -100], [100, -100], [100, 100], [-100, 100]], np.float64)
+    n, rvecs, tvecs, focals = poly4.solveP4Pf(square, image)
+    assert n == 0 and rvecs == () and tvecs == ()
+    assert focals.shape == (0, 1) and focals.dtype == np.float64
+
+
 def test_p4pf_errors_are_cv2_errors():
     rng = np.random.default_rng(3)
     X, x, _, _, _, pp = focal_scene(rng, 5)
