@@ -97,8 +97,9 @@ std::vector<int> inliersOf(const Points& p, const FocalPose& c, double threshold
 }
 
 // the pose refined on the points at `indices` (with the loss), kept if it does not raise the MSAC cost
-void refineOnInliers(const Points& p, const std::vector<int>& indices, FocalPose& pose, double threshold2,
-                     int loss, double lossScale)
+// (`cost`, the pose's own); returns the cost of the pose kept
+double refineOnInliers(const Points& p, const std::vector<int>& indices, FocalPose& pose, double threshold2,
+                       double cost, int loss, double lossScale)
 {
     std::vector<Vec3d> X;
     std::vector<Vec2d> u;
@@ -109,8 +110,11 @@ void refineOnInliers(const Points& p, const std::vector<int>& indices, FocalPose
     }
     FocalPose refined = pose;
     refine(Points{X.data(), u.data(), static_cast<int>(X.size())}, refined, loss, lossScale);
-    if (msac(p, refined, threshold2, HUGE_VAL) <= msac(p, pose, threshold2, HUGE_VAL))
-        pose = refined;
+    const double refinedCost = msac(p, refined, threshold2, HUGE_VAL);
+    if (!(refinedCost <= cost))
+        return cost;
+    pose = refined;
+    return refinedCost;
 }
 
 }  // namespace
@@ -168,13 +172,13 @@ bool ransacFocalPose(const Vec3d* X, const Vec2d* u, int n, const RansacParams& 
         stats.seedsDrawn++;
         forEachSolution(p, idx, [&](FocalPose c) {
             stats.poses++;
-            const double e = msac(p, c, threshold2, best);
+            double e = msac(p, c, threshold2, best);  // (below `best`, it ran over every point)
             if (!(e < best))
                 return;
             stats.posesScored++;
             if (params.localOptimization)
-                refineOnInliers(p, inliersOf(p, c, threshold2), c, threshold2, 0, 1);
-            best = msac(p, c, threshold2, HUGE_VAL);
+                e = refineOnInliers(p, inliersOf(p, c, threshold2), c, threshold2, e, 0, 1);
+            best = e;
             pose = c;
             const int count = static_cast<int>(inliersOf(p, c, threshold2).size());
             needed = std::min(needed, familiesNeeded(count, n, 1, params.confidence, params.maxIterations));
@@ -182,7 +186,7 @@ bool ransacFocalPose(const Vec3d* X, const Vec2d* u, int n, const RansacParams& 
     }
     if (!std::isfinite(best))
         return false;
-    refineOnInliers(p, inliersOf(p, pose, threshold2), pose, threshold2, params.finalLoss, params.finalLossScale);
+    refineOnInliers(p, inliersOf(p, pose, threshold2), pose, threshold2, best, params.finalLoss, params.finalLossScale);
     inliers = inliersOf(p, pose, threshold2);
     stats.inliers = static_cast<int>(inliers.size());
     return inliers.size() >= 4;
