@@ -187,6 +187,34 @@ TEST(Poly4_SolvePnPGeneric, outputs_and_errors)
     EXPECT_EQ(errf.size(), size_t(n));
 }
 
+// The vectors' matrices are written as cv::solvePnPGeneric writes them, new ones: a matrix the caller
+// still holds from an earlier call keeps its values, and one on the caller's own buffer is not written.
+// (A matrix nobody else holds is reused, which no caller can tell apart.)
+TEST(Poly4_SolvePnPGeneric, earlier_outputs_the_caller_holds_are_not_overwritten)
+{
+    Scene a(4), b(4);
+    b.tvec = Vec3d(0.3, 0.1, 9);
+    projectPoints(b.obj, b.rvec, b.tvec, b.K, noArray(), b.img);
+    vector<Mat> rvecs, tvecs;
+    ASSERT_GE(poly4::solvePnPGeneric(a.obj, a.img, a.K, noArray(), rvecs, tvecs, false, poly4::SOLVEPNP_POLY4), 1);
+    const Mat heldT = tvecs[0];  // a second reference, as `t = tvecs[0]` in user code
+    const Vec3d firstT(heldT.ptr<double>());
+    double buffer[3] = {-1, -1, -1};
+    rvecs[0] = Mat(3, 1, CV_64F, buffer);  // a matrix on the caller's own memory
+    ASSERT_GE(poly4::solvePnPGeneric(b.obj, b.img, b.K, noArray(), rvecs, tvecs, false, poly4::SOLVEPNP_POLY4), 1);
+    expectPose(rvecs[0], tvecs[0], b, 1e-6, "second call");
+    EXPECT_EQ(Vec3d(heldT.ptr<double>()), firstT);
+    EXPECT_NE(tvecs[0].data, heldT.data);
+    EXPECT_EQ(buffer[0], -1);
+    EXPECT_NE(rvecs[0].data, reinterpret_cast<uchar*>(buffer));
+    // cv::solvePnPGeneric behaves the same on both counts
+    vector<Mat> cvR, cvT;
+    ASSERT_EQ(cv::solvePnPGeneric(a.obj, a.img, a.K, noArray(), cvR, cvT, false, SOLVEPNP_SQPNP), 1);
+    const Mat cvHeld = cvT[0];
+    ASSERT_EQ(cv::solvePnPGeneric(b.obj, b.img, b.K, noArray(), cvR, cvT, false, SOLVEPNP_SQPNP), 1);
+    EXPECT_NE(cvT[0].data, cvHeld.data);
+}
+
 TEST(Poly4_SolvePnPGeneric, planar_square_head_on_gives_both_poses)
 {
     // a square nearly facing the camera: where both poses of the flip ambiguity explain the noisy

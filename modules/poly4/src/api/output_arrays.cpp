@@ -67,6 +67,34 @@ void roundPosesToFloat(const PnPInput& input, bool floatR, bool floatT, std::vec
     rms.swap(rms2);
 }
 
+namespace {
+
+/** v into the 3 x 1 matrix of the given depth in `slot`. As cv::solvePnPGeneric, which assigns a new
+matrix: the slot's own buffer is reused only where nothing else can see it (allocated by OpenCV, the
+only reference, the right shape), which no caller can tell from a new matrix. */
+void writeColumn(Mat& slot, const Vec3d& v, int depth)
+{
+    if (depth != CV_32F && depth != CV_64F)
+    {
+        Mat converted;
+        Mat(v).convertTo(converted, depth);
+        slot = converted;
+        return;
+    }
+    const int type = CV_MAKETYPE(depth, 1);
+    const bool owned = slot.u && slot.u->refcount == 1 && slot.u->origdata && slot.rows == 3 && slot.cols == 1 &&
+                       slot.type() == type && slot.isContinuous() && slot.data == slot.u->data;
+    if (!owned)
+        slot = Mat(3, 1, type);
+    for (int k = 0; k < 3; k++)
+        if (depth == CV_32F)
+            slot.at<float>(k) = static_cast<float>(v[k]);
+        else
+            slot.at<double>(k) = v[k];
+}
+
+}  // namespace
+
 // cv::solvePnPGeneric's convention for one output vector: CV_64F unless the caller fixed the type;
 // a fixed-type vector<Vec3f/Vec3d> gets elements written in place.
 void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values)
@@ -89,11 +117,7 @@ void writeVectors(OutputArrayOfArrays out, const std::vector<Vec3d>& values)
                 ref.at<Vec3d>(0, i) = values[i];
         }
         else
-        {
-            Mat v;
-            Mat(values[i]).convertTo(v, depth);
-            out.getMatRef(i) = v;
-        }
+            writeColumn(out.getMatRef(i), values[i], depth);
     }
 }
 

@@ -52,17 +52,25 @@ struct SturmSequence
             T* r = p[i];
             const T *u = p[i - 2], *v = p[i - 1];
             const int du = degree[i - 2], dv = degree[i - 1];
-            T work[kMaxRootsDegree + 1];
-            std::copy(u, u + du + 1, work);
+            // (work: the remainder; size: the sum of the magnitudes that went into each of its
+            // coefficients, against which a coefficient is told from rounding)
+            T work[kMaxRootsDegree + 1], size[kMaxRootsDegree + 1];
+            for (int k = 0; k <= du; k++)
+            {
+                work[k] = u[k];
+                size[k] = std::abs(u[k]);
+            }
             for (int k = du; k >= dv; k--)
             {
                 const T q = work[k] / v[dv];
                 for (int j = 0; j <= dv; j++)
+                {
                     work[k - dv + j] -= q * v[j];
+                    size[k - dv + j] += std::abs(q * v[j]);
+                }
             }
             int dr = dv - 1;
-            const T scale = largestMagnitude(u, du);
-            while (dr >= 0 && std::abs(work[dr]) <= T(kNegligibleRemainder) * scale)
+            while (dr >= 0 && std::abs(work[dr]) <= T(kNegligibleRemainder) * size[dr])
                 dr--;
             if (dr < 0)
                 break;  // a common factor of p and p': the sequence ends (multiple roots count once)

@@ -2,7 +2,8 @@
 #include "opencv2/poly4/e3q3.hpp"
 #include "geometry/absolute_orientation.hpp"
 #include "solvers/e3q3/p3p.hpp"
-#include "solvers/e3q3/particular_solvers.impl.hpp"
+#include "solvers/e3q3/x_polynomial.hpp"
+#include "solvers/polynomial_roots.hpp"
 #include "solvers/sturm_roots.hpp"
 
 namespace cv { namespace poly4 { namespace e3q3 {
@@ -15,6 +16,7 @@ const double kAccepted = 1e-9;     // the relative residual of a returned soluti
 const int kNewtonSteps = 6;
 const double kNearlyReal = 1e-8;    // a discriminant this short of zero (relative) is a double root
 const double kCandidate = 1e-3;     // the third equation's residual (relative) of a candidate worth polishing
+const double kSmallLead = 1e-6;     // a quartic leading coefficient below this (relative) goes to Sturm
 
 // the pair (b, c) opposite the hidden depth a, and the problem in that order
 struct Triangle
@@ -86,36 +88,31 @@ void quadricsOf(const Triangle& t, double x0, double c[30])
     }
 }
 
-// p(x0 + x) for p of degree up to 2 in x
-template <int D>
-XPoly<double, D> shifted(const XPoly<double, D>& p, double x0)
-{
-    XPoly<double, D> r = p;
-    if (D >= 1)
-        r.c[0] += p.c[1] * x0;
-    if (D >= 2)
-    {
-        r.c[0] += p.c[D] * x0 * x0;
-        r.c[1] += 2 * p.c[D] * x0;
-    }
-    return r;
-}
+/** det M(x) of case VIII for the form (106) has only even powers (107): a quartic Q in w = x^2. With
+y = cos_ab x + r1, z = cos_ac x + r2 from the first two equations (r1^2 = R1(w), r2^2 = R2(w)), the
+third reads A + B r1 + C r2 + D r1 r2 = 0 with A, B^2, C^2, BC polynomials in w and D = -2 cos_bc.
+Squaring it twice to eliminate r1 and r2: E^2 = 4 R1 R2 G^2, where E = A^2 + D^2 R1 R2 - B^2 R1 - C^2 R2
+and G = BC - AD. No division: it holds for any cos_bc, 0 included.
 
-/** The system in case VIII's form, y^2 + L0 = 0, z^2 + L1 = 0, and (bc - ab - ac) / (-2 cos_bc):
-yz + L2 = 0, in the hidden unknown x - x0. With x0 near the solutions' first depths, the roots of
-det M are of the size of the object, not of its distance: near them its terms no longer cancel to the
-last digits (as they do in x, where the roots cluster at the distance, near the danger cylinder). */
-ReducedSystem<double> reducedOf(const Triangle& t, double x0)
+Everything is written in u = w / w0 - 1, w0 near the roots: they cluster near the squared distance
+of the object, and in w itself the coefficients would cancel to the last digits there (a root near
+the one that squaring mirrors, where R1 or R2 is near 0, would then turn complex). Writes Q(u)'s
+coefficients, the highest power first (for realQuarticRoots). */
+void depthQuartic(const Triangle& t, double w0, double q[5])
 {
-    ReducedSystem<double> s;
-    s.caseId = 8;
-    s.L[0] = {{{0, -2 * t.cosAB}}, {{0, 0}}, {{-t.dAB, 0, 1}}};
-    s.L[1] = {{{0, 0}}, {{0, -2 * t.cosAC}}, {{-t.dAC, 0, 1}}};
-    const double k = -1 / (2 * t.cosBC);
-    s.L[2] = {{{0, 2 * t.cosAB * k}}, {{0, 2 * t.cosAC * k}}, {{(t.dAB + t.dAC - t.dBC) * k, 0, -2 * k}}};
-    for (LinRow<double, 1>& r : s.L)
-        r = {shifted(r.y, x0), shifted(r.z, x0), shifted(r.one, x0)};
-    return s;
+    typedef XPoly<double, 1> Lin;
+    const double a = t.cosAB, b = t.cosAC, c = t.cosBC;
+    const double a1 = 2 * (a * a + b * b - a * b * c - 1);
+    const Lin w = {{w0, w0}};
+    const Lin A = {{t.dAB + t.dAC - t.dBC + a1 * w0, a1 * w0}};
+    const Lin R1 = {{t.dAB + (a * a - 1) * w0, (a * a - 1) * w0}}, R2 = {{t.dAC + (b * b - 1) * w0, (b * b - 1) * w0}};
+    const double p = a - c * b, r = b - c * a;
+    const XPoly<double, 2> R12 = R1 * R2;
+    const XPoly<double, 2> E = A * A + (4 * c * c) * R12 - (4 * p * p) * (w * R1) - (4 * r * r) * (w * R2);
+    const Lin G = (4 * p * r) * w + (2 * c) * A;
+    const XPoly<double, 4> Q = E * E - 4.0 * (R12 * (G * G));
+    for (int k = 0; k <= 4; k++)
+        q[k] = Q.c[4 - k];
 }
 
 // the three equations at l, each relative to its squared distance
@@ -222,23 +219,37 @@ void solutionsFrom(const Triangle& t, double x, double depths[4][3], int& count)
         }
 }
 
-// the solutions with depth a hidden; false where its opposite cosine is too small for case VIII's A
+// the solutions with depth a hidden: the positive roots w of the quartic within the window of possible
+// depths; false where the quartic vanishes (the complete solver then takes the system)
 bool depthsHiding(const Triangle& t, double depths[4][3], int& count)
 {
     count = 0;
-    if (!(std::abs(t.cosBC) > 1e-6))
+    // (the depth of a is at most |X_a - X_b| / sin(angle ab), and likewise with c; w0, the square of
+    // the depth that makes the pair with b isosceles, or the bound, scales the quartic to roots near 1)
+    const double wMax = std::min(t.dAB / std::max(1 - t.cosAB * t.cosAB, 1e-300), t.dAC / std::max(1 - t.cosAC * t.cosAC, 1e-300));
+    const double w0 = std::min(wMax, t.dAB / std::max(2 * (1 - t.cosAB), 1e-300));
+    double q[5], size = 0;
+    depthQuartic(t, w0, q);
+    for (double v : q)
+        size = std::max(size, std::abs(v));
+    if (!(size > 0) || !std::isfinite(size))
         return false;
-    // (the depth of a is at most |X_a - X_b| / sin(angle ab), and likewise with c; x0 the depth that
-    // makes the pair with b isosceles, or the bound)
-    const double xMax = std::sqrt(std::min(t.dAB / std::max(1 - t.cosAB * t.cosAB, 1e-300),
-                                           t.dAC / std::max(1 - t.cosAC * t.cosAC, 1e-300)));
-    const double x0 = std::min(xMax, std::sqrt(t.dAB / std::max(2 * (1 - t.cosAB), 1e-300)));
-    HiddenMatrix<double> m;
-    caseVIII(reducedOf(t, x0), m);
-    double roots[8];
-    const int n = poly4::detail::realPolynomialRoots(m.det, 8, roots, -x0, (xMax - x0) + 1e-9 * xMax);
+    double roots[4];
+    int n = 0;
+    if (std::abs(q[0]) > kSmallLead * size)
+        n = poly4::detail::realQuarticRoots(q, roots);
+    else
+    {
+        // roots far beyond w0 (rays nearly parallel): Ferrari would lose the others, Sturm does not
+        const double ascending[5] = {q[4], q[3], q[2], q[1], q[0]};
+        n = poly4::detail::realPolynomialRoots(ascending, 4, roots, -1.0, wMax * (1 + 1e-9) / w0 - 1);
+    }
     for (int i = 0; i < n; i++)
-        solutionsFrom(t, x0 + roots[i], depths, count);
+    {
+        const double w = w0 * (1 + roots[i]);
+        if (w > 0 && w <= wMax * (1 + 1e-9))
+            solutionsFrom(t, std::sqrt(w), depths, count);
+    }
     return true;
 }
 
