@@ -83,10 +83,10 @@ bool triangleFrame(const Vec3d& a, const Vec3d& b, Matx33d& F)
 
 }  // namespace
 
-bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Vec3d& t)
+TriadFrame triadFrameOf(const Vec3d P[3])
 {
     // the longest edge of P first: the best conditioned frame
-    int k = 0;
+    TriadFrame f;
     double longest = -1;
     for (int i = 0; i < 3; i++)
     {
@@ -94,17 +94,32 @@ bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Ve
         if (e.dot(e) > longest)
         {
             longest = e.dot(e);
-            k = i;
+            f.first = i;
         }
     }
-    const int j = (k + 1) % 3, l = (k + 2) % 3;
-    Matx33d Fp, Fx;
-    if (!triangleFrame(P[j] - P[k], P[l] - P[k], Fp) || !triangleFrame(X[j] - X[k], X[l] - X[k], Fx))
+    const int k = f.first, j = (k + 1) % 3, l = (k + 2) % 3;
+    Matx33d F;
+    f.valid = triangleFrame(P[j] - P[k], P[l] - P[k], F);
+    f.frameT = F.t();
+    f.centroid = (P[0] + P[1] + P[2]) * (1.0 / 3);
+    return f;
+}
+
+bool absoluteOrientationTriad(const TriadFrame& P, const Vec3d X[3], Matx33d& R, Vec3d& t)
+{
+    const int k = P.first, j = (k + 1) % 3, l = (k + 2) % 3;
+    Matx33d Fx;
+    if (!P.valid || !triangleFrame(X[j] - X[k], X[l] - X[k], Fx))
         return false;
-    R = Fx * Fp.t();
-    const Vec3d pc = (P[0] + P[1] + P[2]) * (1.0 / 3), xc = (X[0] + X[1] + X[2]) * (1.0 / 3);
-    t = xc - R * pc;
+    R = Fx * P.frameT;
+    const Vec3d xc = (X[0] + X[1] + X[2]) * (1.0 / 3);
+    t = xc - R * P.centroid;
     return std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]);
+}
+
+bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Vec3d& t)
+{
+    return absoluteOrientationTriad(triadFrameOf(P), X, R, t);
 }
 
 namespace {

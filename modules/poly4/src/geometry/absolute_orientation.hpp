@@ -16,6 +16,20 @@ Exact for congruent triangles, without Horn's eigenvalue search; where they are 
 fit favours that edge. Returns false for a degenerate (collinear or non-finite) triangle. */
 bool absoluteOrientationTriad(const Vec3d P[3], const Vec3d X[3], Matx33d& R, Vec3d& t);
 
+//! The object triangle's half of absoluteOrientationTriad, for several congruent triangles X of one P
+struct TriadFrame
+{
+    int first = 0;           //!< the vertex where the longest edge starts
+    Matx33d frameT;          //!< P's frame, transposed
+    Vec3d centroid;
+    bool valid = false;      //!< false for a degenerate P
+};
+
+TriadFrame triadFrameOf(const Vec3d P[3]);
+
+//! absoluteOrientationTriad(P, X, R, t) with P's frame already known
+bool absoluteOrientationTriad(const TriadFrame& P, const Vec3d X[3], Matx33d& R, Vec3d& t);
+
 }}}  // namespace cv::poly4::detail
 
 #endif

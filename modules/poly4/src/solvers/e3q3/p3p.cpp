@@ -136,11 +136,17 @@ double newton(const Triangle& t, double l[3])
     for (int it = 0; it < kNewtonSteps && now > 1e-15; it++)
     {
         const double x = l[0], y = l[1], z = l[2];
-        const Matx33d J(2 * (x - t.cosAB * y) / t.dAB, 2 * (y - t.cosAB * x) / t.dAB, 0, 2 * (x - t.cosAC * z) / t.dAC, 0,
-                        2 * (z - t.cosAC * x) / t.dAC, 0, 2 * (y - t.cosBC * z) / t.dBC, 2 * (z - t.cosBC * y) / t.dBC);
-        if (!(std::abs(determinant(J)) > 0))
+        // J's rows: d/d(x, y) of the first equation, d/d(x, z) of the second, d/d(y, z) of the third
+        const double j00 = 2 * (x - t.cosAB * y) / t.dAB, j01 = 2 * (y - t.cosAB * x) / t.dAB;
+        const double j10 = 2 * (x - t.cosAC * z) / t.dAC, j12 = 2 * (z - t.cosAC * x) / t.dAC;
+        const double j21 = 2 * (y - t.cosBC * z) / t.dBC, j22 = 2 * (z - t.cosBC * y) / t.dBC;
+        const double det = -j00 * j12 * j21 - j01 * j10 * j22;
+        if (!(std::abs(det) > 0))
             break;
-        const Vec3d step = J.inv(DECOMP_LU) * f;  // (Matx33d::inv is Cramer's rule, no allocation)
+        // J step = f by Cramer's rule
+        const double step[3] = {(j01 * j12 * f[2] - j12 * j21 * f[0] - j01 * j22 * f[1]) / det,
+                                (j00 * j22 * f[1] - j00 * j12 * f[2] - j10 * j22 * f[0]) / det,
+                                (j10 * j21 * f[0] - j00 * j21 * f[1] - j01 * j10 * f[2]) / det};
         const double next[3] = {x - step[0], y - step[1], z - step[2]};
         const Vec3d fn = equations(t, next);
         const double after = largest(fn);
@@ -286,13 +292,17 @@ int solveP3P(const Vec3d objectPoints[3], const Vec3d rays[3], Matx33d rotations
 {
     double depths[4][3];
     const int n = detail::p3pDepths(objectPoints, rays, depths);
+    if (n == 0)
+        return 0;
+    const poly4::detail::TriadFrame object = poly4::detail::triadFrameOf(objectPoints);
+    const double inverseNorm[3] = {1 / norm(rays[0]), 1 / norm(rays[1]), 1 / norm(rays[2])};
     int count = 0;
     for (int s = 0; s < n; s++)
     {
         Vec3d camera[3];
         for (int i = 0; i < 3; i++)
-            camera[i] = rays[i] * (depths[s][i] / norm(rays[i]));
-        if (poly4::detail::absoluteOrientationTriad(objectPoints, camera, rotations[count], translations[count]))
+            camera[i] = rays[i] * (depths[s][i] * inverseNorm[i]);
+        if (poly4::detail::absoluteOrientationTriad(object, camera, rotations[count], translations[count]))
             count++;
     }
     return count;
