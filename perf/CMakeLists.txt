@@ -2,8 +2,8 @@
 find_package(benchmark REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 add_executable(opencv_poly4_perf ${POLY4_PERF_SOURCES})
-target_link_libraries(opencv_poly4_perf PRIVATE opencv_poly4 benchmark::benchmark)
-target_include_directories(opencv_poly4_perf PRIVATE ${PROJECT_SOURCE_DIR}/test)  # random_quads.hpp, ransac_scenes.hpp
+target_link_libraries(opencv_poly4_perf PRIVATE opencv_poly4 opencv_imgproc benchmark::benchmark)  # (imgproc: tags rendered)
+target_include_directories(opencv_poly4_perf PRIVATE ${PROJECT_SOURCE_DIR}/test)  # random_quads.hpp, ransac_scenes.hpp, rendered_tags.hpp
 
 # PoseLib as a peer in the same run, where its sources are given: -DPOLY4_POSELIB_SOURCE_DIR=<checkout>
 # (the directory holding PoseLib/). Only the minimal solvers the rows time are compiled, with

@@ -12,36 +12,45 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const int kSamplesPerSide = 24;     // along the middle 80% of each side
+const int kSamplesPerSide = 24;     // along the middle 80% of each side, in the last round
+const int kCoarseSamplesPerSide = 24;  // ... in the rounds before it, which only bring the pose near
 const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
 const int kRounds = 3;             // measure-and-fit rounds
 const int kStepsPerRound = 2;      // Gauss-Newton steps per round
 
 
-const double kProfileStep = 0.25;   // pixels between the samples of an edge's profile
-const int kMaxProfile = 2 * 12 + 1;  // samples of a profile at most (kMaxSearchPx / kProfileStep each side)
+// pixels between the samples of an edge's profile: the window over kProfileHalf, within these bounds
+// (a wide window at the coarse step, a narrow one, on a small tag, at the fine step)
+const double kFineProfileStep = 0.25, kCoarseProfileStep = 0.5;
+const int kProfileHalf = 6;
+const int kMaxProfile = 2 * kProfileHalf + 1;  // samples of a profile at most
 
 // `count` samples of the image, bilinearly interpolated, along p + tau n for tau = (i - count / 2) *
-// kProfileStep; false when the segment leaves the image (its ends inside: every sample inside). The
-// samples are evenly spaced: their positions are stepped, and nonnegative, so truncation is floor.
-bool sampleProfile(const Mat& gray, const Point2d& p, const Point2d& n, int count, double* I)
+// step; false when the segment leaves the image (its ends inside: every sample inside). The
+// samples are evenly spaced.
+bool sampleProfile(const Mat& gray, const Point2d& p, const Point2d& n, int count, double step, double* I)
 {
-    const double reach = (count / 2) * kProfileStep;
+    const double reach = (count / 2) * step;
     const double x0 = p.x - reach * n.x, y0 = p.y - reach * n.y, x1 = p.x + reach * n.x, y1 = p.y + reach * n.y;
     const double xMax = gray.cols - 1, yMax = gray.rows - 1;
     // (NaN fails every comparison: outside)
     if (!(x0 >= 0 && y0 >= 0 && x0 < xMax && y0 < yMax && x1 >= 0 && y1 >= 0 && x1 < xMax && y1 < yMax))
         return false;
-    const double dx = kProfileStep * n.x, dy = kProfileStep * n.y;
+    // positions in fixed point (16 fractional bits, 1.5e-5 px), stepped; the bilinear weights are their
+    // fractions: integer arithmetic throughout, one conversion per sample
+    const double kOne = 65536.0;
+    int64_t X = std::llround(x0 * kOne), Y = std::llround(y0 * kOne);
+    const int64_t DX = std::llround(step * n.x * kOne), DY = std::llround(step * n.y * kOne);
     const size_t stride = gray.step[0];
-    for (int i = 0; i < count; i++)
+    const int64_t lastX = gray.cols - 2, lastY = gray.rows - 2;
+    for (int i = 0; i < count; i++, X += DX, Y += DY)
     {
-        const double x = x0 + i * dx, y = y0 + i * dy;
-        const int xi = std::min((int)x, gray.cols - 2), yi = std::min((int)y, gray.rows - 2);
-        const double fx = x - xi, fy = y - yi;
+        const int64_t xi = std::max<int64_t>(0, std::min(X >> 16, lastX)), yi = std::max<int64_t>(0, std::min(Y >> 16, lastY));
+        const int64_t fx = X & 0xFFFF, fy = Y & 0xFFFF;
         const uchar* r0 = gray.data + yi * stride + xi;
         const uchar* r1 = r0 + stride;
-        I[i] = (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+        const int64_t top = r0[0] * (65536 - fx) + r0[1] * fx, bottom = r1[0] * (65536 - fx) + r1[1] * fx;
+        I[i] = static_cast<double>(top * (65536 - fy) + bottom * fy) * (1.0 / (kOne * kOne));
     }
     return true;
 }
@@ -60,10 +69,10 @@ struct EdgeSample
 // strongest derivative at the window's edge).
 bool locateEdge(const Mat& gray, const Point2d& p, const Point2d& n, double window, double& offset)
 {
-    const double step = kProfileStep;
+    const double step = std::min(kCoarseProfileStep, std::max(kFineProfileStep, window / kProfileHalf));
     const int count = std::min(kMaxProfile, 2 * (int)std::ceil(window / step) + 1);
     double I[kMaxProfile];
-    if (!sampleProfile(gray, p, n, count, I))
+    if (!sampleProfile(gray, p, n, count, step, I))
         return false;
     int best = -1;
     double bestDrop = 0;
@@ -113,7 +122,7 @@ bool projectTagPoint(const CameraModel& model, const Matx33d& R, const Vec3d& t,
 }
 
 std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const CameraModel& model,
-                                     const Vec3d& rvec, const Vec3d& tvec)
+                                     const Vec3d& rvec, const Vec3d& tvec, int perSide)
 {
     const double h = tagSize / 2, cell = tagSize / borderCells;
     const Point3d corner[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
@@ -124,9 +133,9 @@ std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int border
         const Point3d a = corner[e], b = corner[(e + 1) % 4];
         const Point3d mid = 0.5 * (a + b);
         const Point3d inward = -mid * (1.0 / norm(mid));
-        for (int i = 0; i < kSamplesPerSide; i++)
+        for (int i = 0; i < perSide; i++)
         {
-            const double u = 0.1 + 0.8 * (i + 0.5) / kSamplesPerSide;
+            const double u = 0.1 + 0.8 * (i + 0.5) / perSide;
             const Point3d P = a + u * (b - a);
             Point2d p, in, out;
             if (!projectTagPoint(model, R, tvec, P, p) || !projectTagPoint(model, R, tvec, P + 0.25 * cell * inward, in) ||
@@ -169,9 +178,15 @@ void fitPose(const std::vector<EdgeSample>& samples, const CameraModel& model, V
             const Vec3d dw = Y.cross(a);
             const Vec6d row(dw[0], dw[1], dw[2], a[0], a[1], a[2]);
             const double w = std::abs(res.a) <= 1.0 ? 1.0 : 1.0 / std::abs(res.a);
-            N += w * row * row.t();
+            const Vec6d weighted = w * row;
+            for (int i = 0; i < 6; i++)
+                for (int j = i; j < 6; j++)
+                    N(i, j) += weighted[i] * row[j];  // (the upper triangle; mirrored below)
             g += w * res.a * row;
         }
+        for (int i = 1; i < 6; i++)
+            for (int j = 0; j < i; j++)
+                N(i, j) = N(j, i);
         Vec6d delta;
         if (!solve(N, -g, delta, DECOMP_CHOLESKY))
             break;
@@ -190,8 +205,9 @@ bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, cons
 {
     for (int round = 0; round < kRounds; round++)
     {
-        const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t);
-        if (samples.size() < (size_t)kSamplesPerSide)
+        const int perSide = round + 1 < kRounds ? kCoarseSamplesPerSide : kSamplesPerSide;
+        const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t, perSide);
+        if (samples.size() < (size_t)perSide)
             return false;
         fitPose(samples, model, r, t, kStepsPerRound);
     }
