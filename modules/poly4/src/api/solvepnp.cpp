@@ -39,6 +39,9 @@ void writeGenericOutputs(const detail::PnPInput& input, const detail::Poly4Solut
 {
     std::vector<Vec3d> r, t;
     std::vector<double> rms;
+    r.reserve(solutions.size());
+    t.reserve(solutions.size());
+    rms.reserve(solutions.size());
     for (const detail::Poly4Solution& s : solutions)
     {
         r.push_back(Vec3d(s.params[0], s.params[1], s.params[2]));

@@ -23,6 +23,7 @@ Poly4Solutions solveMinimalP3P(const PnPInput& input, bool refine, std::pmr::mem
     alignas(64) unsigned char arenaBytes[2048];
     std::pmr::monotonic_buffer_resource arena(arenaBytes, sizeof(arenaBytes));
     Poly4Solutions solutions(memory);
+    solutions.reserve(4);
     PnPEstimator problem(input, SolverFamily::E3Q3, &arena);
     const int n = problem.size();
     if (problem.shape().collinear || n < 3 || n > 4)
