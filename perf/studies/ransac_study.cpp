@@ -1,6 +1,6 @@
 // Prints what the parts of the SOLVEPNP_POLY4 RANSAC earn, on fixed scenes (test/ransac_scenes.hpp):
 // each configuration (the default; no seed rejection; no local optimisation; families of seeds that
-// share a triple, united or not) with its success rate (rotation < 1 deg, translation < 1 %), median
+// share a triple, united or not; 3-point seeds by E3Q3's P3P) with its success rate (rotation < 1 deg, translation < 1 %), median
 // rotation error, mean time per call and the work counted by RansacStats. The configurations run
 // in turn on each scene, after an untimed call, in an order that rotates from scene to scene.
 //
@@ -25,6 +25,7 @@ struct Config
     double rejection, uniting;
     bool lo;
     int seedsPerFamily;
+    int solver = cv::poly4::SOLVEPNP_POLY4;  // the seeds' solver (RansacParams::solver)
 };
 
 struct Tally
@@ -47,6 +48,7 @@ void runOnce(const Config& c, const RansacScene& s, int k, double threshold, Tal
     p.unitingTolerance = c.uniting;
     p.localOptimization = c.lo;
     p.seedsPerFamily = c.seedsPerFamily;
+    p.solver = c.solver;
     cv::poly4::RansacStats st;
     cv::Vec3d r, t;
     std::vector<int> inliers;
@@ -100,7 +102,8 @@ int main(int argc, char** argv)
         {"families of 2, uniting", 3, 3, true, 2},
         {"families of 4, uniting", 3, 3, true, 4},
         {"families of 4, no uniting", 3, 0, true, 4},
-        {"families of 8, uniting", 3, 3, true, 8}};
+        {"families of 8, uniting", 3, 3, true, 8},
+        {"P3P seeds (SOLVEPNP_P3P_E3Q3), rejection, LO", 3, 3, true, 1, cv::poly4::SOLVEPNP_P3P_E3Q3}};
     for (bool planar : {false, true})
         for (double rate : rates)
         {
