@@ -12,12 +12,10 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const int kSamplesPerSide = 24;     // along the middle 80% of each side, in the last round
-const int kCoarseSamplesPerSide = 24;  // ... in the rounds before it, which only bring the pose near
+const int kSamplesPerSide = 24;     // along the middle 80% of each side
 const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
 const int kRounds = 3;             // measure-and-fit rounds
 const int kStepsPerRound = 2;      // Gauss-Newton steps per round
-
 
 // pixels between the samples of an edge's profile: the window over kProfileHalf, within these bounds
 // (a wide window at the coarse step, a narrow one, on a small tag, at the fine step)
@@ -122,7 +120,7 @@ bool projectTagPoint(const CameraModel& model, const Matx33d& R, const Vec3d& t,
 }
 
 std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const CameraModel& model,
-                                     const Vec3d& rvec, const Vec3d& tvec, int perSide)
+                                     const Vec3d& rvec, const Vec3d& tvec)
 {
     const double h = tagSize / 2, cell = tagSize / borderCells;
     const Point3d corner[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
@@ -133,9 +131,9 @@ std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int border
         const Point3d a = corner[e], b = corner[(e + 1) % 4];
         const Point3d mid = 0.5 * (a + b);
         const Point3d inward = -mid * (1.0 / norm(mid));
-        for (int i = 0; i < perSide; i++)
+        for (int i = 0; i < kSamplesPerSide; i++)
         {
-            const double u = 0.1 + 0.8 * (i + 0.5) / perSide;
+            const double u = 0.1 + 0.8 * (i + 0.5) / kSamplesPerSide;
             const Point3d P = a + u * (b - a);
             Point2d p, in, out;
             if (!projectTagPoint(model, R, tvec, P, p) || !projectTagPoint(model, R, tvec, P + 0.25 * cell * inward, in) ||
@@ -205,9 +203,8 @@ bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, cons
 {
     for (int round = 0; round < kRounds; round++)
     {
-        const int perSide = round + 1 < kRounds ? kCoarseSamplesPerSide : kSamplesPerSide;
-        const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t, perSide);
-        if (samples.size() < (size_t)perSide)
+        const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t);
+        if (samples.size() < (size_t)kSamplesPerSide)
             return false;
         fitPose(samples, model, r, t, kStepsPerRound);
     }
