@@ -3,7 +3,7 @@
 #define OPENCV_POLY4_TEST_RENDERED_TAGS_HPP
 
 #include <opencv2/core.hpp>
-#include <opencv2/calib3d.hpp>
+#include <opencv2/poly4/pose_module.hpp>  // Rodrigues (calib3d in OpenCV 4, geometry in 5)
 #include <opencv2/imgproc.hpp>
 
 namespace poly4_data {
