@@ -13,6 +13,7 @@ struct TagData
     std::vector<std::vector<Point2d>> corners;  // OpenCV's pixel convention, IPPE_SQUARE's order
     Matx33d K = Matx33d(800, 0, 320, 0, 800, 240, 0, 0, 1);
     double size = 0.16;
+    std::vector<Point3d> object;  // the corners' tag points, IPPE_SQUARE's
 };
 
 const TagData& tagData()
@@ -21,7 +22,7 @@ const TagData& tagData()
         TagData d;
         RNG rng(34);
         const double h = d.size / 2;
-        const std::vector<Point3d> object = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+        d.object = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
         for (int i = 0; i < 4; i++)
         {
             const double z = rng.uniform(0.65, 3.5);  // (the border about 200 to 36 px wide)
@@ -29,7 +30,7 @@ const TagData& tagData()
             const Vec3d tvec(rng.uniform(-0.15, 0.15) * z, rng.uniform(-0.1, 0.1) * z, z);
             d.images.push_back(poly4_data::renderTag(d.size, d.K, rvec, tvec, rng, 2.0));
             std::vector<Point2d> c;
-            projectPoints(object, rvec, tvec, d.K, noArray(), c);
+            projectPoints(d.object, rvec, tvec, d.K, noArray(), c);
             for (Point2d& p : c)
                 p += Point2d(rng.gaussian(0.3), rng.gaussian(0.3));
             d.corners.push_back(c);
@@ -56,13 +57,11 @@ void estimateRows(benchmark::State& state, bool withImage)
 void ippeSquareRows(benchmark::State& state)
 {
     const TagData& d = tagData();
-    const double h = d.size / 2;
-    const std::vector<Point3d> object = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
     Vec3d rvec, tvec;
     size_t i = 0;
     for (auto _ : state)
     {
-        benchmark::DoNotOptimize(solvePnP(object, d.corners[i], d.K, noArray(), rvec, tvec, false, SOLVEPNP_IPPE_SQUARE));
+        benchmark::DoNotOptimize(solvePnP(d.object, d.corners[i], d.K, noArray(), rvec, tvec, false, SOLVEPNP_IPPE_SQUARE));
         i = (i + 1) % d.images.size();
     }
 }

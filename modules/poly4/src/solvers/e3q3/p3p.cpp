@@ -234,6 +234,7 @@ bool depthsHiding(const Triangle& t, double depths[4][3], int& count)
     // the depth that makes the pair with b isosceles, or the bound, scales the quartic to roots near 1)
     const double wMax = std::min(t.dAB / std::max(1 - t.cosAB * t.cosAB, 1e-300), t.dAC / std::max(1 - t.cosAC * t.cosAC, 1e-300));
     const double w0 = std::min(wMax, t.dAB / std::max(2 * (1 - t.cosAB), 1e-300));
+    const double wLimit = wMax * (1 + 1e-9);  // (a root at the bound, by rounding just past it)
     double q[5], size = 0;
     depthQuartic(t, w0, q);
     for (double v : q)
@@ -248,12 +249,12 @@ bool depthsHiding(const Triangle& t, double depths[4][3], int& count)
     {
         // roots far beyond w0 (rays nearly parallel): Ferrari would lose the others, Sturm does not
         const double ascending[5] = {q[4], q[3], q[2], q[1], q[0]};
-        n = poly4::detail::realPolynomialRoots(ascending, 4, roots, -1.0, wMax * (1 + 1e-9) / w0 - 1);
+        n = poly4::detail::realPolynomialRoots(ascending, 4, roots, -1.0, wLimit / w0 - 1);
     }
     for (int i = 0; i < n; i++)
     {
         const double w = w0 * (1 + roots[i]);
-        if (w > 0 && w <= wMax * (1 + 1e-9))
+        if (w > 0 && w <= wLimit)
             solutionsFrom(t, std::sqrt(w), depths, count);
     }
     return true;
