@@ -11,8 +11,12 @@ namespace cv { namespace poly4 { namespace detail {
 
 /** Appends the poses (Horn's, from the three camera-frame points) of the P3P solutions
 (gao_tang::solveP3PDistances, up to four each) of `triangles` of the four triangles of `subset`, the
-largest in the image first, on the estimator's rays. */
-void p3pSeeds(const PnPEstimator& problem, const Vec4i& subset, int triangles, Scratch<PoseCandidate>& out);
+largest in the image first, on the estimator's rays, leaving out those whose cost on the four points
+(PnPEstimator::scorePoses') is above maxCost. A P3P pose fits its triangle's three points, so its cost
+is the fourth point's error, which comes from the camera-frame triangle before any pose is computed:
+the poses of the others are never formed. */
+void p3pSeeds(const PnPEstimator& problem, const Vec4i& subset, int triangles, double maxCost,
+              Scratch<PoseCandidate>& out);
 
 }}}  // namespace cv::poly4::detail
 

@@ -278,11 +278,6 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
     const bool fallback = solutions_.empty();
     if (fallback && problem_.family() != SolverFamily::LehaviOsserman)
         return;
-    Scratch<PoseCandidate> poses(arena_);
-    for (const Vec4i& s : subsets)
-        p3pSeeds(problem_, s, problem_.shape().nearlyCollinear ? 4 : (onlyBetter ? kPolicy.p3pBetterTriangles : kPolicy.p3pTriangles), poses);
-    Scratch<ScoredPose> candidates(arena_);
-    problem_.scorePoses(poses, kPolicy.rankingPoints, candidates);
     // only seeds that could refine to a plausible minimum (keepPlausible's bound on the RMS error,
     // with room for the refinement's gain) are worth a refinement
     double best = HUGE_VAL;
@@ -291,6 +286,12 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
     const CameraModel& cam = problem_.camera();
     const double plausible = kPolicy.p3pSeedSlack * (2 * best + 1e-3 * 0.5 * (cam.fx + cam.fy));
     const double bound = onlyBetter ? best * best * 2 * problem_.size() : plausible * plausible * 2 * problem_.size();
+    Scratch<PoseCandidate> poses(arena_);
+    const int triangles = problem_.shape().nearlyCollinear ? 4 : (onlyBetter ? kPolicy.p3pBetterTriangles : kPolicy.p3pTriangles);
+    for (const Vec4i& s : subsets)
+        p3pSeeds(problem_, s, triangles, bound, poses);
+    Scratch<ScoredPose> candidates(arena_);
+    problem_.scorePoses(poses, kPolicy.rankingPoints, candidates);
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                     [bound](const ScoredPose& c) { return !(c.cost <= bound); }),
                      candidates.end());
