@@ -1,5 +1,6 @@
 // solve3Q3Batch and solveP3PBatch: row for row the scalar solvers' results, on every instruction-set
-// path the machine runs (the case VIII elimination is the dispatch table's kernel), with bad input named.
+// path the machine runs (the case VIII elimination and P3P are the dispatch table's kernels), with bad
+// input named.
 #include "test_precomp.hpp"
 #include "e3q3_systems.hpp"
 #include "p4pf_scenes.hpp"
@@ -64,11 +65,14 @@ TEST(Poly4_E3Q3_Batch, solve3Q3Batch_is_solve3Q3_row_for_row_on_every_path)
     }
 }
 
-TEST(Poly4_E3Q3_Batch, solveP3PBatch_is_solveP3P_row_for_row)
+// random scenes (rays of any length), and degenerate triples (rows the vector kernels leave to the
+// scalar solver). (Nearly parallel rays are left out: there both find the pose only to the rounding of
+// the ill-conditioned quartic, and the scalar solver misses some that a kernel finds.)
+Mat p3pTriples(int n, Mat& L)
 {
     RNG rng(78);
-    const int n = 200;
-    Mat X(n, 9, CV_64F), L(n, 9, CV_64F);
+    Mat X(n, 9, CV_64F);
+    L.create(n, 9, CV_64F);
     for (int r = 0; r < n; r++)
     {
         Matx33d R;
@@ -80,34 +84,60 @@ TEST(Poly4_E3Q3_Batch, solveP3PBatch_is_solveP3P_row_for_row)
             for (int k = 0; k < 3; k++)
             {
                 X.at<double>(r, 3 * i + k) = p[k];
-                L.at<double>(r, 3 * i + k) = c[k] / c[2];
+                L.at<double>(r, 3 * i + k) = (r % 5 == 1 ? 3.0 : 1.0) * c[k] / c[2];  // (rays of any length)
             }
         }
+        if (r % 23 == 5)  // two coincident points
+            for (int k = 0; k < 3; k++)
+                X.at<double>(r, 3 + k) = X.at<double>(r, k);
+        if (r % 29 == 7)  // a zero ray
+            for (int k = 0; k < 3; k++)
+                L.at<double>(r, 6 + k) = 0;
     }
-    Mat poses, counts;
-    const int total = poly4::solveP3PBatch(X, L, poses, counts);
-    ASSERT_EQ(poses.size(), Size(48, n));
-    int sum = 0;
-    for (int r = 0; r < n; r++)
+    return X;
+}
+
+TEST(Poly4_E3Q3_Batch, solveP3PBatch_is_solveP3P_row_for_row_on_every_path)
+{
+    RestorePath restore;
+    const int n = 403;  // (not a multiple of any lane count or of the kernel's chunk: the tails)
+    Mat L;
+    const Mat X = p3pTriples(n, L);
+    for (int path : kPaths)
     {
-        Matx33d R[4];
-        Vec3d t[4];
-        const Vec3d Xr[3] = {Vec3d(X.ptr<double>(r)), Vec3d(X.ptr<double>(r) + 3), Vec3d(X.ptr<double>(r) + 6)};
-        const Vec3d Lr[3] = {Vec3d(L.ptr<double>(r)), Vec3d(L.ptr<double>(r) + 3), Vec3d(L.ptr<double>(r) + 6)};
-        const int k = poly4::e3q3::solveP3P(Xr, Lr, R, t);
-        ASSERT_EQ(counts.at<int>(r), k);
-        sum += k;
-        for (int s = 0; s < k; s++)
+        if (!poly4::isP4PBatchPathSupported(path))
+            continue;
+        poly4::setP4PBatchPath(path);
+        Mat poses, counts;
+        const int total = poly4::solveP3PBatch(X, L, poses, counts);
+        ASSERT_EQ(poses.size(), Size(48, n));
+        int sum = 0;
+        for (int r = 0; r < n; r++)
         {
-            for (int i = 0; i < 9; i++)
-                EXPECT_EQ(poses.at<double>(r, 12 * s + i), R[s].val[i]);
-            for (int i = 0; i < 3; i++)
-                EXPECT_EQ(poses.at<double>(r, 12 * s + 9 + i), t[s][i]);
+            Matx33d R[4];
+            Vec3d t[4];
+            const Vec3d Xr[3] = {Vec3d(X.ptr<double>(r)), Vec3d(X.ptr<double>(r) + 3), Vec3d(X.ptr<double>(r) + 6)};
+            const Vec3d Lr[3] = {Vec3d(L.ptr<double>(r)), Vec3d(L.ptr<double>(r) + 3), Vec3d(L.ptr<double>(r) + 6)};
+            const int k = poly4::e3q3::solveP3P(Xr, Lr, R, t);
+            ASSERT_EQ(counts.at<int>(r), k) << "row " << r << " on " << poly4::p4pBatchPathName(path);
+            sum += k;
+            // the same poses in the same order, to rounding (the kernels' arithmetic is not the scalar
+            // solver's operation for operation); zeros past the count
+            const double scale = std::max(1.0, norm(t[0]));
+            for (int s = 0; s < k; s++)
+            {
+                for (int i = 0; i < 9; i++)
+                    EXPECT_NEAR(poses.at<double>(r, 12 * s + i), R[s].val[i], 1e-9) << "row " << r;
+                for (int i = 0; i < 3; i++)
+                    EXPECT_NEAR(poses.at<double>(r, 12 * s + 9 + i), t[s][i], 1e-9 * scale) << "row " << r;
+            }
+            for (int i = 12 * k; i < 48; i++)
+                EXPECT_EQ(poses.at<double>(r, i), 0.0);
         }
+        EXPECT_EQ(total, sum);
     }
-    EXPECT_EQ(total, sum);
     // float input, and a 3-channel layout
-    Mat Xf, Lf;
+    Mat Xf, Lf, poses, counts;
     X.convertTo(Xf, CV_32F);
     L.convertTo(Lf, CV_32F);
     EXPECT_GT(poly4::solveP3PBatch(Xf.reshape(3, n * 3), Lf, poses, counts), 0);

@@ -3,25 +3,12 @@
 // formula itself, term for term. Included by batch/kernels_<isa>.cpp after batch/p4p_kernel.simd.hpp
 // (V, vset, kLanes); that file defines POLY4_E3Q3_KERNEL_NAME. See batch/e3q3_kernel.hpp.
 #include "batch/e3q3_kernel.hpp"
+#include "batch/lanes.simd.hpp"
 #include "solvers/e3q3/particular_solvers.impl.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
 
 namespace {
-
-//! kLanes doubles at once, with the arithmetic the case templates use
-struct Lanes
-{
-    V v;
-    Lanes() : v(vx_setzero_f64()) {}
-    explicit Lanes(double x) : v(vset(x)) {}
-    explicit Lanes(const V& x) : v(x) {}
-};
-
-inline Lanes operator+(const Lanes& a, const Lanes& b) { return Lanes(v_add(a.v, b.v)); }
-inline Lanes operator-(const Lanes& a, const Lanes& b) { return Lanes(v_sub(a.v, b.v)); }
-inline Lanes operator-(const Lanes& a) { return Lanes(v_sub(vx_setzero_f64(), a.v)); }
-inline Lanes operator*(const Lanes& a, const Lanes& b) { return Lanes(v_mul(a.v, b.v)); }
 
 // value k of every lane's system (rows l at src + stride l)
 Lanes gather(const double* src, int stride, int k, int lanes)

@@ -15,6 +15,8 @@
 #include "batch/score_kernel.simd.hpp"
 #define POLY4_E3Q3_KERNEL_NAME e3q3EliminationAvx512x256
 #include "batch/e3q3_kernel.simd.hpp"
+#define POLY4_P3P_KERNEL_NAME p3pBatchKernelAvx512x256
+#include "batch/p3p_kernel.simd.hpp"
 #else
 #error "kernels_avx512_256.cpp needs its instruction set: check the flags CMake gives it"
 #endif

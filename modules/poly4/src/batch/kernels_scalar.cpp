@@ -5,9 +5,11 @@
 #include "precomp.hpp"
 #include "batch/e3q3_kernel.hpp"
 #include "batch/horn_kernel.hpp"
+#include "batch/p3p_kernel.hpp"
 #include "batch/p4p_kernel.hpp"
 #include "batch/score_kernel.hpp"
 #include "geometry/absolute_orientation.hpp"
+#include "opencv2/poly4/e3q3.hpp"
 #include "solvers/e3q3/particular_solvers.impl.hpp"
 
 namespace cv { namespace poly4 { namespace detail {
@@ -125,6 +127,33 @@ void e3q3EliminationScalar(const E3Q3EliminationArgs& a)
                 std::copy(m.entry[i][j], m.entry[i][j] + 9, a.matrix + kE3Q3MatrixValues * r + 27 * i + 9 * j);
         std::copy(m.det, m.det + 9, a.det + 9 * r);
     }
+}
+
+void p3pBatchScalarRow(const P3PBatchKernelArgs& a, int row)
+{
+    Vec3d X[3], L[3];
+    for (int i = 0; i < 3; i++)
+    {
+        X[i] = Vec3d(a.objectTriples + 9 * row + 3 * i);
+        L[i] = Vec3d(a.rayTriples + 9 * row + 3 * i);
+    }
+    Matx33d R[4];
+    Vec3d t[4];
+    const int k = e3q3::solveP3P(X, L, R, t);
+    double* out = a.poses + kP3PPoseValues * row;
+    std::fill(out, out + kP3PPoseValues, 0.0);
+    for (int s = 0; s < k; s++)
+    {
+        std::copy(R[s].val, R[s].val + 9, out + 12 * s);
+        std::copy(t[s].val, t[s].val + 3, out + 12 * s + 9);
+    }
+    a.counts[row] = k;
+}
+
+void p3pBatchKernelScalar(const P3PBatchKernelArgs& a)
+{
+    for (int row = 0; row < a.count; row++)
+        p3pBatchScalarRow(a, row);
 }
 
 }}}  // namespace cv::poly4::detail

@@ -11,6 +11,8 @@
 #include "batch/score_kernel.simd.hpp"
 #define POLY4_E3Q3_KERNEL_NAME e3q3EliminationSimd128
 #include "batch/e3q3_kernel.simd.hpp"
+#define POLY4_P3P_KERNEL_NAME p3pBatchKernelSimd128
+#include "batch/p3p_kernel.simd.hpp"
 #else
 #error "kernels_simd128.cpp needs its instruction set: check the flags CMake gives it"
 #endif

@@ -79,27 +79,16 @@ int solve3Q3Rows(const double* coefficients, int n, double* solutions, int* coun
 
 int solveP3PRows(const double* objectTriples, const double* rayTriples, int n, double* poses, int* counts)
 {
+    P3PBatchKernelArgs args;
+    args.objectTriples = objectTriples;
+    args.rayTriples = rayTriples;
+    args.count = n;
+    args.poses = poses;
+    args.counts = counts;
+    runP3PBatch(args);
     int total = 0;
     for (int r = 0; r < n; r++)
-    {
-        Vec3d X[3], L[3];
-        for (int i = 0; i < 3; i++)
-        {
-            X[i] = Vec3d(objectTriples + 9 * r + 3 * i);
-            L[i] = Vec3d(rayTriples + 9 * r + 3 * i);
-        }
-        Matx33d R[4];
-        Vec3d t[4];
-        const int k = e3q3::solveP3P(X, L, R, t);
-        double* out = poses + 48 * r;
-        std::fill(out, out + 48, 0.0);
-        for (int s = 0; s < k; s++)
-        {
-            std::copy(R[s].val, R[s].val + 9, out + 12 * s);
-            std::copy(t[s].val, t[s].val + 3, out + 12 * s + 9);
-        }
-        total += counts[r] = k;
-    }
+        total += counts[r];
     return total;
 }
 

@@ -11,7 +11,8 @@ namespace cv { namespace poly4 { namespace detail {
 int solve3Q3Rows(const double* coefficients, int n, double* solutions, int* counts);
 
 /** n triples (objectTriples, rayTriples: 9 doubles a row); poses[48 r ..]: up to 4 x (R row-major, t),
-zeros past counts[r]. Exactly e3q3::solveP3P's poses, row for row. Returns the total. */
+zeros past counts[r]. e3q3::solveP3P's poses, row for row (to rounding: the kernel of the current path,
+batch/p3p_kernel.hpp). Returns the total. */
 int solveP3PRows(const double* objectTriples, const double* rayTriples, int n, double* poses, int* counts);
 
 /** n P4Pf problems (objectQuads: 12 doubles a row, imageQuads: 8, pixels relative to the principal

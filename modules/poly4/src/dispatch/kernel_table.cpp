@@ -16,19 +16,19 @@ namespace {
 
 // Every build compiled in, one row per path. A path missing here is not compiled for this target.
 const InstructionSetKernels kTable[] = {
-    {P4P_BATCH_SCALAR, p4pBatchKernelScalar, nullptr, refineTinyBaseline, msacKernelScalar, e3q3EliminationScalar},
+    {P4P_BATCH_SCALAR, p4pBatchKernelScalar, nullptr, refineTinyBaseline, msacKernelScalar, e3q3EliminationScalar, p3pBatchKernelScalar},
 #ifdef POLY4_HAVE_SIMD128
     {P4P_BATCH_SIMD128, p4pBatchKernelSimd128, hornBatchKernelSimd128, refineTinyBaseline, msacKernelSimd128,
-     e3q3EliminationSimd128},
+     e3q3EliminationSimd128, p3pBatchKernelSimd128},
 #endif
 #ifdef POLY4_HAVE_AVX2
-    {P4P_BATCH_AVX2, p4pBatchKernelAvx2, hornBatchKernelAvx2, refineTinyAvx2, msacKernelAvx2, e3q3EliminationAvx2},
+    {P4P_BATCH_AVX2, p4pBatchKernelAvx2, hornBatchKernelAvx2, refineTinyAvx2, msacKernelAvx2, e3q3EliminationAvx2, p3pBatchKernelAvx2},
 #endif
 #ifdef POLY4_HAVE_AVX512
     {P4P_BATCH_AVX512, p4pBatchKernelAvx512, hornBatchKernelAvx512, refineTinyAvx2, msacKernelAvx512,
-     e3q3EliminationAvx512},
+     e3q3EliminationAvx512, p3pBatchKernelAvx512},
     {P4P_BATCH_AVX512_256, p4pBatchKernelAvx512x256, hornBatchKernelAvx512x256, refineTinyAvx2, msacKernelAvx512x256,
-     e3q3EliminationAvx512x256},
+     e3q3EliminationAvx512x256, p3pBatchKernelAvx512x256},
 #endif
 };
 
@@ -155,6 +155,14 @@ void runHornBatch(const HornBatchKernelArgs& args)
 void runE3Q3Elimination(const E3Q3EliminationArgs& args)
 {
     kernelsFor(args.count).e3q3(args);
+}
+
+void runP3PBatch(const P3PBatchKernelArgs& args)
+{
+    kernelsFor(args.count).p3p(args);
+    for (int row = 0; row < args.count; row++)
+        if (args.counts[row] < 0)
+            p3pBatchScalarRow(args, row);
 }
 
 }  // namespace detail

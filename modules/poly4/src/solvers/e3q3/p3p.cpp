@@ -2,7 +2,7 @@
 #include "opencv2/poly4/e3q3.hpp"
 #include "geometry/absolute_orientation.hpp"
 #include "solvers/e3q3/p3p.hpp"
-#include "solvers/e3q3/x_polynomial.hpp"
+#include "solvers/e3q3/p3p_formulas.hpp"
 #include "solvers/polynomial_roots.hpp"
 #include "solvers/sturm_roots.hpp"
 
@@ -11,12 +11,6 @@ namespace cv { namespace poly4 { namespace e3q3 {
 namespace detail {
 
 namespace {
-
-const double kAccepted = 1e-9;     // the relative residual of a returned solution
-const int kNewtonSteps = 6;
-const double kNearlyReal = 1e-8;    // a discriminant this short of zero (relative) is a double root
-const double kCandidate = 1e-3;     // the third equation's residual (relative) of a candidate worth polishing
-const double kSmallLead = 1e-6;     // a quartic leading coefficient below this (relative) goes to Sturm
 
 // the pair (b, c) opposite the hidden depth a, and the problem in that order
 struct Triangle
@@ -88,31 +82,14 @@ void quadricsOf(const Triangle& t, double x0, double c[30])
     }
 }
 
-/** det M(x) of case VIII for the form (106) has only even powers (107): a quartic Q in w = x^2. With
-y = cos_ab x + r1, z = cos_ac x + r2 from the first two equations (r1^2 = R1(w), r2^2 = R2(w)), the
-third reads A + B r1 + C r2 + D r1 r2 = 0 with A, B^2, C^2, BC polynomials in w and D = -2 cos_bc.
-Squaring it twice to eliminate r1 and r2: E^2 = 4 R1 R2 G^2, where E = A^2 + D^2 R1 R2 - B^2 R1 - C^2 R2
-and G = BC - AD. No division: it holds for any cos_bc, 0 included.
-
-Everything is written in u = w / w0 - 1, w0 near the roots: they cluster near the squared distance
-of the object, and in w itself the coefficients would cancel to the last digits there (a root near
-the one that squaring mirrors, where R1 or R2 is near 0, would then turn complex). Writes Q(u)'s
-coefficients, the highest power first (for realQuarticRoots). */
+// p3pDepthQuartic's coefficients (solvers/e3q3/p3p_quartic.hpp) for the triangle, the highest power
+// first (for realQuarticRoots)
 void depthQuartic(const Triangle& t, double w0, double q[5])
 {
-    typedef XPoly<double, 1> Lin;
-    const double a = t.cosAB, b = t.cosAC, c = t.cosBC;
-    const double a1 = 2 * (a * a + b * b - a * b * c - 1);
-    const Lin w = {{w0, w0}};
-    const Lin A = {{t.dAB + t.dAC - t.dBC + a1 * w0, a1 * w0}};
-    const Lin R1 = {{t.dAB + (a * a - 1) * w0, (a * a - 1) * w0}}, R2 = {{t.dAC + (b * b - 1) * w0, (b * b - 1) * w0}};
-    const double p = a - c * b, r = b - c * a;
-    const XPoly<double, 2> R12 = R1 * R2;
-    const XPoly<double, 2> E = A * A + (4 * c * c) * R12 - (4 * p * p) * (w * R1) - (4 * r * r) * (w * R2);
-    const Lin G = (4 * p * r) * w + (2 * c) * A;
-    const XPoly<double, 4> Q = E * E - 4.0 * (R12 * (G * G));
+    double ascending[5];
+    p3pDepthQuartic(t.cosAB, t.cosAC, t.cosBC, t.dAB, t.dAC, t.dBC, w0, ascending);
     for (int k = 0; k <= 4; k++)
-        q[k] = Q.c[4 - k];
+        q[k] = ascending[4 - k];
 }
 
 // the three equations at l, each relative to its squared distance
@@ -133,7 +110,7 @@ double newton(const Triangle& t, double l[3])
 {
     Vec3d f = equations(t, l);
     double now = largest(f);
-    for (int it = 0; it < kNewtonSteps && now > 1e-15; it++)
+    for (int it = 0; it < kP3PNewtonSteps && now > 1e-15; it++)
     {
         const double x = l[0], y = l[1], z = l[2];
         // J's rows: d/d(x, y) of the first equation, d/d(x, z) of the second, d/d(y, z) of the third
@@ -172,15 +149,10 @@ int depthsByCompleteSolver(const Triangle& t, double out[4][3])
     for (int i = 0; i < k && count < 4; i++)
     {
         double l[3] = {x0 + s[3 * i], x0 + s[3 * i + 1], x0 + s[3 * i + 2]};
-        if (newton(t, l) <= kAccepted && l[0] > 0 && l[1] > 0 && l[2] > 0)
+        if (newton(t, l) <= kP3PAccepted && l[0] > 0 && l[1] > 0 && l[2] > 0)
             std::copy(l, l + 3, out[count++]);
     }
     return count;
-}
-
-bool sameDepths(const double a[3], const double b[3])
-{
-    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 1e-9 * (b[0] + b[1] + b[2]);
 }
 
 // the two depths l of a point whose distance to the point at depth x on the other ray is sqrt(d):
@@ -188,7 +160,7 @@ bool sameDepths(const double a[3], const double b[3])
 int otherDepths(double x, double cosine, double d, double l[2])
 {
     double disc = d - x * x * (1 - cosine * cosine);
-    if (disc < 0 && disc > -kNearlyReal * d)
+    if (disc < 0 && disc > -kP3PNearlyReal * d)
         disc = 0;
     if (!(disc >= 0))
         return 0;
@@ -213,13 +185,13 @@ void solutionsFrom(const Triangle& t, double x, double depths[4][3], int& count)
         {
             double l[3] = {x, ys[i], zs[j]};
             const double e = l[1] * l[1] + l[2] * l[2] - 2 * t.cosBC * l[1] * l[2] - t.dBC;
-            if (!(std::abs(e) <= kCandidate * t.dBC))
+            if (!(std::abs(e) <= kP3PCandidate * t.dBC))
                 continue;
-            if (!(newton(t, l) <= kAccepted) || !(l[0] > 0 && l[1] > 0 && l[2] > 0))
+            if (!(newton(t, l) <= kP3PAccepted) || !(l[0] > 0 && l[1] > 0 && l[2] > 0))
                 continue;
             bool known = false;
             for (int k = 0; k < count && !known; k++)
-                known = sameDepths(depths[k], l);
+                known = p3pSameDepths(depths[k], l);
             if (!known && count < 4)
                 std::copy(l, l + 3, depths[count++]);
         }
@@ -243,7 +215,7 @@ bool depthsHiding(const Triangle& t, double depths[4][3], int& count)
         return false;
     double roots[4];
     int n = 0;
-    if (std::abs(q[0]) > kSmallLead * size)
+    if (std::abs(q[0]) > kP3PSmallLead * size)
         n = poly4::detail::realQuarticRoots(q, roots);
     else
     {

@@ -1,0 +1,560 @@
+// P3P on E3Q3 for many triples in universal intrinsics: e3q3::solveP3P's steps (solvers/e3q3/p3p.cpp)
+// with its tolerances (solvers/e3q3/p3p_formulas.hpp), lane by lane. Three passes over a chunk of rows:
+// 1. triples in the lanes: unit rays, the hidden depth, the quartic (p3pDepthQuartic itself), Ferrari's
+//    roots (the resolvent cubic's root by the scalar largestCubicRoot, lane by lane: it needs cbrt and
+//    acos), their Newton polish and order, and for each root the candidate depths y, z kept where the
+//    third equation nearly holds;
+// 2. candidates in the lanes: Newton's steps on the three equations, and each one's pose by the triad;
+// 3. row by row in order: the poses of the accepted, distinct solutions (at most 4).
+// Included by batch/kernels_<isa>.cpp after batch/p4p_kernel.simd.hpp (V, vset, kLanes, LaneMask);
+// that file defines POLY4_P3P_KERNEL_NAME. See batch/p3p_kernel.hpp.
+#include "batch/lanes.simd.hpp"
+#include "batch/p3p_kernel.hpp"
+#include "geometry/absolute_orientation.hpp"
+#include "solvers/e3q3/p3p_formulas.hpp"
+#include "solvers/polynomial_roots.hpp"
+
+#include <algorithm>
+
+namespace cv { namespace poly4 { namespace detail { namespace p3p_lanes { namespace {
+
+using e3q3::detail::kP3PAccepted;
+using e3q3::detail::kP3PCandidate;
+using e3q3::detail::kP3PNearlyReal;
+using e3q3::detail::kP3PNewtonSteps;
+using e3q3::detail::kP3PSmallLead;
+using e3q3::detail::p3pSameDepths;
+
+constexpr int kChunk = 16;                 // rows per pass
+constexpr int kMaxCandidates = 16;         // per row: 4 roots x 2 y x 2 z
+const double kQuarticNearlyReal = 1e-10;  // realQuarticRoots' default
+const int kQuarticPolishSteps = 3;         // realQuarticRoots' Newton steps
+
+inline V vabs(const V& x) { return v_abs(x); }
+inline LaneMask finite(const V& x) { return lanes_lt(vabs(x), vset(HUGE_VAL)); }
+inline V dot3(const V a[3], const V b[3]) { return v_fma(a[0], b[0], v_fma(a[1], b[1], v_mul(a[2], b[2]))); }
+
+// one row's problem with depth a hidden, as solvers/e3q3/p3p.cpp's Triangle, with its unit rays and
+// the object's half of the triad (geometry/absolute_orientation.hpp's TriadFrame)
+struct RowTriangle
+{
+    double cosAB, cosAC, cosBC, dAB, dAC, dBC;
+    int hidden;          // a; b = a + 1, c = a + 2 (mod 3)
+    double f[3][3];      // the unit rays, in the caller's order
+    double frameT[9];    // the object's frame, transposed (row-major)
+    double centroid[3];
+    int first;           // the vertex where the object's longest edge starts
+    bool frameValid;
+};
+
+// a candidate (x, y, z) of a row, in its triangle's order
+struct Candidate
+{
+    int row;
+    double l[3];
+    double residual;  // after the Newton steps
+    double pose[12];  // the triad's pose at the polished depths (R row-major, t)
+    bool posed;       // ... finite
+};
+
+// the real roots of y^2 + s y + u where they exist (realQuarticRoots' quadraticRoots), as two lanes
+void quadraticLanes(const V& s, const V& u, V& r0, V& r1, LaneMask& real)
+{
+    const V zero = vx_setzero_f64();
+    V disc = v_sub(v_mul(s, s), v_mul(vset(4.0), u));
+    const LaneMask nearly = v_and(lanes_lt(disc, zero),
+                                  lanes_ge(disc, v_mul(vset(-kQuarticNearlyReal), v_fma(s, s, v_mul(vset(4.0), vabs(u))))));
+    disc = v_select(nearly, zero, disc);
+    real = lanes_ge(disc, zero);
+    const V root = v_sqrt(v_max(disc, zero));
+    const V q = v_mul(vset(-0.5), v_add(s, v_select(lanes_ge(s, zero), root, v_sub(zero, root))));
+    const LaneMask nonzero = lanes_ne(q, zero);
+    r0 = v_select(nonzero, q, zero);
+    r1 = v_select(nonzero, v_div(u, v_select(nonzero, q, vset(1.0))), zero);
+}
+
+V quartic(const V c[5], const V& x)
+{
+    return v_fma(v_fma(v_fma(v_fma(c[0], x, c[1]), x, c[2]), x, c[3]), x, c[4]);
+}
+
+// realQuarticRoots' Newton steps: each only while it lowers |f|
+V polishRoot(const V c[5], V x)
+{
+    LaneMask active = lanes_all();
+    const V four = vset(4.0), three = vset(3.0), two = vset(2.0);
+    for (int k = 0; k < kQuarticPolishSteps; k++)
+    {
+        const V f = quartic(c, x);
+        const V df = v_fma(v_fma(v_fma(v_mul(four, c[0]), x, v_mul(three, c[1])), x, v_mul(two, c[2])), x, c[3]);
+        const V next = v_sub(x, v_div(f, df));
+        const LaneMask ok = v_and(v_and(active, lanes_gt(vabs(df), vx_setzero_f64())),
+                                  v_and(finite(next), lanes_lt(vabs(quartic(c, next)), vabs(f))));
+        x = v_select(ok, next, x);
+        active = ok;
+        if (!v_check_any(active))
+            break;
+    }
+    return x;
+}
+
+// geometry/absolute_orientation.cpp's triangleFrame: e1 the unit edge a, e3 the unit normal of (a, b),
+// e2 = e3 x e1, written as F^T row-major (e1, e2, e3); ok where (a, b) spans a plane
+void triadFrameLanes(const V a[3], const V b[3], V frameT[9], LaneMask& ok)
+{
+    const V n[3] = {v_sub(v_mul(a[1], b[2]), v_mul(a[2], b[1])), v_sub(v_mul(a[2], b[0]), v_mul(a[0], b[2])),
+                    v_sub(v_mul(a[0], b[1]), v_mul(a[1], b[0]))};
+    const V la = v_sqrt(dot3(a, a)), ln = v_sqrt(dot3(n, n)), lb = v_sqrt(dot3(b, b));
+    ok = v_and(lanes_gt(ln, v_mul(v_mul(vset(1e-12), la), lb)), finite(ln));
+    const V ia = v_div(vset(1.0), la), in = v_div(vset(1.0), ln);
+    const V e1[3] = {v_mul(a[0], ia), v_mul(a[1], ia), v_mul(a[2], ia)};
+    const V e3[3] = {v_mul(n[0], in), v_mul(n[1], in), v_mul(n[2], in)};
+    const V e2[3] = {v_sub(v_mul(e3[1], e1[2]), v_mul(e3[2], e1[1])), v_sub(v_mul(e3[2], e1[0]), v_mul(e3[0], e1[2])),
+                     v_sub(v_mul(e3[0], e1[1]), v_mul(e3[1], e1[0]))};
+    for (int k = 0; k < 3; k++)
+    {
+        frameT[k] = e1[k];
+        frameT[3 + k] = e2[k];
+        frameT[6 + k] = e3[k];
+    }
+}
+
+// at or above t^(1/3), for t >= 0: the high word of t divided by 3 plus fdlibm cbrt's bias (within a
+// few percent), then one Newton step on y^3 = t, which never lands below the root
+V cubeRootAbove(const V& t)
+{
+    alignas(64) int high[2 * kLanes], bias[2 * kLanes];
+    for (int k = 0; k < 2 * kLanes; k++)
+    {
+        high[k] = k % 2 ? -1 : 0;  // (little-endian: a double's high word is its odd int32)
+        bias[k] = k % 2 ? 715094163 : 0;
+    }
+    const v_int32 third = v_round(v_mul(v_cvt_f32(v_reinterpret_as_s32(t)), vx_setall_f32(1.0f / 3)));
+    const V y = v_max(v_reinterpret_as_f64(v_add(v_and(third, vx_load_aligned(high)), vx_load_aligned(bias))), vset(1e-300));
+    return v_mul(v_add(v_add(y, y), v_div(t, v_mul(y, y))), vset(1.0 / 3));
+}
+
+// The largest real root of x^3 + A x^2 + B x + C with C <= 0 (Ferrari's resolvent; largestCubicRoot's
+// result, which the scalar solver takes): Newton's steps from Fujiwara's bound above every root, where
+// the cubic is convex and increasing, so that they descend to it monotonically. `ok` where they
+// converged within the steps allowed (a double root converges slowly).
+V largestCubicRootLanes(const V& A, const V& B, const V& C, LaneMask& ok)
+{
+    const V zero = vx_setzero_f64(), two = vset(2.0), three = vset(3.0);
+    V x = v_mul(two, v_max(v_max(vabs(A), v_sqrt(vabs(B))), cubeRootAbove(v_mul(vabs(C), vset(0.5)))));
+    x = v_max(x, vset(1e-300));
+    LaneMask active = lanes_all();
+    ok = lanes_ne(zero, zero);
+    const V tolerance = vset(1e-15);
+    for (int it = 0; it < 80 && v_check_any(active); it++)
+    {
+        const V f = v_fma(v_fma(v_add(x, A), x, B), x, C);
+        const V df = v_fma(v_fma(three, x, v_add(A, A)), x, B);
+        const V next = v_sub(x, v_div(f, df));
+        const V step = v_sub(x, next);
+        // at the root to rounding: f <= 0, a step that does not descend, or one below 1e-15 x
+        const LaneMask small = lanes_le(step, v_mul(tolerance, x));
+        ok = v_or(ok, v_and(active, v_or(lanes_le(f, zero), small)));
+        const LaneMask descends = v_and(active, v_and(lanes_gt(f, zero), lanes_gt(step, zero)));
+        x = v_select(descends, next, x);
+        active = v_and(descends, lanes_gt(step, v_mul(tolerance, x)));
+    }
+    return v_max(x, zero);
+}
+
+inline void compareExchange(V& a, V& b)
+{
+    const V lo = v_min(a, b);
+    b = v_max(a, b);
+    a = lo;
+}
+
+}}}}}  // namespace cv::poly4::detail::p3p_lanes::(anonymous)
+
+namespace cv { namespace poly4 { namespace detail {
+
+namespace {
+
+using namespace p3p_lanes;
+
+// Pass 1 on one block of triples (rows begin .. begin + lanes): the candidates of each row, in the
+// scalar solver's order, appended to `out`; rows outside the common case get counts = -1.
+void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTriangle* triangles,
+                     Candidate* out, int& count)
+{
+    alignas(64) double buf[18][kLanes];
+    for (int l = 0; l < kLanes; l++)
+    {
+        const int row = begin + std::min(l, lanes - 1);
+        for (int k = 0; k < 9; k++)
+        {
+            buf[k][l] = args.objectTriples[9 * row + k];
+            buf[9 + k][l] = args.rayTriples[9 * row + k];
+        }
+    }
+    V X[3][3], f[3][3];
+    const V zero = vx_setzero_f64(), one = vset(1.0);
+    LaneMask common = lanes_all();
+    for (int i = 0; i < 3; i++)
+    {
+        V L[3];
+        for (int k = 0; k < 3; k++)
+        {
+            X[i][k] = vx_load_aligned(buf[3 * i + k]);
+            L[k] = vx_load_aligned(buf[9 + 3 * i + k]);
+        }
+        const V n = v_sqrt(dot3(L, L));
+        common = v_and(common, v_and(lanes_gt(n, zero), finite(n)));
+        const V inv = v_div(one, n);
+        for (int k = 0; k < 3; k++)
+            f[i][k] = v_mul(L[k], inv);
+    }
+    V d[3];  // d[i]: the side opposite point i
+    for (int i = 0; i < 3; i++)
+    {
+        const V e[3] = {v_sub(X[(i + 1) % 3][0], X[(i + 2) % 3][0]), v_sub(X[(i + 1) % 3][1], X[(i + 2) % 3][1]),
+                        v_sub(X[(i + 1) % 3][2], X[(i + 2) % 3][2])};
+        d[i] = dot3(e, e);
+        common = v_and(common, v_and(lanes_gt(d[i], zero), finite(d[i])));
+    }
+    const V c01 = dot3(f[0], f[1]), c02 = dot3(f[0], f[2]), c12 = dot3(f[1], f[2]);
+    // the hidden depth a: the largest opposite |cosine| (the lowest index among equals, as the
+    // insertion sort of solvers/e3q3/p3p.cpp's hiddenOrder)
+    const V o0 = vabs(c12), o1 = vabs(c02), o2 = vabs(c01);
+    const LaneMask h0 = v_and(lanes_ge(o0, o1), lanes_ge(o0, o2));
+    const LaneMask h1 = lanes_ge(o1, o2);
+    auto pick = [&](const V& v0, const V& v1, const V& v2) { return v_select(h0, v0, v_select(h1, v1, v2)); };
+    // a = 0: (ab, ac, bc) = (01, 02, 12); a = 1: (12, 01, 02); a = 2: (02, 12, 01)
+    const V cosAB = pick(c01, c12, c02), cosAC = pick(c02, c01, c12), cosBC = pick(c12, c02, c01);
+    const V dAB = pick(d[2], d[0], d[1]), dAC = pick(d[1], d[2], d[0]), dBC = pick(d[0], d[1], d[2]);
+    const V tiny = vset(1e-300);
+    const V wMax = v_min(v_div(dAB, v_max(v_sub(one, v_mul(cosAB, cosAB)), tiny)),
+                         v_div(dAC, v_max(v_sub(one, v_mul(cosAC, cosAC)), tiny)));
+    const V w0 = v_min(wMax, v_div(dAB, v_max(v_mul(vset(2.0), v_sub(one, cosAB)), tiny)));
+    const V wLimit = v_mul(wMax, vset(1 + 1e-9));
+    Lanes q[5];
+    e3q3::detail::p3pDepthQuartic(Lanes(cosAB), Lanes(cosAC), Lanes(cosBC), Lanes(dAB), Lanes(dAC), Lanes(dBC), Lanes(w0), q);
+    const V size = v_max(v_max(v_max(vabs(q[0].v), vabs(q[1].v)), v_max(vabs(q[2].v), vabs(q[3].v))), vabs(q[4].v));
+    common = v_and(common, v_and(lanes_gt(size, zero), finite(size)));
+    common = v_and(common, lanes_gt(vabs(q[4].v), v_mul(vset(kP3PSmallLead), size)));
+    // Ferrari (realQuarticRoots): the depressed quartic y^4 + p y^2 + qq y + r, x = y - b/4
+    const V c[5] = {q[4].v, q[3].v, q[2].v, q[1].v, q[0].v};  // the highest power first
+    const V inv0 = v_div(one, c[0]);
+    const V b = v_mul(c[1], inv0), cc = v_mul(c[2], inv0), dd = v_mul(c[3], inv0), e = v_mul(c[4], inv0);
+    const V b2 = v_mul(b, b);
+    const V p = v_sub(cc, v_mul(vset(3.0 / 8), b2));
+    const V qq = v_add(v_sub(dd, v_mul(v_mul(b, cc), vset(0.5))), v_mul(v_mul(b2, b), vset(1.0 / 8)));
+    const V r = v_sub(v_add(v_sub(e, v_mul(v_mul(b, dd), vset(0.25))), v_mul(v_mul(b2, cc), vset(1.0 / 16))),
+                      v_mul(v_mul(b2, b2), vset(3.0 / 256)));
+    LaneMask converged;
+    const V m = largestCubicRootLanes(p, v_sub(v_mul(v_mul(p, p), vset(0.25)), r), v_mul(v_mul(qq, qq), vset(-1.0 / 8)), converged);
+    common = v_and(common, converged);
+    common = v_and(common, lanes_gt(m, v_mul(vset(1e-14), v_add(v_add(vabs(p), v_sqrt(vabs(r))), tiny))));
+    const V s = v_sqrt(v_add(m, m)), h = v_div(qq, v_add(s, s));
+    const V half = v_fma(p, vset(0.5), m);
+    V y[4];
+    LaneMask real01, real23;
+    quadraticLanes(v_sub(zero, s), v_add(half, h), y[0], y[1], real01);
+    quadraticLanes(s, v_sub(half, h), y[2], y[3], real23);
+    const V shift = v_mul(b, vset(0.25)), inf = vset(HUGE_VAL);
+    V roots[4];
+    for (int k = 0; k < 4; k++)
+        roots[k] = v_select(k < 2 ? real01 : real23, polishRoot(c, v_sub(y[k], shift)), inf);
+    compareExchange(roots[0], roots[1]);
+    compareExchange(roots[2], roots[3]);
+    compareExchange(roots[0], roots[2]);
+    compareExchange(roots[1], roots[3]);
+    compareExchange(roots[1], roots[2]);
+    // each root's depth x of a, and the depths y of b and z of c through it (otherDepths)
+    alignas(64) double xs[4][kLanes], ys[4][2][kLanes], zs[4][2][kLanes], pass[4][4][kLanes];
+    const V nearly = vset(-kP3PNearlyReal);
+    for (int k = 0; k < 4; k++)
+    {
+        const V w = v_mul(w0, v_add(one, roots[k]));
+        const LaneMask inWindow = v_and(lanes_gt(w, zero), lanes_le(w, wLimit));
+        const V x = v_sqrt(v_select(inWindow, w, zero));
+        const V x2 = v_mul(x, x);
+        V dy = v_sub(dAB, v_mul(x2, v_sub(one, v_mul(cosAB, cosAB))));
+        V dz = v_sub(dAC, v_mul(x2, v_sub(one, v_mul(cosAC, cosAC))));
+        dy = v_select(v_and(lanes_lt(dy, zero), lanes_gt(dy, v_mul(nearly, dAB))), zero, dy);
+        dz = v_select(v_and(lanes_lt(dz, zero), lanes_gt(dz, v_mul(nearly, dAC))), zero, dz);
+        const LaneMask realY = lanes_ge(dy, zero), realZ = lanes_ge(dz, zero);
+        const V ry = v_sqrt(v_max(dy, zero)), rz = v_sqrt(v_max(dz, zero));
+        const V yc = v_mul(cosAB, x), zc = v_mul(cosAC, x);
+        const V yv[2] = {v_add(yc, ry), v_sub(yc, ry)}, zv[2] = {v_add(zc, rz), v_sub(zc, rz)};
+        const LaneMask secondY = lanes_gt(dy, zero), secondZ = lanes_gt(dz, zero);
+        const LaneMask base = v_and(v_and(inWindow, lanes_gt(x, zero)), v_and(realY, realZ));
+        v_store_aligned(xs[k], x);
+        for (int i = 0; i < 2; i++)
+        {
+            v_store_aligned(ys[k][i], yv[i]);
+            v_store_aligned(zs[k][i], zv[i]);
+            for (int j = 0; j < 2; j++)
+            {
+                LaneMask ok = base;
+                if (i == 1)
+                    ok = v_and(ok, secondY);
+                if (j == 1)
+                    ok = v_and(ok, secondZ);
+                const V third = v_sub(v_fma(yv[i], yv[i], v_mul(zv[j], zv[j])), v_fma(v_mul(vset(2.0), cosBC), v_mul(yv[i], zv[j]), dBC));
+                ok = v_and(ok, lanes_le(vabs(third), v_mul(vset(kP3PCandidate), dBC)));
+                v_store_aligned(pass[k][2 * i + j], v_select(ok, one, zero));
+            }
+        }
+    }
+    // the object's triad frame (triadFrameOf): the longest edge first
+    V edge2[3];
+    for (int i = 0; i < 3; i++)
+        edge2[i] = d[(i + 2) % 3];  // |P[i+1] - P[i]|^2 is the side opposite i + 2
+    const LaneMask e0 = v_and(lanes_ge(edge2[0], edge2[1]), lanes_ge(edge2[0], edge2[2]));
+    const LaneMask e1 = lanes_ge(edge2[1], edge2[2]);
+    auto pickEdge = [&](const V& v0, const V& v1, const V& v2) { return v_select(e0, v0, v_select(e1, v1, v2)); };
+    V frame[9], centroid[3];
+    LaneMask frameOk;
+    {
+        V a[3], bb[3];
+        for (int k = 0; k < 3; k++)
+        {
+            const V Pk = pickEdge(X[0][k], X[1][k], X[2][k]), Pj = pickEdge(X[1][k], X[2][k], X[0][k]),
+                    Pl = pickEdge(X[2][k], X[0][k], X[1][k]);
+            a[k] = v_sub(Pj, Pk);
+            bb[k] = v_sub(Pl, Pk);
+            centroid[k] = v_mul(v_add(v_add(X[0][k], X[1][k]), X[2][k]), vset(1.0 / 3));
+        }
+        triadFrameLanes(a, bb, frame, frameOk);
+    }
+    alignas(64) double fr[13][kLanes], rays[9][kLanes];
+    for (int k = 0; k < 9; k++)
+    {
+        // (frame holds F's columns e1, e2, e3 row by row: F^T row-major is e1, e2, e3)
+        v_store_aligned(fr[k], frame[k]);
+        v_store_aligned(rays[k], f[k / 3][k % 3]);
+    }
+    for (int k = 0; k < 3; k++)
+        v_store_aligned(fr[9 + k], centroid[k]);
+    v_store_aligned(fr[12], v_select(frameOk, one, zero));
+    alignas(64) double firstLane[kLanes];
+    v_store_aligned(firstLane, pickEdge(zero, one, vset(2.0)));
+    alignas(64) double t[7][kLanes];
+    v_store_aligned(t[0], cosAB);
+    v_store_aligned(t[1], cosAC);
+    v_store_aligned(t[2], cosBC);
+    v_store_aligned(t[3], dAB);
+    v_store_aligned(t[4], dAC);
+    v_store_aligned(t[5], dBC);
+    v_store_aligned(t[6], pick(zero, one, vset(2.0)));
+    const unsigned bits = laneBits(common);
+    for (int l = 0; l < lanes; l++)
+    {
+        const int row = begin + l;
+        if (!((bits >> l) & 1))
+        {
+            args.counts[row] = -1;
+            continue;
+        }
+        args.counts[row] = 0;
+        RowTriangle& rt = triangles[row % kChunk];
+        rt.cosAB = t[0][l];
+        rt.cosAC = t[1][l];
+        rt.cosBC = t[2][l];
+        rt.dAB = t[3][l];
+        rt.dAC = t[4][l];
+        rt.dBC = t[5][l];
+        rt.hidden = static_cast<int>(t[6][l]);
+        rt.first = static_cast<int>(firstLane[l]);
+        rt.frameValid = fr[12][l] != 0;
+        for (int k = 0; k < 9; k++)
+        {
+            rt.f[k / 3][k % 3] = rays[k][l];
+            rt.frameT[k] = fr[k][l];
+        }
+        for (int k = 0; k < 3; k++)
+            rt.centroid[k] = fr[9 + k][l];
+        for (int k = 0; k < 4; k++)
+            for (int ij = 0; ij < 4; ij++)
+                if (pass[k][ij][l] != 0)
+                    out[count++] = {row, {xs[k][l], ys[k][ij / 2][l], zs[k][ij % 2][l]}, HUGE_VAL};
+    }
+}
+
+// the three equations at l, each relative to its squared distance
+void equationLanes(const V cs[3], const V inv[3], const V d[3], const V l[3], V f[3])
+{
+    const V two = vset(2.0);
+    const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    for (int e = 0; e < 3; e++)
+    {
+        const V& a = l[pairs[e][0]];
+        const V& b = l[pairs[e][1]];
+        f[e] = v_mul(v_sub(v_fma(a, a, v_mul(b, b)), v_fma(v_mul(two, cs[e]), v_mul(a, b), d[e])), inv[e]);
+    }
+}
+
+V largestLanes(const V f[3]) { return v_max(vabs(f[0]), v_max(vabs(f[1]), vabs(f[2]))); }
+
+// Pass 2 on kLanes candidates: Newton's steps on the three equations (solvers/e3q3/p3p.cpp's newton),
+// then the pose at the polished depths by the triad (absoluteOrientationTriad), for each candidate
+// (pass 3 keeps the accepted, distinct ones)
+void polishAndPose(const RowTriangle* triangles, Candidate* cands, int first, int lanes)
+{
+    alignas(64) double buf[35][kLanes];
+    for (int l = 0; l < kLanes; l++)
+    {
+        const Candidate& c = cands[first + std::min(l, lanes - 1)];
+        const RowTriangle& t = triangles[c.row % kChunk];
+        const double values[9] = {t.cosAB, t.cosAC, t.cosBC, t.dAB, t.dAC, t.dBC, c.l[0], c.l[1], c.l[2]};
+        for (int k = 0; k < 9; k++)
+            buf[k][l] = values[k];
+        // the triad's vertices k, j, m (k where the object's longest edge starts): their unit rays, and
+        // the shift from a vertex's position in that order to its depth's in the triangle's order
+        for (int p = 0; p < 3; p++)
+            for (int q = 0; q < 3; q++)
+                buf[9 + 3 * p + q][l] = t.f[(t.first + p) % 3][q];
+        for (int q = 0; q < 9; q++)
+            buf[18 + q][l] = t.frameT[q];
+        for (int q = 0; q < 3; q++)
+            buf[27 + q][l] = t.centroid[q];
+        buf[30][l] = t.frameValid ? 1.0 : 0.0;
+        buf[31][l] = static_cast<double>((t.first - t.hidden + 3) % 3);
+    }
+    const V one = vset(1.0), two = vset(2.0), zero = vx_setzero_f64();
+    const V cs[3] = {vx_load_aligned(buf[0]), vx_load_aligned(buf[1]), vx_load_aligned(buf[2])};
+    const V d[3] = {vx_load_aligned(buf[3]), vx_load_aligned(buf[4]), vx_load_aligned(buf[5])};
+    const V inv[3] = {v_div(one, d[0]), v_div(one, d[1]), v_div(one, d[2])};
+    V l[3] = {vx_load_aligned(buf[6]), vx_load_aligned(buf[7]), vx_load_aligned(buf[8])};
+    V f[3];
+    equationLanes(cs, inv, d, l, f);
+    V now = largestLanes(f);
+    LaneMask active = lanes_gt(now, vset(1e-15));
+    for (int it = 0; it < kP3PNewtonSteps && v_check_any(active); it++)
+    {
+        // J's rows: d/d(x, y) of the first equation, d/d(x, z) of the second, d/d(y, z) of the third
+        const V j00 = v_mul(two, v_mul(v_sub(l[0], v_mul(cs[0], l[1])), inv[0]));
+        const V j01 = v_mul(two, v_mul(v_sub(l[1], v_mul(cs[0], l[0])), inv[0]));
+        const V j10 = v_mul(two, v_mul(v_sub(l[0], v_mul(cs[1], l[2])), inv[1]));
+        const V j12 = v_mul(two, v_mul(v_sub(l[2], v_mul(cs[1], l[0])), inv[1]));
+        const V j21 = v_mul(two, v_mul(v_sub(l[1], v_mul(cs[2], l[2])), inv[2]));
+        const V j22 = v_mul(two, v_mul(v_sub(l[2], v_mul(cs[2], l[1])), inv[2]));
+        const V det = v_sub(zero, v_fma(v_mul(j00, j12), j21, v_mul(v_mul(j01, j10), j22)));
+        const V invDet = v_div(one, det);
+        // J step = f by Cramer's rule
+        const V s0 = v_mul(v_sub(v_sub(v_mul(v_mul(j01, j12), f[2]), v_mul(v_mul(j12, j21), f[0])), v_mul(v_mul(j01, j22), f[1])), invDet);
+        const V s1 = v_mul(v_sub(v_sub(v_mul(v_mul(j00, j22), f[1]), v_mul(v_mul(j00, j12), f[2])), v_mul(v_mul(j10, j22), f[0])), invDet);
+        const V s2 = v_mul(v_sub(v_sub(v_mul(v_mul(j10, j21), f[0]), v_mul(v_mul(j00, j21), f[1])), v_mul(v_mul(j01, j10), f[2])), invDet);
+        const V next[3] = {v_sub(l[0], s0), v_sub(l[1], s1), v_sub(l[2], s2)};
+        V fn[3];
+        equationLanes(cs, inv, d, next, fn);
+        const V after = largestLanes(fn);
+        const LaneMask ok = v_and(v_and(active, lanes_gt(vabs(det), zero)), lanes_lt(after, now));
+        for (int k = 0; k < 3; k++)
+        {
+            l[k] = v_select(ok, next[k], l[k]);
+            f[k] = v_select(ok, fn[k], f[k]);
+        }
+        now = v_select(ok, after, now);
+        active = v_and(ok, lanes_gt(now, vset(1e-15)));
+    }
+    // the camera points of the vertices k, j, m along their unit rays
+    const V shift = vx_load_aligned(buf[31]);
+    const LaneMask s0 = lanes_eq(shift, zero), s1 = lanes_eq(shift, one);
+    V Xv[3][3];
+    for (int p = 0; p < 3; p++)
+    {
+        const V depth = v_select(s0, l[p], v_select(s1, l[(p + 1) % 3], l[(p + 2) % 3]));
+        for (int q = 0; q < 3; q++)
+            Xv[p][q] = v_mul(vx_load_aligned(buf[9 + 3 * p + q]), depth);
+    }
+    V FT[9], pc[3];
+    for (int q = 0; q < 9; q++)
+        FT[q] = vx_load_aligned(buf[18 + q]);
+    for (int q = 0; q < 3; q++)
+        pc[q] = vx_load_aligned(buf[27 + q]);
+    const V a[3] = {v_sub(Xv[1][0], Xv[0][0]), v_sub(Xv[1][1], Xv[0][1]), v_sub(Xv[1][2], Xv[0][2])};
+    const V b[3] = {v_sub(Xv[2][0], Xv[0][0]), v_sub(Xv[2][1], Xv[0][1]), v_sub(Xv[2][2], Xv[0][2])};
+    V Fx[9];  // the camera triangle's e1, e2, e3
+    LaneMask posed;
+    triadFrameLanes(a, b, Fx, posed);
+    posed = v_and(posed, lanes_gt(vx_load_aligned(buf[30]), zero));
+    V R[9], t[3];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            R[3 * r + c] = v_fma(Fx[r], FT[c], v_fma(Fx[3 + r], FT[3 + c], v_mul(Fx[6 + r], FT[6 + c])));
+    for (int r = 0; r < 3; r++)
+    {
+        const V xc = v_mul(v_add(v_add(Xv[0][r], Xv[1][r]), Xv[2][r]), vset(1.0 / 3));
+        t[r] = v_sub(xc, v_fma(R[3 * r], pc[0], v_fma(R[3 * r + 1], pc[1], v_mul(R[3 * r + 2], pc[2]))));
+        posed = v_and(posed, finite(t[r]));
+    }
+    alignas(64) double out[17][kLanes];
+    for (int q = 0; q < 3; q++)
+        v_store_aligned(out[q], l[q]);
+    v_store_aligned(out[3], now);
+    for (int q = 0; q < 9; q++)
+        v_store_aligned(out[4 + q], R[q]);
+    for (int q = 0; q < 3; q++)
+        v_store_aligned(out[13 + q], t[q]);
+    v_store_aligned(out[16], v_select(posed, one, zero));
+    for (int k = 0; k < lanes; k++)
+    {
+        Candidate& c = cands[first + k];
+        for (int q = 0; q < 3; q++)
+            c.l[q] = out[q][k];
+        c.residual = out[3][k];
+        for (int q = 0; q < 12; q++)
+            c.pose[q] = out[4 + q][k];
+        c.posed = out[16][k] != 0;
+    }
+}
+
+// Pass 3 for one row: the poses of its accepted, distinct candidates [first, last), at most 4, in
+// order (solvers/e3q3/p3p.cpp's solutionsFrom and solveP3P)
+void rowPoses(const P3PBatchKernelArgs& args, const Candidate* cands, int first, int last, int row)
+{
+    double* out = args.poses + kP3PPoseValues * row;
+    std::fill(out, out + kP3PPoseValues, 0.0);
+    int kept[4], n = 0, count = 0;
+    for (int k = first; k < last && n < 4; k++)
+    {
+        const double* l = cands[k].l;
+        if (!(cands[k].residual <= kP3PAccepted) || !(l[0] > 0 && l[1] > 0 && l[2] > 0))
+            continue;
+        bool known = false;
+        for (int s = 0; s < n && !known; s++)
+            known = p3pSameDepths(cands[kept[s]].l, l);
+        if (known)
+            continue;
+        kept[n++] = k;
+        if (cands[k].posed)
+            std::copy(cands[k].pose, cands[k].pose + 12, out + 12 * count++);
+    }
+    args.counts[row] = count;
+}
+
+}  // namespace
+
+void POLY4_P3P_KERNEL_NAME(const P3PBatchKernelArgs& args)
+{
+    RowTriangle triangles[kChunk];
+    Candidate cands[kChunk * kMaxCandidates];
+    for (int chunk = 0; chunk < args.count; chunk += kChunk)
+    {
+        const int rows = std::min(kChunk, args.count - chunk);
+        int count = 0;
+        for (int b = 0; b < rows; b += kLanes)
+            blockCandidates(args, chunk + b, std::min(kLanes, rows - b), triangles, cands, count);
+        for (int k = 0; k < count; k += kLanes)
+            polishAndPose(triangles, cands, k, std::min(kLanes, count - k));
+        for (int row = chunk, k = 0; row < chunk + rows; row++)
+        {
+            const int first = k;
+            while (k < count && cands[k].row == row)
+                k++;
+            if (args.counts[row] >= 0)
+                rowPoses(args, cands, first, k, row);
+        }
+    }
+}
+
+}}}  // namespace cv::poly4::detail
+
+#undef POLY4_P3P_KERNEL_NAME
