@@ -34,17 +34,22 @@ inline V vabs(const V& x) { return v_abs(x); }
 inline LaneMask finite(const V& x) { return lanes_lt(vabs(x), vset(HUGE_VAL)); }
 inline V dot3(const V a[3], const V b[3]) { return v_fma(a[0], b[0], v_fma(a[1], b[1], v_mul(a[2], b[2]))); }
 
-// one row's problem with depth a hidden, as solvers/e3q3/p3p.cpp's Triangle, with its unit rays and
-// the object's half of the triad (geometry/absolute_orientation.hpp's TriadFrame)
-struct RowTriangle
+// the rows of a chunk, field by field (a block's lanes side by side, written by vector stores): each
+// row's problem with depth a hidden (solvers/e3q3/p3p.cpp's Triangle), and what its triads need
+enum RowField
 {
-    double cosAB, cosAC, cosBC, dAB, dAC, dBC;
-    int hidden;          // a; b = a + 1, c = a + 2 (mod 3)
-    double f[3][3];      // the unit rays, in the caller's order
-    double frameT[9];    // the object's frame, transposed (row-major)
-    double centroid[3];
-    int first;           // the vertex where the object's longest edge starts
-    bool frameValid;
+    kCosAB, kCosAC, kCosBC, kDAB, kDAC, kDBC,
+    kShift,                   // (first - a) mod 3: the triad's vertex order against the triangle's
+    kRays = kShift + 1,       // the unit rays of the triad's vertices k, j, m (k where the object's longest edge starts)
+    kFrameT = kRays + 9,      // the object's frame, transposed (geometry/absolute_orientation.hpp's TriadFrame)
+    kCentroid = kFrameT + 9,
+    kFrameValid = kCentroid + 3,
+    kRowFields
+};
+
+struct ChunkRows
+{
+    alignas(64) double v[kRowFields][kChunk];
 };
 
 // a candidate (x, y, z) of a row, in its triangle's order
@@ -104,8 +109,10 @@ void triadFrameLanes(const V a[3], const V b[3], V frameT[9], LaneMask& ok)
 {
     const V n[3] = {v_sub(v_mul(a[1], b[2]), v_mul(a[2], b[1])), v_sub(v_mul(a[2], b[0]), v_mul(a[0], b[2])),
                     v_sub(v_mul(a[0], b[1]), v_mul(a[1], b[0]))};
-    const V la = v_sqrt(dot3(a, a)), ln = v_sqrt(dot3(n, n)), lb = v_sqrt(dot3(b, b));
-    ok = v_and(lanes_gt(ln, v_mul(v_mul(vset(1e-12), la), lb)), finite(ln));
+    const V aa = dot3(a, a), nn = dot3(n, n);
+    const V la = v_sqrt(aa), ln = v_sqrt(nn);
+    // (|n| > 1e-12 |a| |b|, squared: one square root fewer)
+    ok = v_and(lanes_gt(nn, v_mul(v_mul(vset(1e-24), aa), dot3(b, b))), finite(ln));
     const V ia = v_div(vset(1.0), la), in = v_div(vset(1.0), ln);
     const V e1[3] = {v_mul(a[0], ia), v_mul(a[1], ia), v_mul(a[2], ia)};
     const V e3[3] = {v_mul(n[0], in), v_mul(n[1], in), v_mul(n[2], in)};
@@ -119,7 +126,7 @@ void triadFrameLanes(const V a[3], const V b[3], V frameT[9], LaneMask& ok)
     }
 }
 
-// at or above t^(1/3), for t >= 0: the high word of t divided by 3 plus fdlibm cbrt's bias (within a
+// at or above t^(1/3), for t >= 0 (finite): the high word of t divided by 3 plus fdlibm cbrt's bias (within a
 // few percent), then one Newton step on y^3 = t, which never lands below the root
 V cubeRootAbove(const V& t)
 {
@@ -134,30 +141,39 @@ V cubeRootAbove(const V& t)
     return v_mul(v_add(v_add(y, y), v_div(t, v_mul(y, y))), vset(1.0 / 3));
 }
 
-// The largest real root of x^3 + A x^2 + B x + C with C <= 0 (Ferrari's resolvent; largestCubicRoot's
-// result, which the scalar solver takes): Newton's steps from Fujiwara's bound above every root, where
-// the cubic is convex and increasing, so that they descend to it monotonically. `ok` where they
-// converged within the steps allowed (a double root converges slowly).
+// The largest real root of x^3 + A x^2 + B x + C (Ferrari's resolvent; largestCubicRoot's result, which
+// the scalar solver takes), by Newton's steps from one side of it where they move monotonically. With
+// x_c the larger critical point (the inflection where there is none) and f(x_c) <= 0, the root lies
+// above x_c, where f(x) >= f(x_c) + (x - x_c)^3: it is at most x_c + cbrt(-f(x_c)), and from there the
+// steps descend. Otherwise it lies below the smaller critical point x_m (or the inflection), at least
+// x_m - cbrt(f(x_m)), and the steps ascend. `ok` where they settled within the steps allowed.
 V largestCubicRootLanes(const V& A, const V& B, const V& C, LaneMask& ok)
 {
-    const V zero = vx_setzero_f64(), two = vset(2.0), three = vset(3.0);
-    V x = v_mul(two, v_max(v_max(vabs(A), v_sqrt(vabs(B))), cubeRootAbove(v_mul(vabs(C), vset(0.5)))));
-    x = v_max(x, vset(1e-300));
+    const V zero = vx_setzero_f64(), one = vset(1.0), three = vset(3.0);
+    auto cubic = [&](const V& x) { return v_fma(v_fma(v_add(x, A), x, B), x, C); };
+    const V sq = v_sqrt(v_max(v_sub(v_mul(A, A), v_mul(three, B)), zero));
+    const V third = vset(1.0 / 3);
+    const V xc = v_mul(v_sub(sq, A), third), xm = v_mul(v_sub(zero, v_add(A, sq)), third);
+    const V fc = cubic(xc);
+    const LaneMask above = lanes_le(fc, zero);
+    const V fm = cubic(xm);
+    V x = v_select(above, v_add(xc, cubeRootAbove(v_sub(zero, fc))), v_sub(xm, cubeRootAbove(v_max(fm, zero))));
+    const V sigma = v_select(above, one, vset(-1.0));
     LaneMask active = lanes_all();
     ok = lanes_ne(zero, zero);
     const V tolerance = vset(1e-15);
-    for (int it = 0; it < 80 && v_check_any(active); it++)
+    for (int it = 0; it < 60 && v_check_any(active); it++)
     {
-        const V f = v_fma(v_fma(v_add(x, A), x, B), x, C);
+        const V f = cubic(x);
         const V df = v_fma(v_fma(three, x, v_add(A, A)), x, B);
         const V next = v_sub(x, v_div(f, df));
-        const V step = v_sub(x, next);
-        // at the root to rounding: f <= 0, a step that does not descend, or one below 1e-15 x
-        const LaneMask small = lanes_le(step, v_mul(tolerance, x));
-        ok = v_or(ok, v_and(active, v_or(lanes_le(f, zero), small)));
-        const LaneMask descends = v_and(active, v_and(lanes_gt(f, zero), lanes_gt(step, zero)));
-        x = v_select(descends, next, x);
-        active = v_and(descends, lanes_gt(step, v_mul(tolerance, x)));
+        const V g = v_mul(sigma, f), advance = v_mul(sigma, v_sub(x, next));
+        // at the root to rounding: f of the other sign, or a step that does not advance beyond 1e-15 x
+        const LaneMask small = lanes_le(advance, v_mul(tolerance, vabs(x)));
+        ok = v_or(ok, v_and(active, v_or(lanes_le(g, zero), small)));
+        const LaneMask moves = v_and(active, v_and(lanes_gt(g, zero), lanes_gt(advance, zero)));
+        x = v_select(moves, next, x);
+        active = v_and(moves, lanes_gt(advance, v_mul(tolerance, vabs(x))));
     }
     return v_max(x, zero);
 }
@@ -179,8 +195,7 @@ using namespace p3p_lanes;
 
 // Pass 1 on one block of triples (rows begin .. begin + lanes): the candidates of each row, in the
 // scalar solver's order, appended to `out`; rows outside the common case get counts = -1.
-void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTriangle* triangles,
-                     Candidate* out, int& count)
+void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, ChunkRows& rows, Candidate* out, int& count)
 {
     alignas(64) double buf[18][kLanes];
     for (int l = 0; l < kLanes; l++)
@@ -266,7 +281,8 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTr
     compareExchange(roots[1], roots[3]);
     compareExchange(roots[1], roots[2]);
     // each root's depth x of a, and the depths y of b and z of c through it (otherDepths)
-    alignas(64) double xs[4][kLanes], ys[4][2][kLanes], zs[4][2][kLanes], pass[4][4][kLanes];
+    alignas(64) double xs[4][kLanes], ys[4][2][kLanes], zs[4][2][kLanes];
+    unsigned pass[4][4];  // lane bits of the candidates kept
     const V nearly = vset(-kP3PNearlyReal);
     for (int k = 0; k < 4; k++)
     {
@@ -298,7 +314,7 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTr
                     ok = v_and(ok, secondZ);
                 const V third = v_sub(v_fma(yv[i], yv[i], v_mul(zv[j], zv[j])), v_fma(v_mul(vset(2.0), cosBC), v_mul(yv[i], zv[j]), dBC));
                 ok = v_and(ok, lanes_le(vabs(third), v_mul(vset(kP3PCandidate), dBC)));
-                v_store_aligned(pass[k][2 * i + j], v_select(ok, one, zero));
+                pass[k][2 * i + j] = laneBits(ok);
             }
         }
     }
@@ -323,26 +339,24 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTr
         }
         triadFrameLanes(a, bb, frame, frameOk);
     }
-    alignas(64) double fr[13][kLanes], rays[9][kLanes];
+    const int at = begin % kChunk;
+    auto store = [&](int field, const V& value) { v_store_aligned(&rows.v[field][at], value); };
+    store(kCosAB, cosAB);
+    store(kCosAC, cosAC);
+    store(kCosBC, cosBC);
+    store(kDAB, dAB);
+    store(kDAC, dAC);
+    store(kDBC, dBC);
+    const V order = v_sub(pickEdge(zero, one, vset(2.0)), pick(zero, one, vset(2.0)));
+    store(kShift, v_select(lanes_lt(order, zero), v_add(order, vset(3.0)), order));
+    for (int p = 0; p < 3; p++)
+        for (int k = 0; k < 3; k++)
+            store(kRays + 3 * p + k, pickEdge(f[p][k], f[(p + 1) % 3][k], f[(p + 2) % 3][k]));
     for (int k = 0; k < 9; k++)
-    {
-        // (frame holds F's columns e1, e2, e3 row by row: F^T row-major is e1, e2, e3)
-        v_store_aligned(fr[k], frame[k]);
-        v_store_aligned(rays[k], f[k / 3][k % 3]);
-    }
+        store(kFrameT + k, frame[k]);  // (F^T row-major: e1, e2, e3)
     for (int k = 0; k < 3; k++)
-        v_store_aligned(fr[9 + k], centroid[k]);
-    v_store_aligned(fr[12], v_select(frameOk, one, zero));
-    alignas(64) double firstLane[kLanes];
-    v_store_aligned(firstLane, pickEdge(zero, one, vset(2.0)));
-    alignas(64) double t[7][kLanes];
-    v_store_aligned(t[0], cosAB);
-    v_store_aligned(t[1], cosAC);
-    v_store_aligned(t[2], cosBC);
-    v_store_aligned(t[3], dAB);
-    v_store_aligned(t[4], dAC);
-    v_store_aligned(t[5], dBC);
-    v_store_aligned(t[6], pick(zero, one, vset(2.0)));
+        store(kCentroid + k, centroid[k]);
+    store(kFrameValid, v_select(frameOk, one, zero));
     const unsigned bits = laneBits(common);
     for (int l = 0; l < lanes; l++)
     {
@@ -353,27 +367,16 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, RowTr
             continue;
         }
         args.counts[row] = 0;
-        RowTriangle& rt = triangles[row % kChunk];
-        rt.cosAB = t[0][l];
-        rt.cosAC = t[1][l];
-        rt.cosBC = t[2][l];
-        rt.dAB = t[3][l];
-        rt.dAC = t[4][l];
-        rt.dBC = t[5][l];
-        rt.hidden = static_cast<int>(t[6][l]);
-        rt.first = static_cast<int>(firstLane[l]);
-        rt.frameValid = fr[12][l] != 0;
-        for (int k = 0; k < 9; k++)
-        {
-            rt.f[k / 3][k % 3] = rays[k][l];
-            rt.frameT[k] = fr[k][l];
-        }
-        for (int k = 0; k < 3; k++)
-            rt.centroid[k] = fr[9 + k][l];
         for (int k = 0; k < 4; k++)
             for (int ij = 0; ij < 4; ij++)
-                if (pass[k][ij][l] != 0)
-                    out[count++] = {row, {xs[k][l], ys[k][ij / 2][l], zs[k][ij % 2][l]}, HUGE_VAL};
+                if ((pass[k][ij] >> l) & 1)
+                {
+                    Candidate& c = out[count++];  // (field by field: an initializer list would zero the pose)
+                    c.row = row;
+                    c.l[0] = xs[k][l];
+                    c.l[1] = ys[k][ij / 2][l];
+                    c.l[2] = zs[k][ij % 2][l];
+                }
     }
 }
 
@@ -395,33 +398,24 @@ V largestLanes(const V f[3]) { return v_max(vabs(f[0]), v_max(vabs(f[1]), vabs(f
 // Pass 2 on kLanes candidates: Newton's steps on the three equations (solvers/e3q3/p3p.cpp's newton),
 // then the pose at the polished depths by the triad (absoluteOrientationTriad), for each candidate
 // (pass 3 keeps the accepted, distinct ones)
-void polishAndPose(const RowTriangle* triangles, Candidate* cands, int first, int lanes)
+void polishAndPose(const ChunkRows& rows, Candidate* cands, int first, int lanes)
 {
-    alignas(64) double buf[35][kLanes];
+    alignas(64) int at[2 * kLanes] = {};
+    alignas(64) double depths[3][kLanes];
     for (int l = 0; l < kLanes; l++)
     {
         const Candidate& c = cands[first + std::min(l, lanes - 1)];
-        const RowTriangle& t = triangles[c.row % kChunk];
-        const double values[9] = {t.cosAB, t.cosAC, t.cosBC, t.dAB, t.dAC, t.dBC, c.l[0], c.l[1], c.l[2]};
-        for (int k = 0; k < 9; k++)
-            buf[k][l] = values[k];
-        // the triad's vertices k, j, m (k where the object's longest edge starts): their unit rays, and
-        // the shift from a vertex's position in that order to its depth's in the triangle's order
-        for (int p = 0; p < 3; p++)
-            for (int q = 0; q < 3; q++)
-                buf[9 + 3 * p + q][l] = t.f[(t.first + p) % 3][q];
-        for (int q = 0; q < 9; q++)
-            buf[18 + q][l] = t.frameT[q];
-        for (int q = 0; q < 3; q++)
-            buf[27 + q][l] = t.centroid[q];
-        buf[30][l] = t.frameValid ? 1.0 : 0.0;
-        buf[31][l] = static_cast<double>((t.first - t.hidden + 3) % 3);
+        at[l] = c.row % kChunk;
+        for (int k = 0; k < 3; k++)
+            depths[k][l] = c.l[k];
     }
+    const v_int32 index = vx_load_aligned(at);
+    auto field = [&](int k) { return v_lut(rows.v[k], index); };
     const V one = vset(1.0), two = vset(2.0), zero = vx_setzero_f64();
-    const V cs[3] = {vx_load_aligned(buf[0]), vx_load_aligned(buf[1]), vx_load_aligned(buf[2])};
-    const V d[3] = {vx_load_aligned(buf[3]), vx_load_aligned(buf[4]), vx_load_aligned(buf[5])};
+    const V cs[3] = {field(kCosAB), field(kCosAC), field(kCosBC)};
+    const V d[3] = {field(kDAB), field(kDAC), field(kDBC)};
     const V inv[3] = {v_div(one, d[0]), v_div(one, d[1]), v_div(one, d[2])};
-    V l[3] = {vx_load_aligned(buf[6]), vx_load_aligned(buf[7]), vx_load_aligned(buf[8])};
+    V l[3] = {vx_load_aligned(depths[0]), vx_load_aligned(depths[1]), vx_load_aligned(depths[2])};
     V f[3];
     equationLanes(cs, inv, d, l, f);
     V now = largestLanes(f);
@@ -455,26 +449,26 @@ void polishAndPose(const RowTriangle* triangles, Candidate* cands, int first, in
         active = v_and(ok, lanes_gt(now, vset(1e-15)));
     }
     // the camera points of the vertices k, j, m along their unit rays
-    const V shift = vx_load_aligned(buf[31]);
+    const V shift = field(kShift);
     const LaneMask s0 = lanes_eq(shift, zero), s1 = lanes_eq(shift, one);
     V Xv[3][3];
     for (int p = 0; p < 3; p++)
     {
         const V depth = v_select(s0, l[p], v_select(s1, l[(p + 1) % 3], l[(p + 2) % 3]));
         for (int q = 0; q < 3; q++)
-            Xv[p][q] = v_mul(vx_load_aligned(buf[9 + 3 * p + q]), depth);
+            Xv[p][q] = v_mul(field(kRays + 3 * p + q), depth);
     }
     V FT[9], pc[3];
     for (int q = 0; q < 9; q++)
-        FT[q] = vx_load_aligned(buf[18 + q]);
+        FT[q] = field(kFrameT + q);
     for (int q = 0; q < 3; q++)
-        pc[q] = vx_load_aligned(buf[27 + q]);
+        pc[q] = field(kCentroid + q);
     const V a[3] = {v_sub(Xv[1][0], Xv[0][0]), v_sub(Xv[1][1], Xv[0][1]), v_sub(Xv[1][2], Xv[0][2])};
     const V b[3] = {v_sub(Xv[2][0], Xv[0][0]), v_sub(Xv[2][1], Xv[0][1]), v_sub(Xv[2][2], Xv[0][2])};
     V Fx[9];  // the camera triangle's e1, e2, e3
     LaneMask posed;
     triadFrameLanes(a, b, Fx, posed);
-    posed = v_and(posed, lanes_gt(vx_load_aligned(buf[30]), zero));
+    posed = v_and(posed, lanes_gt(field(kFrameValid), zero));
     V R[9], t[3];
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++)
@@ -510,9 +504,8 @@ void polishAndPose(const RowTriangle* triangles, Candidate* cands, int first, in
 // order (solvers/e3q3/p3p.cpp's solutionsFrom and solveP3P)
 void rowPoses(const P3PBatchKernelArgs& args, const Candidate* cands, int first, int last, int row)
 {
-    double* out = args.poses + kP3PPoseValues * row;
-    std::fill(out, out + kP3PPoseValues, 0.0);
     int kept[4], n = 0, count = 0;
+    const double* posed[4] = {nullptr, nullptr, nullptr, nullptr};
     for (int k = first; k < last && n < 4; k++)
     {
         const double* l = cands[k].l;
@@ -525,26 +518,32 @@ void rowPoses(const P3PBatchKernelArgs& args, const Candidate* cands, int first,
             continue;
         kept[n++] = k;
         if (cands[k].posed)
-            std::copy(cands[k].pose, cands[k].pose + 12, out + 12 * count++);
+            posed[count++] = cands[k].pose;
     }
     args.counts[row] = count;
+    // every slot written, zeros past the count, in 12-value pieces of fixed size (a fill of the rest
+    // compiled to a string store, slow to start)
+    double* out = args.poses + kP3PPoseValues * row;
+    static const double zeros[12] = {};
+    for (int s = 0; s < 4; s++)
+        std::copy(posed[s] ? posed[s] : zeros, (posed[s] ? posed[s] : zeros) + 12, out + 12 * s);
 }
 
 }  // namespace
 
 void POLY4_P3P_KERNEL_NAME(const P3PBatchKernelArgs& args)
 {
-    RowTriangle triangles[kChunk];
+    ChunkRows rows;
     Candidate cands[kChunk * kMaxCandidates];
     for (int chunk = 0; chunk < args.count; chunk += kChunk)
     {
-        const int rows = std::min(kChunk, args.count - chunk);
+        const int n = std::min(kChunk, args.count - chunk);
         int count = 0;
-        for (int b = 0; b < rows; b += kLanes)
-            blockCandidates(args, chunk + b, std::min(kLanes, rows - b), triangles, cands, count);
+        for (int b = 0; b < n; b += kLanes)
+            blockCandidates(args, chunk + b, std::min(kLanes, n - b), rows, cands, count);
         for (int k = 0; k < count; k += kLanes)
-            polishAndPose(triangles, cands, k, std::min(kLanes, count - k));
-        for (int row = chunk, k = 0; row < chunk + rows; row++)
+            polishAndPose(rows, cands, k, std::min(kLanes, count - k));
+        for (int row = chunk, k = 0; row < chunk + n; row++)
         {
             const int first = k;
             while (k < count && cands[k].row == row)
