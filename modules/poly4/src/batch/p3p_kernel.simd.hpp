@@ -197,16 +197,12 @@ using namespace p3p_lanes;
 // scalar solver's order, appended to `out`; rows outside the common case get counts = -1.
 void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, ChunkRows& rows, Candidate* out, int& count)
 {
-    alignas(64) double buf[18][kLanes];
+    alignas(64) int offsets[2 * kLanes] = {};
     for (int l = 0; l < kLanes; l++)
-    {
-        const int row = begin + std::min(l, lanes - 1);
-        for (int k = 0; k < 9; k++)
-        {
-            buf[k][l] = args.objectTriples[9 * row + k];
-            buf[9 + k][l] = args.rayTriples[9 * row + k];
-        }
-    }
+        offsets[l] = 9 * std::min(l, lanes - 1);  // (a short block repeats its last row)
+    const v_int32 index = vx_load_aligned(offsets);
+    const double* objects = args.objectTriples + 9 * begin;
+    const double* rayValues = args.rayTriples + 9 * begin;
     V X[3][3], f[3][3];
     const V zero = vx_setzero_f64(), one = vset(1.0);
     LaneMask common = lanes_all();
@@ -215,8 +211,8 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, Chunk
         V L[3];
         for (int k = 0; k < 3; k++)
         {
-            X[i][k] = vx_load_aligned(buf[3 * i + k]);
-            L[k] = vx_load_aligned(buf[9 + 3 * i + k]);
+            X[i][k] = v_lut(objects + 3 * i + k, index);
+            L[k] = v_lut(rayValues + 3 * i + k, index);
         }
         const V n = v_sqrt(dot3(L, L));
         common = v_and(common, v_and(lanes_gt(n, zero), finite(n)));
