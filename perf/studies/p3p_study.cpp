@@ -1,7 +1,8 @@
 // P3P on noise-free random scenes: how often each solver returns the true pose among its solutions,
 // and the log10 histogram of the error of its best solution, side by side on the same scenes: E3Q3's
-// P3P (poly4::e3q3::solveP3P), OpenCV's P3P and AP3P (cv::solveP3P, K = I), and, built with
-// -DPOLY4_POSELIB_SOURCE_DIR, PoseLib's p3p (Ding et al. 2023) and p3p_lambdatwist.
+// P3P (poly4::e3q3::solveP3P, and solveP3PBatch: the current path's kernel), OpenCV's P3P and AP3P
+// (cv::solveP3P, K = I), and, built with -DPOLY4_POSELIB_SOURCE_DIR, PoseLib's p3p (Ding et al. 2023)
+// and p3p_lambdatwist.
 //
 // The scenes are those of the tests: three points in [-1, 1]^3 at a random pose 4-8 units away. The
 // error of a pose is max(max |R - R_true|, |t - t_true| / |t_true|); "found" means below 1e-6.
@@ -49,6 +50,23 @@ std::vector<std::pair<Matx33d, Vec3d>> e3q3(const Scene& s)
     std::vector<std::pair<Matx33d, Vec3d>> out;
     for (int i = 0; i < k; i++)
         out.push_back({R[i], t[i]});
+    return out;
+}
+
+// the batch kernel of the current instruction-set path (poly4::solveP3PBatch) on the one triple
+std::vector<std::pair<Matx33d, Vec3d>> e3q3Batch(const Scene& s)
+{
+    Mat X(1, 9, CV_64F), L(1, 9, CV_64F), poses, counts;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+        {
+            X.at<double>(0, 3 * i + k) = s.X[i][k];
+            L.at<double>(0, 3 * i + k) = s.rays[i][k];
+        }
+    poly4::solveP3PBatch(X, L, poses, counts);
+    std::vector<std::pair<Matx33d, Vec3d>> out;
+    for (int i = 0; i < counts.at<int>(0); i++)
+        out.push_back({Matx33d(poses.ptr<double>(0) + 12 * i), Vec3d(poses.ptr<double>(0) + 12 * i + 9)});
     return out;
 }
 
@@ -105,7 +123,7 @@ int main(int argc, char** argv)
 {
     const int scenes = argc > 1 ? std::atoi(argv[1]) : 100000;
     std::vector<std::pair<std::string, Solver>> solvers = {
-        {"E3Q3", e3q3}, {"cv P3P", opencv(SOLVEPNP_P3P)}, {"cv AP3P", opencv(SOLVEPNP_AP3P)}};
+        {"E3Q3", e3q3}, {"E3Q3 batch", e3q3Batch}, {"cv P3P", opencv(SOLVEPNP_P3P)}, {"cv AP3P", opencv(SOLVEPNP_AP3P)}};
 #ifdef POLY4_HAVE_POSELIB
     solvers.push_back({"PoseLib p3p", poselibSolver<poselib::p3p>});
     solvers.push_back({"PoseLib lambdatwist", poselibSolver<poselib::p3p_lambdatwist>});

@@ -193,62 +193,96 @@ namespace {
 
 using namespace p3p_lanes;
 
-// Pass 1 on one block of triples (rows begin .. begin + lanes): the candidates of each row, in the
-// scalar solver's order, appended to `out`; rows outside the common case get counts = -1.
-void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, ChunkRows& rows, Candidate* out, int& count)
+// A block of triples in the lanes: the object points, the unit rays, the squared sides (d[i] opposite
+// point i), and where they are usable (non-zero and finite)
+struct BlockTriples
+{
+    V X[3][3], f[3][3], d[3];
+    LaneMask usable;
+};
+
+BlockTriples loadTriples(const P3PBatchKernelArgs& args, int begin, int lanes)
 {
     alignas(64) int offsets[2 * kLanes] = {};
     for (int l = 0; l < kLanes; l++)
         offsets[l] = 9 * std::min(l, lanes - 1);  // (a short block repeats its last row)
     const v_int32 index = vx_load_aligned(offsets);
     const double* objects = args.objectTriples + 9 * begin;
-    const double* rayValues = args.rayTriples + 9 * begin;
-    V X[3][3], f[3][3];
+    const double* rays = args.rayTriples + 9 * begin;
     const V zero = vx_setzero_f64(), one = vset(1.0);
-    LaneMask common = lanes_all();
+    BlockTriples b;
+    b.usable = lanes_all();
     for (int i = 0; i < 3; i++)
     {
         V L[3];
         for (int k = 0; k < 3; k++)
         {
-            X[i][k] = v_lut(objects + 3 * i + k, index);
-            L[k] = v_lut(rayValues + 3 * i + k, index);
+            b.X[i][k] = v_lut(objects + 3 * i + k, index);
+            L[k] = v_lut(rays + 3 * i + k, index);
         }
         const V n = v_sqrt(dot3(L, L));
-        common = v_and(common, v_and(lanes_gt(n, zero), finite(n)));
+        b.usable = v_and(b.usable, v_and(lanes_gt(n, zero), finite(n)));
         const V inv = v_div(one, n);
         for (int k = 0; k < 3; k++)
-            f[i][k] = v_mul(L[k], inv);
+            b.f[i][k] = v_mul(L[k], inv);
     }
-    V d[3];  // d[i]: the side opposite point i
     for (int i = 0; i < 3; i++)
     {
-        const V e[3] = {v_sub(X[(i + 1) % 3][0], X[(i + 2) % 3][0]), v_sub(X[(i + 1) % 3][1], X[(i + 2) % 3][1]),
-                        v_sub(X[(i + 1) % 3][2], X[(i + 2) % 3][2])};
-        d[i] = dot3(e, e);
-        common = v_and(common, v_and(lanes_gt(d[i], zero), finite(d[i])));
+        V e[3];
+        for (int k = 0; k < 3; k++)
+            e[k] = v_sub(b.X[(i + 1) % 3][k], b.X[(i + 2) % 3][k]);
+        b.d[i] = dot3(e, e);
+        b.usable = v_and(b.usable, v_and(lanes_gt(b.d[i], zero), finite(b.d[i])));
     }
-    const V c01 = dot3(f[0], f[1]), c02 = dot3(f[0], f[2]), c12 = dot3(f[1], f[2]);
-    // the hidden depth a: the largest opposite |cosine| (the lowest index among equals, as the
-    // insertion sort of solvers/e3q3/p3p.cpp's hiddenOrder)
+    return b;
+}
+
+// The problem with depth a hidden (solvers/e3q3/p3p.cpp's Triangle and its window of depths)
+struct BlockTriangle
+{
+    V cosAB, cosAC, cosBC, dAB, dAC, dBC;
+    V hidden;     // a, as 0, 1, 2
+    V w0, wLimit;
+};
+
+// the hidden depth a: the largest opposite |cosine| (the lowest index among equals, as the insertion
+// sort of solvers/e3q3/p3p.cpp's hiddenOrder)
+BlockTriangle hiddenTriangle(const BlockTriples& b)
+{
+    const V c01 = dot3(b.f[0], b.f[1]), c02 = dot3(b.f[0], b.f[2]), c12 = dot3(b.f[1], b.f[2]);
     const V o0 = vabs(c12), o1 = vabs(c02), o2 = vabs(c01);
-    const LaneMask h0 = v_and(lanes_ge(o0, o1), lanes_ge(o0, o2));
-    const LaneMask h1 = lanes_ge(o1, o2);
+    const LaneMask h0 = v_and(lanes_ge(o0, o1), lanes_ge(o0, o2)), h1 = lanes_ge(o1, o2);
     auto pick = [&](const V& v0, const V& v1, const V& v2) { return v_select(h0, v0, v_select(h1, v1, v2)); };
+    BlockTriangle t;
     // a = 0: (ab, ac, bc) = (01, 02, 12); a = 1: (12, 01, 02); a = 2: (02, 12, 01)
-    const V cosAB = pick(c01, c12, c02), cosAC = pick(c02, c01, c12), cosBC = pick(c12, c02, c01);
-    const V dAB = pick(d[2], d[0], d[1]), dAC = pick(d[1], d[2], d[0]), dBC = pick(d[0], d[1], d[2]);
-    const V tiny = vset(1e-300);
-    const V wMax = v_min(v_div(dAB, v_max(v_sub(one, v_mul(cosAB, cosAB)), tiny)),
-                         v_div(dAC, v_max(v_sub(one, v_mul(cosAC, cosAC)), tiny)));
-    const V w0 = v_min(wMax, v_div(dAB, v_max(v_mul(vset(2.0), v_sub(one, cosAB)), tiny)));
-    const V wLimit = v_mul(wMax, vset(1 + 1e-9));
+    t.cosAB = pick(c01, c12, c02);
+    t.cosAC = pick(c02, c01, c12);
+    t.cosBC = pick(c12, c02, c01);
+    t.dAB = pick(b.d[2], b.d[0], b.d[1]);
+    t.dAC = pick(b.d[1], b.d[2], b.d[0]);
+    t.dBC = pick(b.d[0], b.d[1], b.d[2]);
+    t.hidden = pick(vx_setzero_f64(), vset(1.0), vset(2.0));
+    const V one = vset(1.0), tiny = vset(1e-300);
+    const V wMax = v_min(v_div(t.dAB, v_max(v_sub(one, v_mul(t.cosAB, t.cosAB)), tiny)),
+                         v_div(t.dAC, v_max(v_sub(one, v_mul(t.cosAC, t.cosAC)), tiny)));
+    t.w0 = v_min(wMax, v_div(t.dAB, v_max(v_mul(vset(2.0), v_sub(one, t.cosAB)), tiny)));
+    t.wLimit = v_mul(wMax, vset(1 + 1e-9));
+    return t;
+}
+
+// The quartic's real roots in u = w / w0 - 1 (p3pDepthQuartic, then realQuarticRoots' Ferrari and
+// polish), ascending, +inf past the last; `common` loses the lanes the scalar solver must take: a
+// vanishing quartic, a small leading coefficient (Sturm), a resolvent root at zero or unsettled
+void quarticRoots(const BlockTriangle& t, LaneMask& common, V roots[4])
+{
+    const V zero = vx_setzero_f64(), one = vset(1.0), tiny = vset(1e-300);
     Lanes q[5];
-    e3q3::detail::p3pDepthQuartic(Lanes(cosAB), Lanes(cosAC), Lanes(cosBC), Lanes(dAB), Lanes(dAC), Lanes(dBC), Lanes(w0), q);
+    e3q3::detail::p3pDepthQuartic(Lanes(t.cosAB), Lanes(t.cosAC), Lanes(t.cosBC), Lanes(t.dAB), Lanes(t.dAC),
+                                  Lanes(t.dBC), Lanes(t.w0), q);
     const V size = v_max(v_max(v_max(vabs(q[0].v), vabs(q[1].v)), v_max(vabs(q[2].v), vabs(q[3].v))), vabs(q[4].v));
     common = v_and(common, v_and(lanes_gt(size, zero), finite(size)));
     common = v_and(common, lanes_gt(vabs(q[4].v), v_mul(vset(kP3PSmallLead), size)));
-    // Ferrari (realQuarticRoots): the depressed quartic y^4 + p y^2 + qq y + r, x = y - b/4
+    // the depressed quartic y^4 + p y^2 + qq y + r, x = y - b/4
     const V c[5] = {q[4].v, q[3].v, q[2].v, q[1].v, q[0].v};  // the highest power first
     const V inv0 = v_div(one, c[0]);
     const V b = v_mul(c[1], inv0), cc = v_mul(c[2], inv0), dd = v_mul(c[3], inv0), e = v_mul(c[4], inv0);
@@ -261,6 +295,7 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, Chunk
     const V m = largestCubicRootLanes(p, v_sub(v_mul(v_mul(p, p), vset(0.25)), r), v_mul(v_mul(qq, qq), vset(-1.0 / 8)), converged);
     common = v_and(common, converged);
     common = v_and(common, lanes_gt(m, v_mul(vset(1e-14), v_add(v_add(vabs(p), v_sqrt(vabs(r))), tiny))));
+    // y^4 + p y^2 + qq y + r = (y^2 + p/2 + m)^2 - 2m (y - qq / (4m))^2: two quadratics
     const V s = v_sqrt(v_add(m, m)), h = v_div(qq, v_add(s, s));
     const V half = v_fma(p, vset(0.5), m);
     V y[4];
@@ -268,7 +303,6 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, Chunk
     quadraticLanes(v_sub(zero, s), v_add(half, h), y[0], y[1], real01);
     quadraticLanes(s, v_sub(half, h), y[2], y[3], real23);
     const V shift = v_mul(b, vset(0.25)), inf = vset(HUGE_VAL);
-    V roots[4];
     for (int k = 0; k < 4; k++)
         roots[k] = v_select(k < 2 ? real01 : real23, polishRoot(c, v_sub(y[k], shift)), inf);
     compareExchange(roots[0], roots[1]);
@@ -276,102 +310,119 @@ void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, Chunk
     compareExchange(roots[0], roots[2]);
     compareExchange(roots[1], roots[3]);
     compareExchange(roots[1], roots[2]);
-    // each root's depth x of a, and the depths y of b and z of c through it (otherDepths)
-    alignas(64) double xs[4][kLanes], ys[4][2][kLanes], zs[4][2][kLanes];
-    unsigned pass[4][4];  // lane bits of the candidates kept
-    const V nearly = vset(-kP3PNearlyReal);
+}
+
+// Each root's candidates, in the scalar solver's order (solutionsFrom): the depth x of a, the two
+// depths y of b and z of c through it (otherDepths), kept where the third equation nearly holds
+struct BlockCandidates
+{
+    alignas(64) double x[4][kLanes], y[4][2][kLanes], z[4][2][kLanes];
+    unsigned kept[4][4];  // lane bits, per root and (y, z) pair
+};
+
+void rootCandidates(const BlockTriangle& t, const V roots[4], BlockCandidates& out)
+{
+    const V zero = vx_setzero_f64(), one = vset(1.0), nearly = vset(-kP3PNearlyReal);
     for (int k = 0; k < 4; k++)
     {
-        const V w = v_mul(w0, v_add(one, roots[k]));
-        const LaneMask inWindow = v_and(lanes_gt(w, zero), lanes_le(w, wLimit));
+        const V w = v_mul(t.w0, v_add(one, roots[k]));
+        const LaneMask inWindow = v_and(lanes_gt(w, zero), lanes_le(w, t.wLimit));
         const V x = v_sqrt(v_select(inWindow, w, zero));
         const V x2 = v_mul(x, x);
-        V dy = v_sub(dAB, v_mul(x2, v_sub(one, v_mul(cosAB, cosAB))));
-        V dz = v_sub(dAC, v_mul(x2, v_sub(one, v_mul(cosAC, cosAC))));
-        dy = v_select(v_and(lanes_lt(dy, zero), lanes_gt(dy, v_mul(nearly, dAB))), zero, dy);
-        dz = v_select(v_and(lanes_lt(dz, zero), lanes_gt(dz, v_mul(nearly, dAC))), zero, dz);
-        const LaneMask realY = lanes_ge(dy, zero), realZ = lanes_ge(dz, zero);
+        V dy = v_sub(t.dAB, v_mul(x2, v_sub(one, v_mul(t.cosAB, t.cosAB))));
+        V dz = v_sub(t.dAC, v_mul(x2, v_sub(one, v_mul(t.cosAC, t.cosAC))));
+        dy = v_select(v_and(lanes_lt(dy, zero), lanes_gt(dy, v_mul(nearly, t.dAB))), zero, dy);
+        dz = v_select(v_and(lanes_lt(dz, zero), lanes_gt(dz, v_mul(nearly, t.dAC))), zero, dz);
         const V ry = v_sqrt(v_max(dy, zero)), rz = v_sqrt(v_max(dz, zero));
-        const V yc = v_mul(cosAB, x), zc = v_mul(cosAC, x);
+        const V yc = v_mul(t.cosAB, x), zc = v_mul(t.cosAC, x);
         const V yv[2] = {v_add(yc, ry), v_sub(yc, ry)}, zv[2] = {v_add(zc, rz), v_sub(zc, rz)};
-        const LaneMask secondY = lanes_gt(dy, zero), secondZ = lanes_gt(dz, zero);
-        const LaneMask base = v_and(v_and(inWindow, lanes_gt(x, zero)), v_and(realY, realZ));
-        v_store_aligned(xs[k], x);
+        // (a second root only where the discriminant is positive)
+        const LaneMask ys[2] = {lanes_ge(dy, zero), lanes_gt(dy, zero)}, zs[2] = {lanes_ge(dz, zero), lanes_gt(dz, zero)};
+        const LaneMask base = v_and(inWindow, lanes_gt(x, zero));
+        v_store_aligned(out.x[k], x);
         for (int i = 0; i < 2; i++)
         {
-            v_store_aligned(ys[k][i], yv[i]);
-            v_store_aligned(zs[k][i], zv[i]);
+            v_store_aligned(out.y[k][i], yv[i]);
+            v_store_aligned(out.z[k][i], zv[i]);
             for (int j = 0; j < 2; j++)
             {
-                LaneMask ok = base;
-                if (i == 1)
-                    ok = v_and(ok, secondY);
-                if (j == 1)
-                    ok = v_and(ok, secondZ);
-                const V third = v_sub(v_fma(yv[i], yv[i], v_mul(zv[j], zv[j])), v_fma(v_mul(vset(2.0), cosBC), v_mul(yv[i], zv[j]), dBC));
-                ok = v_and(ok, lanes_le(vabs(third), v_mul(vset(kP3PCandidate), dBC)));
-                pass[k][2 * i + j] = laneBits(ok);
+                const V third = v_sub(v_fma(yv[i], yv[i], v_mul(zv[j], zv[j])),
+                                      v_fma(v_mul(vset(2.0), t.cosBC), v_mul(yv[i], zv[j]), t.dBC));
+                const LaneMask ok = v_and(v_and(base, v_and(ys[i], zs[j])), lanes_le(vabs(third), v_mul(vset(kP3PCandidate), t.dBC)));
+                out.kept[k][2 * i + j] = laneBits(ok);
             }
         }
     }
-    // the object's triad frame (triadFrameOf): the longest edge first
+}
+
+// the block's fields in the chunk's rows: the triangle, and the object's half of the triad
+// (triadFrameOf: the frame of the longest edge) with the unit rays in its vertex order
+void storeRowFields(const BlockTriples& b, const BlockTriangle& t, int at, ChunkRows& rows)
+{
+    const V zero = vx_setzero_f64(), one = vset(1.0);
     V edge2[3];
     for (int i = 0; i < 3; i++)
-        edge2[i] = d[(i + 2) % 3];  // |P[i+1] - P[i]|^2 is the side opposite i + 2
+        edge2[i] = b.d[(i + 2) % 3];  // |P[i+1] - P[i]|^2 is the side opposite i + 2
     const LaneMask e0 = v_and(lanes_ge(edge2[0], edge2[1]), lanes_ge(edge2[0], edge2[2]));
     const LaneMask e1 = lanes_ge(edge2[1], edge2[2]);
     auto pickEdge = [&](const V& v0, const V& v1, const V& v2) { return v_select(e0, v0, v_select(e1, v1, v2)); };
-    V frame[9], centroid[3];
+    V frame[9], a[3], c[3], centroid[3];
     LaneMask frameOk;
+    for (int k = 0; k < 3; k++)
     {
-        V a[3], bb[3];
-        for (int k = 0; k < 3; k++)
-        {
-            const V Pk = pickEdge(X[0][k], X[1][k], X[2][k]), Pj = pickEdge(X[1][k], X[2][k], X[0][k]),
-                    Pl = pickEdge(X[2][k], X[0][k], X[1][k]);
-            a[k] = v_sub(Pj, Pk);
-            bb[k] = v_sub(Pl, Pk);
-            centroid[k] = v_mul(v_add(v_add(X[0][k], X[1][k]), X[2][k]), vset(1.0 / 3));
-        }
-        triadFrameLanes(a, bb, frame, frameOk);
+        const V Pk = pickEdge(b.X[0][k], b.X[1][k], b.X[2][k]);
+        a[k] = v_sub(pickEdge(b.X[1][k], b.X[2][k], b.X[0][k]), Pk);
+        c[k] = v_sub(pickEdge(b.X[2][k], b.X[0][k], b.X[1][k]), Pk);
+        centroid[k] = v_mul(v_add(v_add(b.X[0][k], b.X[1][k]), b.X[2][k]), vset(1.0 / 3));
     }
-    const int at = begin % kChunk;
+    triadFrameLanes(a, c, frame, frameOk);
     auto store = [&](int field, const V& value) { v_store_aligned(&rows.v[field][at], value); };
-    store(kCosAB, cosAB);
-    store(kCosAC, cosAC);
-    store(kCosBC, cosBC);
-    store(kDAB, dAB);
-    store(kDAC, dAC);
-    store(kDBC, dBC);
-    const V order = v_sub(pickEdge(zero, one, vset(2.0)), pick(zero, one, vset(2.0)));
+    store(kCosAB, t.cosAB);
+    store(kCosAC, t.cosAC);
+    store(kCosBC, t.cosBC);
+    store(kDAB, t.dAB);
+    store(kDAC, t.dAC);
+    store(kDBC, t.dBC);
+    const V order = v_sub(pickEdge(zero, one, vset(2.0)), t.hidden);
     store(kShift, v_select(lanes_lt(order, zero), v_add(order, vset(3.0)), order));
     for (int p = 0; p < 3; p++)
         for (int k = 0; k < 3; k++)
-            store(kRays + 3 * p + k, pickEdge(f[p][k], f[(p + 1) % 3][k], f[(p + 2) % 3][k]));
+            store(kRays + 3 * p + k, pickEdge(b.f[p][k], b.f[(p + 1) % 3][k], b.f[(p + 2) % 3][k]));
     for (int k = 0; k < 9; k++)
         store(kFrameT + k, frame[k]);  // (F^T row-major: e1, e2, e3)
     for (int k = 0; k < 3; k++)
         store(kCentroid + k, centroid[k]);
     store(kFrameValid, v_select(frameOk, one, zero));
+}
+
+// Pass 1 on one block of triples (rows begin .. begin + lanes): the candidates of each row, in the
+// scalar solver's order, appended to `out`; rows outside the common case get counts = -1.
+void blockCandidates(const P3PBatchKernelArgs& args, int begin, int lanes, ChunkRows& rows, Candidate* out, int& count)
+{
+    const BlockTriples b = loadTriples(args, begin, lanes);
+    const BlockTriangle t = hiddenTriangle(b);
+    LaneMask common = b.usable;
+    V roots[4];
+    quarticRoots(t, common, roots);
+    BlockCandidates found;
+    rootCandidates(t, roots, found);
+    storeRowFields(b, t, begin % kChunk, rows);
     const unsigned bits = laneBits(common);
     for (int l = 0; l < lanes; l++)
     {
         const int row = begin + l;
-        if (!((bits >> l) & 1))
-        {
-            args.counts[row] = -1;
+        args.counts[row] = (bits >> l) & 1 ? 0 : -1;
+        if (args.counts[row] < 0)
             continue;
-        }
-        args.counts[row] = 0;
         for (int k = 0; k < 4; k++)
             for (int ij = 0; ij < 4; ij++)
-                if ((pass[k][ij] >> l) & 1)
+                if ((found.kept[k][ij] >> l) & 1)
                 {
                     Candidate& c = out[count++];  // (field by field: an initializer list would zero the pose)
                     c.row = row;
-                    c.l[0] = xs[k][l];
-                    c.l[1] = ys[k][ij / 2][l];
-                    c.l[2] = zs[k][ij % 2][l];
+                    c.l[0] = found.x[k][l];
+                    c.l[1] = found.y[k][ij / 2][l];
+                    c.l[2] = found.z[k][ij % 2][l];
                 }
     }
 }
@@ -391,27 +442,12 @@ void equationLanes(const V cs[3], const V inv[3], const V d[3], const V l[3], V 
 
 V largestLanes(const V f[3]) { return v_max(vabs(f[0]), v_max(vabs(f[1]), vabs(f[2]))); }
 
-// Pass 2 on kLanes candidates: Newton's steps on the three equations (solvers/e3q3/p3p.cpp's newton),
-// then the pose at the polished depths by the triad (absoluteOrientationTriad), for each candidate
-// (pass 3 keeps the accepted, distinct ones)
-void polishAndPose(const ChunkRows& rows, Candidate* cands, int first, int lanes)
+// Newton's steps on the three equations (solvers/e3q3/p3p.cpp's newton) from l, each while it lowers
+// the largest relative residual; returns that residual
+V newtonLanes(const V cs[3], const V d[3], V l[3])
 {
-    alignas(64) int at[2 * kLanes] = {};
-    alignas(64) double depths[3][kLanes];
-    for (int l = 0; l < kLanes; l++)
-    {
-        const Candidate& c = cands[first + std::min(l, lanes - 1)];
-        at[l] = c.row % kChunk;
-        for (int k = 0; k < 3; k++)
-            depths[k][l] = c.l[k];
-    }
-    const v_int32 index = vx_load_aligned(at);
-    auto field = [&](int k) { return v_lut(rows.v[k], index); };
     const V one = vset(1.0), two = vset(2.0), zero = vx_setzero_f64();
-    const V cs[3] = {field(kCosAB), field(kCosAC), field(kCosBC)};
-    const V d[3] = {field(kDAB), field(kDAC), field(kDBC)};
     const V inv[3] = {v_div(one, d[0]), v_div(one, d[1]), v_div(one, d[2])};
-    V l[3] = {vx_load_aligned(depths[0]), vx_load_aligned(depths[1]), vx_load_aligned(depths[2])};
     V f[3];
     equationLanes(cs, inv, d, l, f);
     V now = largestLanes(f);
@@ -444,7 +480,16 @@ void polishAndPose(const ChunkRows& rows, Candidate* cands, int first, int lanes
         now = v_select(ok, after, now);
         active = v_and(ok, lanes_gt(now, vset(1e-15)));
     }
-    // the camera points of the vertices k, j, m along their unit rays
+    return now;
+}
+
+// absoluteOrientationTriad at the depths l (in the triangle's order) of the candidates' rows, whose
+// fields `field` gathers: R row-major and t; `posed` where they are finite
+template <class Field>
+void triadLanes(const Field& field, const V l[3], V R[9], V t[3], LaneMask& posed)
+{
+    const V zero = vx_setzero_f64(), one = vset(1.0);
+    // the camera points of the triad's vertices k, j, m along their unit rays
     const V shift = field(kShift);
     const LaneMask s0 = lanes_eq(shift, zero), s1 = lanes_eq(shift, one);
     V Xv[3][3];
@@ -454,36 +499,60 @@ void polishAndPose(const ChunkRows& rows, Candidate* cands, int first, int lanes
         for (int q = 0; q < 3; q++)
             Xv[p][q] = v_mul(field(kRays + 3 * p + q), depth);
     }
-    V FT[9], pc[3];
-    for (int q = 0; q < 9; q++)
-        FT[q] = field(kFrameT + q);
+    V a[3], b[3], Fx[9];  // Fx: the camera triangle's e1, e2, e3
     for (int q = 0; q < 3; q++)
-        pc[q] = field(kCentroid + q);
-    const V a[3] = {v_sub(Xv[1][0], Xv[0][0]), v_sub(Xv[1][1], Xv[0][1]), v_sub(Xv[1][2], Xv[0][2])};
-    const V b[3] = {v_sub(Xv[2][0], Xv[0][0]), v_sub(Xv[2][1], Xv[0][1]), v_sub(Xv[2][2], Xv[0][2])};
-    V Fx[9];  // the camera triangle's e1, e2, e3
-    LaneMask posed;
+    {
+        a[q] = v_sub(Xv[1][q], Xv[0][q]);
+        b[q] = v_sub(Xv[2][q], Xv[0][q]);
+    }
     triadFrameLanes(a, b, Fx, posed);
     posed = v_and(posed, lanes_gt(field(kFrameValid), zero));
-    V R[9], t[3];
+    V FT[9];
+    for (int q = 0; q < 9; q++)
+        FT[q] = field(kFrameT + q);
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++)
             R[3 * r + c] = v_fma(Fx[r], FT[c], v_fma(Fx[3 + r], FT[3 + c], v_mul(Fx[6 + r], FT[6 + c])));
+    const V pc[3] = {field(kCentroid), field(kCentroid + 1), field(kCentroid + 2)};
     for (int r = 0; r < 3; r++)
     {
         const V xc = v_mul(v_add(v_add(Xv[0][r], Xv[1][r]), Xv[2][r]), vset(1.0 / 3));
         t[r] = v_sub(xc, v_fma(R[3 * r], pc[0], v_fma(R[3 * r + 1], pc[1], v_mul(R[3 * r + 2], pc[2]))));
         posed = v_and(posed, finite(t[r]));
     }
+}
+
+// Pass 2 on kLanes candidates: Newton's steps, then the pose at the polished depths, for each one
+// (pass 3 keeps the accepted, distinct ones)
+void polishAndPose(const ChunkRows& rows, Candidate* cands, int first, int lanes)
+{
+    alignas(64) int at[2 * kLanes] = {};
+    alignas(64) double depths[3][kLanes];
+    for (int l = 0; l < kLanes; l++)
+    {
+        const Candidate& c = cands[first + std::min(l, lanes - 1)];
+        at[l] = c.row % kChunk;
+        for (int k = 0; k < 3; k++)
+            depths[k][l] = c.l[k];
+    }
+    const v_int32 index = vx_load_aligned(at);
+    auto field = [&](int k) { return v_lut(rows.v[k], index); };
+    const V cs[3] = {field(kCosAB), field(kCosAC), field(kCosBC)};
+    const V d[3] = {field(kDAB), field(kDAC), field(kDBC)};
+    V l[3] = {vx_load_aligned(depths[0]), vx_load_aligned(depths[1]), vx_load_aligned(depths[2])};
+    const V residual = newtonLanes(cs, d, l);
+    V R[9], t[3];
+    LaneMask posed;
+    triadLanes(field, l, R, t, posed);
     alignas(64) double out[17][kLanes];
     for (int q = 0; q < 3; q++)
         v_store_aligned(out[q], l[q]);
-    v_store_aligned(out[3], now);
+    v_store_aligned(out[3], residual);
     for (int q = 0; q < 9; q++)
         v_store_aligned(out[4 + q], R[q]);
     for (int q = 0; q < 3; q++)
         v_store_aligned(out[13 + q], t[q]);
-    v_store_aligned(out[16], v_select(posed, one, zero));
+    v_store_aligned(out[16], v_select(posed, vset(1.0), vx_setzero_f64()));
     for (int k = 0; k < lanes; k++)
     {
         Candidate& c = cands[first + k];
