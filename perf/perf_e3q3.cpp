@@ -129,8 +129,11 @@ void solve3Q3BatchRows(benchmark::State& state)
         benchmark::Counter(static_cast<double>(c.rows), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void solveP3PBatchRows(benchmark::State& state)
+// solveP3PBatch per triple on a batch path (P4P_BATCH_AUTO: the one the CPU picks)
+void solveP3PBatchRows(benchmark::State& state, int path)
 {
+    const int saved = poly4::getRequestedP4PBatchPath();
+    poly4::setP4PBatchPath(path);
     const P3PData& d = sharedP3PData();
     const int n = static_cast<int>(d.X.size());
     Mat X(n, 9, CV_64F), L(n, 9, CV_64F);
@@ -144,6 +147,7 @@ void solveP3PBatchRows(benchmark::State& state)
     Mat poses, counts;
     for (auto _ : state)
         benchmark::DoNotOptimize(poly4::solveP3PBatch(X, L, poses, counts));
+    poly4::setP4PBatchPath(saved);
     state.counters["ns_per_triple"] =
         benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
@@ -201,7 +205,15 @@ const int registered = [] {
 #endif
     }
     asMedian(benchmark::RegisterBenchmark("E3Q3/solve3Q3Batch/random:256/algo:E3Q3", solve3Q3BatchRows));
-    asMedian(benchmark::RegisterBenchmark("P3P/solveP3PBatch/triples:256/algo:E3Q3", solveP3PBatchRows));
+    asMedian(benchmark::RegisterBenchmark("P3P/solveP3PBatch/triples:256/algo:E3Q3", solveP3PBatchRows, int(poly4::P4P_BATCH_AUTO)));
+    for (int path : {poly4::P4P_BATCH_SCALAR, poly4::P4P_BATCH_SIMD128, poly4::P4P_BATCH_AVX2, poly4::P4P_BATCH_AVX512,
+                     poly4::P4P_BATCH_AVX512_256})
+        if (poly4::isP4PBatchPathSupported(path))
+        {
+            const std::string name = std::string("P3P/solveP3PBatch_path/path:") + poly4::p4pBatchPathName(path) +
+                                     "/triples:256/algo:E3Q3";
+            asMedian(benchmark::RegisterBenchmark(name.c_str(), solveP3PBatchRows, path));
+        }
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:E3Q3", solveP3PRows, int(poly4::SOLVEPNP_P3P_E3Q3)));
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:AP3P", solveP3PRows, int(SOLVEPNP_AP3P)));
     asMedian(benchmark::RegisterBenchmark("P3P/solveP3P/algo:P3P", solveP3PRows, int(SOLVEPNP_P3P)));

@@ -123,7 +123,7 @@ TEST(Poly4_E3Q3_Batch, solveP3PBatch_is_solveP3P_row_for_row_on_every_path)
             sum += k;
             // the same poses in the same order, to rounding (the kernels' arithmetic is not the scalar
             // solver's operation for operation); zeros past the count
-            const double scale = std::max(1.0, norm(t[0]));
+            const double scale = std::max(1.0, cv::norm(t[0]));
             for (int s = 0; s < k; s++)
             {
                 for (int i = 0; i < 9; i++)

@@ -1,5 +1,5 @@
 // The fuzz target: one input byte string drives one public entry point (solvePnP, solvePnPGeneric,
-// solvePnPRefineCeres and solvePnPRansac with every flag, solveP4PBatch, p4pBatchPoses,
+// solvePnPRefineCeres and solvePnPRansac with every flag, solveP4PBatch, p4pBatchPoses, solveP3PBatch,
 // refineSquareTagPose) with arrays of any count, type, layout and content. The oracle: only
 // cv::Exception escapes; a true POLY4 result is a finite pose with every point in front of the camera;
 // Generic's errors are finite, sorted and the returned poses' own; solvePnP and Generic agree on
@@ -313,6 +313,32 @@ void fuzzRansac(FuzzInput& in, const Problem& p)
     }
 }
 
+// solveP3PBatch on the first three points of each 4-tuple (12 numbers a row): counts 0..4 summing to
+// the total, finite poses with rotations, zeros past each count
+void fuzzP3PBatch(const cv::Mat& quads, const cv::Mat& rayQuads)
+{
+    const cv::Mat X = quads.colRange(0, 9).clone(), L = rayQuads.colRange(0, 9).clone();
+    cv::Mat poses, counts;
+    const int total = cv::poly4::solveP3PBatch(X, L, poses, counts);
+    int sum = 0;
+    for (int r = 0; r < X.rows; r++)
+    {
+        const int k = counts.at<int>(r);
+        require(k >= 0 && k <= 4, "solveP3PBatch: a count outside 0..4");
+        sum += k;
+        const double* row = poses.ptr<double>(r);
+        for (int s = 0; s < k; s++)
+        {
+            const cv::Matx33d R(row + 12 * s);
+            require(cv::checkRange(cv::Mat(1, 12, CV_64F, const_cast<double*>(row + 12 * s))), "solveP3PBatch returned a non-finite pose");
+            require(cv::norm(R * R.t() - cv::Matx33d::eye(), cv::NORM_INF) <= 1e-6, "solveP3PBatch returned a non-rotation");
+        }
+        for (int i = 12 * k; i < 48; i++)
+            require(row[i] == 0, "solveP3PBatch: no zeros past the count");
+    }
+    require(total == sum, "solveP3PBatch: the total is not the sum of the counts");
+}
+
 void fuzzBatch(FuzzInput& in, const Problem& p)
 {
     const int tuples = p.count / 4;
@@ -333,6 +359,8 @@ void fuzzBatch(FuzzInput& in, const Problem& p)
     int polish = in.pick(6);
     polish -= in.pick(8) == 0;
     const double minCosine = in.pick(8) == 7 ? in.number() : 1e-3;
+    if (P.cols == 12 && P.type() == CV_64F && L.cols == 12 && L.type() == CV_64F && P.rows == L.rows)
+        fuzzP3PBatch(P, L);  // (the tuples made of the problem's points)
     const int found = cv::poly4::solveP4PBatch(P, L, X, E, valid, solutions, polish, minCosine);
     require(found >= 0 && found <= X.rows * std::max(1, solutions), "solveP4PBatch's count");
     for (int r = 0; r < valid.rows; r++)

@@ -2,7 +2,8 @@
 // e3q3::solveP3P (solvers/e3q3/p3p.cpp) on the instruction set's lanes, triple by triple in the
 // lanes for the quartic and its roots, candidate by candidate for the Newton polish and the triads.
 // Rows that leave the common case (a ray or side that is zero or not finite, a quartic that vanishes or
-// whose leading coefficient is small, a resolvent root at zero) are left to the scalar solver.
+// whose leading coefficient is small, a resolvent root at zero or unsettled) are left to the scalar
+// solver.
 //
 // Kept free of OpenCV headers on purpose, like batch/p4p_kernel.hpp.
 #ifndef OPENCV_POLY4_P3P_BATCH_KERNEL_HPP

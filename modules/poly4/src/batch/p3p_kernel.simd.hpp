@@ -1,18 +1,16 @@
 // P3P on E3Q3 for many triples in universal intrinsics: e3q3::solveP3P's steps (solvers/e3q3/p3p.cpp)
 // with its tolerances (solvers/e3q3/p3p_formulas.hpp), lane by lane. Three passes over a chunk of rows:
 // 1. triples in the lanes: unit rays, the hidden depth, the quartic (p3pDepthQuartic itself), Ferrari's
-//    roots (the resolvent cubic's root by the scalar largestCubicRoot, lane by lane: it needs cbrt and
-//    acos), their Newton polish and order, and for each root the candidate depths y, z kept where the
-//    third equation nearly holds;
+//    roots (the resolvent cubic's root by Newton's steps, where the scalar solver's closed form needs
+//    cbrt and acos), their Newton polish and order, and for each root the candidate depths y, z kept
+//    where the third equation nearly holds;
 // 2. candidates in the lanes: Newton's steps on the three equations, and each one's pose by the triad;
 // 3. row by row in order: the poses of the accepted, distinct solutions (at most 4).
 // Included by batch/kernels_<isa>.cpp after batch/p4p_kernel.simd.hpp (V, vset, kLanes, LaneMask);
 // that file defines POLY4_P3P_KERNEL_NAME. See batch/p3p_kernel.hpp.
 #include "batch/lanes.simd.hpp"
 #include "batch/p3p_kernel.hpp"
-#include "geometry/absolute_orientation.hpp"
 #include "solvers/e3q3/p3p_formulas.hpp"
-#include "solvers/polynomial_roots.hpp"
 
 #include <algorithm>
 
@@ -103,8 +101,9 @@ V polishRoot(const V c[5], V x)
     return x;
 }
 
-// geometry/absolute_orientation.cpp's triangleFrame: e1 the unit edge a, e3 the unit normal of (a, b),
-// e2 = e3 x e1, written as F^T row-major (e1, e2, e3); ok where (a, b) spans a plane
+// geometry/absolute_orientation.cpp's triangleFrame: e1 the unit edge a, e3 the unit normal of (a, b)
+// (orthogonal to e1 to rounding), e2 = e3 x e1, written as F^T row-major (e1, e2, e3); ok where (a, b)
+// spans a plane
 void triadFrameLanes(const V a[3], const V b[3], V frameT[9], LaneMask& ok)
 {
     const V n[3] = {v_sub(v_mul(a[1], b[2]), v_mul(a[2], b[1])), v_sub(v_mul(a[2], b[0]), v_mul(a[0], b[2])),
@@ -115,7 +114,14 @@ void triadFrameLanes(const V a[3], const V b[3], V frameT[9], LaneMask& ok)
     ok = v_and(lanes_gt(nn, v_mul(v_mul(vset(1e-24), aa), dot3(b, b))), finite(ln));
     const V ia = v_div(vset(1.0), la), in = v_div(vset(1.0), ln);
     const V e1[3] = {v_mul(a[0], ia), v_mul(a[1], ia), v_mul(a[2], ia)};
-    const V e3[3] = {v_mul(n[0], in), v_mul(n[1], in), v_mul(n[2], in)};
+    V e3[3] = {v_mul(n[0], in), v_mul(n[1], in), v_mul(n[2], in)};
+    // (e3 taken back into e1's normal plane, as triangleFrame does: a needle's n is off it by rounding)
+    const V along = dot3(e3, e1);
+    for (int k = 0; k < 3; k++)
+        e3[k] = v_sub(e3[k], v_mul(along, e1[k]));
+    const V unit = v_div(vset(1.0), v_sqrt(dot3(e3, e3)));
+    for (int k = 0; k < 3; k++)
+        e3[k] = v_mul(e3[k], unit);
     const V e2[3] = {v_sub(v_mul(e3[1], e1[2]), v_mul(e3[2], e1[1])), v_sub(v_mul(e3[2], e1[0]), v_mul(e3[0], e1[2])),
                      v_sub(v_mul(e3[0], e1[1]), v_mul(e3[1], e1[0]))};
     for (int k = 0; k < 3; k++)

@@ -9,7 +9,7 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
-/** Appends the poses (Horn's, from the three camera-frame points) of the P3P solutions
+/** Appends the poses (the triad's, from the three camera-frame points) of the P3P solutions
 (gao_tang::solveP3PDistances, up to four each) of `triangles` of the four triangles of `subset`, the
 largest in the image first, on the estimator's rays, leaving out those whose cost on the four points
 (PnPEstimator::scorePoses') is above maxCost. A P3P pose fits its triangle's three points, so its cost

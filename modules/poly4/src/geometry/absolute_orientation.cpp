@@ -76,7 +76,14 @@ bool triangleFrame(const Vec3d& a, const Vec3d& b, Matx33d& F)
     const double la = std::sqrt(a.dot(a)), ln = std::sqrt(n.dot(n));
     if (!(ln > 1e-12 * la * std::sqrt(b.dot(b))) || !std::isfinite(ln))
         return false;
-    const Vec3d e1 = a * (1.0 / la), e3 = n * (1.0 / ln), e2 = e3.cross(e1);
+    const Vec3d e1 = a * (1.0 / la);
+    // n's direction to its rounding: on a needle of a triangle (two long edges, one short) the cross
+    // product of the long edges cancels to a few digits, and e3 leaves e1's normal plane; taken back
+    // into it, the frame is orthonormal to rounding whatever the shape
+    Vec3d e3 = n * (1.0 / ln);
+    e3 -= e3.dot(e1) * e1;
+    e3 *= 1.0 / std::sqrt(e3.dot(e3));
+    const Vec3d e2 = e3.cross(e1);
     F = Matx33d(e1[0], e2[0], e3[0], e1[1], e2[1], e3[1], e1[2], e2[2], e3[2]);
     return true;
 }

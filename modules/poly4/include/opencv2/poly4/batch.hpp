@@ -81,13 +81,17 @@ the roots included, row by row. The results are solve3Q3's, row for row, on ever
 raises cv::Exception naming the row. Batches over 4096 rows run in parallel (cv::parallel_for_). */
 CV_EXPORTS int solve3Q3Batch(InputArray coefficients, OutputArray solutions, OutputArray counts);
 
-/** @brief P3P on E3Q3 for N triples at once (e3q3::solveP3P row by row).
+/** @brief P3P on E3Q3 for N triples at once: e3q3::solveP3P's steps in universal intrinsics on the
+current batch path (setP4PBatchPath), several triples and candidates at a time.
 @param objectTriples N x 9 (X0, X1, X2), CV_64F or CV_32F.
 @param rayTriples N x 9 (their rays, any non-zero length).
 @param poses output N x 48 CV_64F: up to four poses of 12 numbers (R row-major, then t; X_cam = R X + t),
 then zeros.
 @param counts output N x 1 CV_32S.
-@return the total number of poses. */
+@return the total number of poses. Row for row e3q3::solveP3P's poses, in its order, to rounding (1e-9
+on well-conditioned triples); the rows it cannot take in the lanes (zero rays or sides, a quartic that
+needs Sturm sequences: about 2% of random triples) go to e3q3::solveP3P itself. NaN or Inf raises
+cv::Exception naming the row. Batches over 4096 rows run in parallel (cv::parallel_for_). */
 CV_EXPORTS int solveP3PBatch(InputArray objectTriples, InputArray rayTriples, OutputArray poses, OutputArray counts);
 
 /** @brief P4Pf on E3Q3 for N problems at once (e3q3::solveP4Pf row by row): the three-quadric systems
