@@ -11,6 +11,7 @@
 #include "batch/lanes.simd.hpp"
 #include "batch/p3p_kernel.hpp"
 #include "solvers/e3q3/p3p_formulas.hpp"
+#include "solvers/polynomial_roots.hpp"
 
 #include <algorithm>
 
@@ -25,8 +26,6 @@ using e3q3::detail::p3pSameDepths;
 
 constexpr int kChunk = 16;                 // rows per pass
 constexpr int kMaxCandidates = 16;         // per row: 4 roots x 2 y x 2 z
-const double kQuarticNearlyReal = 1e-10;  // realQuarticRoots' default
-const int kQuarticPolishSteps = 3;         // realQuarticRoots' Newton steps
 
 inline V vabs(const V& x) { return v_abs(x); }
 inline LaneMask finite(const V& x) { return lanes_lt(vabs(x), vset(HUGE_VAL)); }
@@ -86,7 +85,7 @@ V polishRoot(const V c[5], V x)
 {
     LaneMask active = lanes_all();
     const V four = vset(4.0), three = vset(3.0), two = vset(2.0);
-    for (int k = 0; k < kQuarticPolishSteps; k++)
+    for (int k = 0; k < kRootPolishSteps; k++)
     {
         const V f = quartic(c, x);
         const V df = v_fma(v_fma(v_fma(v_mul(four, c[0]), x, v_mul(three, c[1])), x, v_mul(two, c[2])), x, c[3]);

@@ -5,7 +5,7 @@ namespace cv { namespace poly4 { namespace detail {
 
 namespace {
 
-const int kNewtonSteps = 3;
+const int kNewtonSteps = kRootPolishSteps;
 
 double polishQuartic(const double c[5], double x)
 {
