@@ -205,17 +205,19 @@ void readCameraMatrix(const char* func, InputArray cameraMatrix, Matx33d& K)
 // not given
 void readDistortion(const char* func, InputArray distCoeffs, Vec<double, 14>& dist)
 {
-    dist = Vec<double, 14>();
-    if ((distCoeffs.getFlags() & _InputArray::KIND_MASK) == _InputArray::NONE)
-        return;
+    // (the coefficients given, then zeros: a cleared Vec first would be a block store, seen in a 4-point
+    // call's profile)
+    int given = 0;
     const void* data;
     int rows, cols, depth;
-    if (viewMatrix(distCoeffs, data, rows, cols, depth) && (rows == 1 || cols == 1) &&
+    const bool none = (distCoeffs.getFlags() & _InputArray::KIND_MASK) == _InputArray::NONE;
+    if (!none && viewMatrix(distCoeffs, data, rows, cols, depth) && (rows == 1 || cols == 1) &&
         allowedDistortionCount(rows * cols))
     {
-        copyNumbers(data, depth, rows * cols, dist.val);
+        given = rows * cols;
+        copyNumbers(data, depth, given, dist.val);
     }
-    else if (!distCoeffs.empty())
+    else if (!none && !distCoeffs.empty())
     {
         const Mat D = distCoeffs.getMat();
         const int count = static_cast<int>(D.total()) * D.channels();
@@ -225,8 +227,11 @@ void readDistortion(const char* func, InputArray distCoeffs, Vec<double, 14>& di
                         describe(D).c_str()));
         Mat asDouble;
         D.convertTo(asDouble, CV_64F);
+        given = count;
         copyToDouble(asDouble, count, dist.val);
     }
+    for (int i = given; i < 14; i++)
+        dist.val[i] = 0;
     if (!allFinite(dist.val, 14))
         fail(Error::StsBadArg, func, "distCoeffs contains NaN or Inf");
 }

@@ -28,10 +28,10 @@ TriangleCoordinates triangleCoordinates(const Vec3d object[3], const Vec3d& P)
     const double uu = u.dot(u), uv = u.dot(v), vv = v.dot(v), ww = w.dot(w);  // (ww = uu vv - uv^2)
     if (!(ww > 0))
         return c;
-    const double du = d.dot(u), dv = d.dot(v);
-    c.alpha = (vv * du - uv * dv) / ww;
-    c.beta = (uu * dv - uv * du) / ww;
-    c.gamma = d.dot(w) / ww;
+    const double du = d.dot(u), dv = d.dot(v), inverse = 1.0 / ww;
+    c.alpha = (vv * du - uv * dv) * inverse;
+    c.beta = (uu * dv - uv * du) * inverse;
+    c.gamma = d.dot(w) * inverse;
     c.valid = std::isfinite(c.alpha) && std::isfinite(c.beta) && std::isfinite(c.gamma);
     return c;
 }
@@ -44,7 +44,7 @@ double fourthPointCost(const Vec3d X[3], const TriangleCoordinates& c, const Vec
     const Vec3d Y = X[0] + c.alpha * U + c.beta * V + c.gamma * U.cross(V);
     if (!(Y[2] > 0))
         return HUGE_VAL;
-    const double dx = cam.fx * (Y[0] / Y[2] - xy[0]), dy = cam.fy * (Y[1] / Y[2] - xy[1]);
+    const double iz = 1.0 / Y[2], dx = cam.fx * (Y[0] * iz - xy[0]), dy = cam.fy * (Y[1] * iz - xy[1]);
     return dx * dx + dy * dy;
 }
 
@@ -58,24 +58,27 @@ void p3pSeeds(const PnPEstimator& problem, const Vec4i& subset, int triangles, d
     const bool prefilter = maxCost < 1e299;
     const Vec2d* xy = problem.rays().data();
     const Vec3d* P = problem.objectPoints();
-    // triangle k leaves out subset[k]; the largest in the image first (the best conditioned)
-    std::pair<double, int> byArea[4];
+    // triangle k leaves out subset[k]; the largest in the image first (the best conditioned), each
+    // next one picked from those left (one or two of four are wanted: no sort)
+    double area[4];
     for (int k = 0; k < 4; k++)
-        byArea[k] = std::make_pair(-imageArea(xy[subset[(k + 1) % 4]], xy[subset[(k + 2) % 4]], xy[subset[(k + 3) % 4]]), k);
-    std::sort(byArea, byArea + 4);
+        area[k] = imageArea(xy[subset[(k + 1) % 4]], xy[subset[(k + 2) % 4]], xy[subset[(k + 3) % 4]]);
     for (int m = 0; m < std::min(triangles, 4); m++)
     {
-        const int k = byArea[m].second;
-        Vec3d object[3], rays[3], unit[3];
+        int k = 0;
+        for (int j = 1; j < 4; j++)
+            k = area[j] > area[k] ? j : k;
+        area[k] = -1;  // (areas are at least 0: taken)
+        Vec3d object[3], unit[3];
         for (int i = 0; i < 3; i++)
         {
             const int j = subset[(k + 1 + i) % 4];
             object[i] = P[j];
-            rays[i] = Vec3d(xy[j][0], xy[j][1], 1.0);
-            unit[i] = rays[i] / std::sqrt(rays[i].dot(rays[i]));
+            const double inverseLength = 1.0 / std::sqrt(xy[j][0] * xy[j][0] + xy[j][1] * xy[j][1] + 1.0);
+            unit[i] = Vec3d(xy[j][0] * inverseLength, xy[j][1] * inverseLength, inverseLength);
         }
         double distances[4][3];
-        const int n = gao_tang::solveP3PDistances(object, rays, distances);
+        const int n = gao_tang::solveP3PDistances(object, unit, distances);
         const TriangleCoordinates fourth = triangleCoordinates(object, P[subset[k]]);
         for (int s = 0; s < n; s++)
         {

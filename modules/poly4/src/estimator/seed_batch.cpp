@@ -5,6 +5,9 @@
 
 namespace cv { namespace poly4 { namespace detail {
 
+// the most valid rows ranked by counting (more go to std::stable_sort)
+const int kCountedRanks = 8;
+
 SeedBatch::SeedBatch(SolverFamily family, const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>& subsets, int S,
                      int polish, std::pmr::memory_resource* arena)
     : S_(S), tuples_(4 * static_cast<int>(subsets.size())), buffer_((24 + 13 * S) * tuples_), order_(arena)
@@ -56,19 +59,40 @@ void SeedBatch::fillTuples(const Vec3d* P, const Vec2d* xy, const Scratch<Vec4i>
 void SeedBatch::rankValid(const unsigned char* valid)
 {
     const double* residuals = buffer_.data() + (24 + 12 * S_) * tuples_;
-    order_.reserve(tuples_ * S_);
-    for (int row = 0; row < tuples_ * S_; row++)
-        if (valid[row])
-            order_.push_back(row);
-    // insertion sort up to 8 rows (a 4-point call's 4: std::stable_sort's temporary buffer would be a
-    // heap allocation), std::stable_sort beyond (the quadratic sort's cost grows fast)
+    const int rows = tuples_ * S_;
+    order_.resize(rows);
+    int m = 0;
+    for (int row = 0; row < rows; row++)  // (without branches: the flags are random)
+    {
+        order_[m] = row;
+        m += valid[row] != 0;
+    }
+    order_.resize(m);
     auto byResidual = [&](int a, int b) { return residuals[a] < residuals[b]; };
-    if (order_.size() <= 8)
-        for (size_t q = 1; q < order_.size(); q++)
-            for (size_t k = q; k > 0 && byResidual(order_[k], order_[k - 1]); k--)
-                std::swap(order_[k], order_[k - 1]);
-    else
+    if (m > kCountedRanks)
+    {
         std::stable_sort(order_.begin(), order_.end(), byResidual);
+        return;
+    }
+    // up to kCountedRanks rows (a 4-point call's 4): each row's rank is the count of rows before it,
+    // by residual and then by row, and goes straight to its place; no branch on the random order
+    // (and no std::stable_sort, whose temporary buffer would be a heap allocation)
+    // (a NaN residual ranks as infinity: the ranks stay a permutation)
+    double key[kCountedRanks];
+    for (int a = 0; a < m; a++)
+    {
+        const double r = residuals[order_[a]];
+        key[a] = r == r ? r : HUGE_VAL;
+    }
+    int sorted[kCountedRanks];
+    for (int a = 0; a < m; a++)
+    {
+        int rank = 0;
+        for (int b = 0; b < m; b++)
+            rank += (key[b] < key[a]) | ((key[b] == key[a]) & (b < a));
+        sorted[rank] = order_[a];
+    }
+    std::copy(sorted, sorted + m, order_.begin());
 }
 
 double SeedBatch::residual(int rank) const

@@ -55,8 +55,14 @@ private:
     bool retries(double sigma) const;
     P3PSeeds p3pSeedsWanted() const;
     void p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter);
-    void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr);
-    void refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance = kSeedTolerance);
+    void refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError = nullptr,
+                       const RefineSettings* settings = nullptr);
+    void refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance = kSeedTolerance,
+                    const RefineSettings* settings = nullptr);
+    //! the search's refinement, stopping as soon as it is within kSeedTolerance of a minimum found, at a
+    //! higher cost (LM only descends: from there it cannot reach a new minimum)
+    RefineSettings stoppingAtKnownMinima() const;
+    bool headsForKnownMinimum(const Matx33d& R, const Vec3d& t, double squaredError) const;
     void refineMirrors(size_t firstNew);
     bool seen(const ScoredPose& c, double seedTolerance) const;
     //! the noise level the best pose implies: its RMS error is sigma sqrt((2n - 6) / 2n) at the minimum
@@ -73,9 +79,11 @@ private:
 };
 
 
-// refine a start on the pixel reprojection error with the full camera model; keep distinct minima
-// (`refinedError`: R, t are refined already, with this final squared error)
-void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError)
+// refine a start on the pixel reprojection error with the full camera model (`settings`, or the
+// search's); keep distinct minima (`refinedError`: R, t are refined already, with this final squared
+// error); a refinement that its stopAt ended found no new minimum
+void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* refinedError,
+                               const RefineSettings* settings)
 {
     const int n = problem_.size();
     const Vec3d* P = problem_.objectPoints();
@@ -86,7 +94,12 @@ void SeedSearch::refineAndKeep(const Matx33d& R, const Vec3d& t, const double* r
     if (refinedError)
         err = *refinedError;
     else
-        problem_.refine(sol.R, sol.t, refine_, &err);  // (its own final cost: one evaluation fewer)
+    {
+        bool stopped = false;
+        problem_.refine(sol.R, sol.t, settings ? *settings : refine_, &err, &stopped);  // (its own final cost)
+        if (stopped)
+            return;
+    }
     if (!std::isfinite(err))
         err = problem_.squaredError(sol.R, sol.t);
     sol.rms = std::sqrt(err / (2 * n));
@@ -114,7 +127,8 @@ bool SeedSearch::seen(const ScoredPose& c, double seedTolerance) const
 }
 
 // refine the best distinct candidates not refined yet, then (planar) the mirror of every new minimum
-void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance)
+void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, double seedTolerance,
+                            const RefineSettings* settings)
 {
     std::sort(candidates.begin(), candidates.end(), [](const ScoredPose& a, const ScoredPose& b) { return a.cost < b.cost; });
     int refined = 0;
@@ -127,7 +141,7 @@ void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, doubl
             continue;
         started_.push_back(c);
         refined++;
-        refineAndKeep(c.R, c.t);
+        refineAndKeep(c.R, c.t, nullptr, settings);
     }
     // many points pin a planar pose down too (the two-fold ambiguity is a few-point, weak-perspective
     // effect): beyond kPolicy.retryMaxPoints only solvePnPGeneric, which reports both minima, tries mirrors
@@ -140,21 +154,28 @@ void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, doubl
 // Often there is no second minimum and the mirror heads for a minimum already found: its refinement
 // stops as soon as it is within kSeedTolerance of one at a higher cost (LM only descends, so from a
 // higher cost it cannot reach a new minimum there), and it is dropped.
+bool SeedSearch::headsForKnownMinimum(const Matx33d& R, const Vec3d& t, double squaredError) const
+{
+    for (const Poly4Solution& k : solutions_)
+        if (squaredError > k.rms * k.rms * (2 * problem_.size()) &&
+            samePose(k.R, k.t, R, t, problem_.objectScale(), kSeedTolerance))
+            return true;
+    return false;
+}
+
+RefineSettings SeedSearch::stoppingAtKnownMinima() const
+{
+    RefineSettings s = refine_;
+    const SeedSearch* search = this;  // (one pointer: no heap in std::function)
+    s.stopAt = [search](const Matx33d& R, const Vec3d& t, double squaredError) {
+        return search->headsForKnownMinimum(R, t, squaredError);
+    };
+    return s;
+}
+
 void SeedSearch::refineMirrors(size_t firstNew)
 {
-    const struct
-    {
-        const Poly4Solutions& minima;
-        double scale;
-        int points;
-    } known{solutions_, problem_.objectScale(), problem_.size()};  // (one reference: no heap in std::function)
-    RefineSettings mirrorRefine = refine_;
-    mirrorRefine.stopAt = [&known](const Matx33d& R, const Vec3d& t, double squaredError) {
-        for (const Poly4Solution& k : known.minima)
-            if (squaredError > k.rms * k.rms * (2 * known.points) && samePose(k.R, k.t, R, t, known.scale, kSeedTolerance))
-                return true;
-        return false;
-    };
+    const RefineSettings mirrorRefine = stoppingAtKnownMinima();
     const ObjectShape& shape = problem_.shape();
     const Scratch<Poly4Solution> found(solutions_.begin() + firstNew, solutions_.end(), arena_);
     for (const Poly4Solution& s : found)
@@ -246,6 +267,11 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
     candidates.reserve(first.size());
     problem_.scoreSeeds(first, 0, firstPoses(), kPolicy.rankingPoints, candidates);
     refineBest(candidates, wantedMinima());
+    // four points fitting poorly in solvePnP: stage 4 first, whose P3P seeds hold every exact pose of
+    // the points' triangles, and the retries only while the fit stays poor
+    const bool p3pFirst = maxSolutions_ == 1 && p3pSeedsWanted() == P3PSeeds::Plausible;
+    if (p3pFirst)
+        p3pPass(subsets, false);
     // stage 2: the rest of stage 1's seeds
     if (retries(kPolicy.retrySigma) && wantedMinima() < kPolicy.refinedCandidates)
     {
@@ -262,7 +288,7 @@ void SeedSearch::staged(const Scratch<Vec4i>& subsets)
         refineBest(candidates, std::max(kPolicy.refinedCandidates, wantedMinima()));
     }
     // stage 4: the P3P seeds of four points
-    const P3PSeeds p3p = p3pSeedsWanted();
+    const P3PSeeds p3p = p3pFirst ? P3PSeeds::None : p3pSeedsWanted();
     if (p3p != P3PSeeds::None)
         p3pPass(subsets, p3p == P3PSeeds::Better);
 }
@@ -303,8 +329,11 @@ void SeedSearch::p3pPass(const Scratch<Vec4i>& subsets, bool onlyBetter)
     for (const ScoredPose& c : candidates)
         if (c.cost < exact)
             exactSeeds.push_back(c);
+    // (the others stop as soon as they head for a known minimum: the exact ones could be a distinct
+    // exact pose that close to one)
     refineBest(exactSeeds, static_cast<int>(exactSeeds.size()), kPolicy.exactSeedTolerance);
-    refineBest(candidates, static_cast<int>(candidates.size()));
+    const RefineSettings stopping = stoppingAtKnownMinima();
+    refineBest(candidates, static_cast<int>(candidates.size()), kSeedTolerance, &stopping);
     // with no minimum of the family's to compare with, a fallback minimum must fit on its own
     if (fallback)
         solutions_.erase(std::remove_if(solutions_.begin(), solutions_.end(),

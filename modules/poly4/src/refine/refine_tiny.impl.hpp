@@ -212,15 +212,28 @@ struct PoseReprojection
 {
     enum { NUM_RESIDUALS = NR, NUM_PARAMETERS = 6 };
     typedef double Scalar;
+    // with 4 points (NR == 8, the only size of that instance), R0 P once per refinement, so that an
+    // evaluation applies cay(w) alone to them instead of forming cay(w) R0 first
+    static constexpr bool prerotated = NR == 8;
+
+    PoseReprojection(const Vec3d* P_, const Vec2d* p_, int n_, const CameraModel* cam_, const Matx33d& R0_)
+        : P(P_), p(p_), n(n_), cam(cam_), R0(R0_)
+    {
+        if constexpr (prerotated)
+            for (int i = 0; i < 4; i++)
+                for (int a = 0; a < 3; a++)
+                    rotatedCoordinates[3 * i + a] = R0(a, 0) * P[i][0] + R0(a, 1) * P[i][1] + R0(a, 2) * P[i][2];
+    }
+
     const Vec3d* P;
     const Vec2d* p;
     int n;
     const CameraModel* cam;
     Matx33d R0;
-    // with 4 points (NR == 8, the only size of that instance), R0 P once per refinement (setStart), so
-    // that an evaluation applies cay(w) alone to them instead of forming cay(w) R0 first
-    static constexpr bool prerotated = NR == 8;
-    Vec3d rotated[prerotated ? 4 : 1] = {};
+    // R0 P (prerotated): plain doubles, which the constructor writes once (Vec3d members would be
+    // cleared first, a block store that showed in the 4-point call's profile)
+    alignas(Vec3d) double rotatedCoordinates[prerotated ? 12 : 3];
+    const Vec3d* rotated() const { return reinterpret_cast<const Vec3d*>(rotatedCoordinates); }
     // Two stops TinySolver does not have, made through its options (the functor holds pointers to them):
     // - a cost change below relativeCostTolerance of the cost before the step (ceres::Solve's
     //   function_tolerance; TinySolver's is absolute): each evaluation with a Jacobian, which TinySolver
@@ -236,13 +249,6 @@ struct PoseReprojection
     mutable double currentCost = std::numeric_limits<double>::quiet_NaN();  // |r|^2 where TinySolver is
 
     int NumResiduals() const { return 2 * n; }
-
-    void setStart()
-    {
-        if constexpr (prerotated)
-            for (int i = 0; i < 4; i++)
-                rotated[i] = R0 * P[i];
-    }
 
     bool operator()(const double* x, double* residuals, double* jacobian) const
     {
@@ -287,7 +293,7 @@ private:
                 for (int j = 0; j < 3; j++)
                     ER0[i][j] = E[i][0] * R0(0, j) + E[i][1] * R0(1, j) + E[i][2] * R0(2, j);
         const double(*R)[3] = prerotated ? E : ER0;
-        const Vec3d* Q = prerotated ? rotated : P;
+        const Vec3d* Q = prerotated ? rotated() : P;
         // the angular velocity of R is J dw with J = (I + W / 2) / (1 + |w|^2 / 4), W = [w]_x
         const double Jl[3][3] = {{s, -h * w2, h * w1}, {h * w2, s, -h * w0}, {-h * w1, h * w0, s}};
         const double t0 = x[3], t1 = x[4], t2 = x[5];
@@ -484,8 +490,7 @@ template <int NR>
 int refineTiny(const Vec3d* P, const Vec2d* p, int n, const CameraModel& cam, Matx33d& R, Vec3d& t, const RefineSettings& s,
                double* squaredError, bool* stopped)
 {
-    PoseReprojection<NR> f{P, p, n, &cam, R};
-    f.setStart();
+    PoseReprojection<NR> f(P, p, n, &cam, R);
     PoseSolver<NR> local;
     PoseSolver<NR>* pooled = nullptr;
     if constexpr (NR == Eigen::Dynamic)

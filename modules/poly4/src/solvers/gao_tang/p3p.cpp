@@ -39,17 +39,30 @@ int ratiosOfRoot(const Parameters& g, double x, double ys[2])
     return 2;
 }
 
+// the parameters of A, B, C that f2 and the distances use (a, b, p, q, r and |AC|^2; the others
+// stay unset): computeParameters' for unit rays, with one division
+bool triangleParameters(const Vec3d P[3], const Vec3d unit[3], Parameters& g)
+{
+    const Vec3d AB = P[1] - P[0], BC = P[2] - P[1], AC = P[2] - P[0];
+    g.AC2 = AC.dot(AC);
+    const double inverse = 1.0 / g.AC2;
+    g.a = AB.dot(AB) * inverse;
+    g.b = BC.dot(BC) * inverse;
+    g.p = 2 * unit[1].dot(unit[2]);
+    g.q = 2 * unit[0].dot(unit[2]);
+    g.r = 2 * unit[0].dot(unit[1]);
+    return g.AC2 > 0 && std::isfinite(inverse) && g.a > 0 && g.b > 0 && std::isfinite(g.a + g.b + g.p + g.q + g.r);
+}
+
 }  // namespace
 
-int solveP3PDistances(const Vec3d P[3], const Vec3d rays[3], double distances[4][3])
+int solveP3PDistances(const Vec3d P[3], const Vec3d unit[3], double distances[4][3])
 {
-    // the parameters of A, B, C (D unused: a copy of C keeps computeParameters' checks)
-    const Vec3d P4[4] = {P[0], P[1], P[2], P[2]}, L4[4] = {rays[0], rays[1], rays[2], rays[2]};
     Parameters g;
-    if (!computeParameters(P4, L4, g) || !(g.a > 0) || !(g.b > 0))
+    if (!triangleParameters(P, unit, g))
         return 0;
-    double f2[5], f4[5];
-    quartics(g, f2, f4);
+    double f2[5];
+    quarticF2(g, f2);
     double roots[4];
     const int nr = detail::realQuarticRoots(f2, roots);
     int count = 0;

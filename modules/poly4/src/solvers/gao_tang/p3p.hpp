@@ -7,12 +7,17 @@
 
 #include <opencv2/core.hpp>
 
+#include "opencv2/poly4/gao_tang.hpp"
+
 namespace cv { namespace poly4 { namespace gao_tang {
 
-/** The P3P solutions for object points A, B, C and their rays (any non-zero length): up to four rows
-of the distances |PA|, |PB|, |PC|, each positive and satisfying the three distance equations to 1e-6
-(relative). Returns their number. */
-int solveP3PDistances(const Vec3d objectPoints[3], const Vec3d rays[3], double distances[4][3]);
+/** The P3P solutions for object points A, B, C and their unit rays: up to four rows of the distances
+|PA|, |PB|, |PC|, each positive and satisfying the three distance equations to 1e-6 (relative).
+Returns their number (0 for coincident or non-finite points). */
+int solveP3PDistances(const Vec3d objectPoints[3], const Vec3d unitRays[3], double distances[4][3]);
+
+//! f2 of (5) alone: the first of quartics' two (solvers/gao_tang/parameters.cpp)
+void quarticF2(const Parameters& params, double f2[5]);
 
 }}}  // namespace cv::poly4::gao_tang
 

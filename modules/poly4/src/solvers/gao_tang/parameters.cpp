@@ -1,6 +1,7 @@
 // Gao-Tang §3.1: the parameters of a 4-tuple, the quartics (5) and the residuals of system (2).
 #include "precomp.hpp"
 #include "opencv2/poly4/gao_tang.hpp"
+#include "solvers/gao_tang/p3p.hpp"
 
 namespace cv { namespace poly4 { namespace gao_tang {
 
@@ -44,15 +45,21 @@ bool computeParameters(const Vec3d P[4], const Vec3d rays[4], Parameters& prm)
 }
 
 // (5) as printed (tools/gen_gao_tang_subresultant.py checks it against the resultants)
-void quartics(const Parameters& g, double f2[5], double f4[5])
+void quarticF2(const Parameters& g, double f2[5])
 {
-    const double a = g.a, b = g.b, c = g.c, d = g.d, p = g.p, q = g.q, r = g.r, s = g.s, t = g.t;
+    const double a = g.a, b = g.b, p = g.p, q = g.q, r = g.r;
     f2[0] = b * b + a * a - b * r * r - 2 * a * b + 2 * b + 1 - 2 * a;
     f2[1] = -2 * a * a * q + (4 * b * q + p * r + 2 * q) * a - p * r + p * r * b - 2 * b * b * q - 2 * b * q + b * q * r * r;
     f2[2] = (2 + q * q) * a * a + (-p * r * q - p * p - 4 * b - 2 * q * q * b) * a - 2 + 2 * b * b - b * r * r +
             b * b * q * q + r * r - p * r * b * q + p * p;
     f2[3] = -2 * a * a * q + (p * p * q + p * r - 2 * q + 4 * b * q) * a - p * r - 2 * b * b * q + 2 * b * q + p * r * b;
     f2[4] = 1 + 2 * a - 2 * b + b * b + a * a - 2 * a * b - p * p * a;
+}
+
+void quartics(const Parameters& g, double f2[5], double f4[5])
+{
+    quarticF2(g, f2);
+    const double c = g.c, d = g.d, q = g.q, s = g.s, t = g.t;
     f4[0] = d * d + c * c - 2 * c * d + 2 * d - d * s * s - 2 * c + 1;
     f4[1] = -2 * d * d * q + (-2 * q + q * s * s + 4 * c * q + t * s) * d + 2 * c * q - 2 * c * c * q - t * s + t * s * c;
     f4[2] = (2 + q * q) * d * d + (-t * s * q - 2 * c * q * q - s * s - 4 * c) * d + 2 * c * c + c * c * q * q + s * s -
