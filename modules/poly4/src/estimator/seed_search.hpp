@@ -25,8 +25,10 @@ const int kMaxGenericSolutions = 4;
    solvePnPGeneric (non-planar objects), where the fit is poor and for nearly collinear points; where
    it is fair, those that already fit better than the best minimum; every one where the family's
    seeds found no pose.
-Seeds close to a minimum already found are skipped; for a planar object each refined minimum also
-seeds its mirror image (the two-fold ambiguity).
+In solvePnP on four points whose first minimum fits poorly, stage 4's plausible seeds come before
+stages 2 and 3, which then run only while the fit stays poor. Seeds close to a minimum already found
+are skipped, and a refinement that heads for one (a mirror, a P3P seed that is not exact) stops there;
+for a planar object each refined minimum also seeds its mirror image (the two-fold ambiguity).
 
 Solves the checked input with seeds from `family`. Returns up to maxSolutions distinct solutions, best first (see the
 solvePnPGeneric documentation for which are kept), or none for degenerate data. With `guess`
