@@ -405,6 +405,45 @@ FuzzStats& fuzzStats()
     return stats;
 }
 
+// whether (x, y, z) satisfies the quadrics c (3 x 10) to 1e-6 of their terms' size, as solve3Q3 documents
+bool satisfiesQuadrics(const cv::Mat& c, double x, double y, double z)
+{
+    const double m[10] = {x * x, y * y, z * z, x * y, x * z, y * z, x, y, z, 1};
+    for (int q = 0; q < 3; q++)
+    {
+        double value = 0, size = 0;
+        for (int j = 0; j < 10; j++)
+        {
+            value += c.at<double>(q, j) * m[j];
+            size += std::abs(c.at<double>(q, j) * m[j]);
+        }
+        if (!(std::abs(value) <= 1e-6 * size || !std::isfinite(size)))
+            return false;
+    }
+    return true;
+}
+
+// solve3Q3Batch on the one row of c: a count of 0..8 and the total, finite solutions that satisfy the
+// quadrics, zeros past the count. (Its count is solve3Q3's on well-conditioned systems; on systems
+// like the fuzzer's, coefficients over hundreds of orders of magnitude, the two roundings of the
+// elimination can differ by a root: batch.hpp says so.)
+void fuzzSolve3Q3Batch(const cv::Mat& c)
+{
+    cv::Mat solutions, counts;
+    const int total = cv::poly4::solve3Q3Batch(c.reshape(1, 1), solutions, counts);
+    const int k = counts.at<int>(0);
+    require(k >= 0 && k <= 8 && total == k, "solve3Q3Batch: a wrong count");
+    const double* row = solutions.ptr<double>(0);
+    for (int i = 0; i < k; i++)
+    {
+        const double x = row[3 * i], y = row[3 * i + 1], z = row[3 * i + 2];
+        require(std::isfinite(x) && std::isfinite(y) && std::isfinite(z), "solve3Q3Batch returned a non-finite solution");
+        require(satisfiesQuadrics(c, x, y, z), "solve3Q3Batch returned a non-solution");
+    }
+    for (int i = 3 * k; i < 24; i++)
+        require(row[i] == 0, "solve3Q3Batch: no zeros past the count");
+}
+
 // solve3Q3 and e3q3Case on 30 fuzzed numbers: a cv::Exception for a non-finite one; otherwise at most
 // 8 finite solutions, each satisfying the quadrics to its documented 1e-8 of their terms' size
 void fuzzSolve3Q3(FuzzInput& in)
@@ -422,18 +461,9 @@ void fuzzSolve3Q3(FuzzInput& in)
     {
         const double x = solutions.at<double>(i, 0), y = solutions.at<double>(i, 1), z = solutions.at<double>(i, 2);
         require(std::isfinite(x) && std::isfinite(y) && std::isfinite(z), "solve3Q3 returned a non-finite solution");
-        const double m[10] = {x * x, y * y, z * z, x * y, x * z, y * z, x, y, z, 1};
-        for (int q = 0; q < 3; q++)
-        {
-            double value = 0, size = 0;
-            for (int j = 0; j < 10; j++)
-            {
-                value += c.at<double>(q, j) * m[j];
-                size += std::abs(c.at<double>(q, j) * m[j]);
-            }
-            require(std::abs(value) <= 1e-6 * size || !std::isfinite(size), "solve3Q3 returned a non-solution");
-        }
+        require(satisfiesQuadrics(c, x, y, z), "solve3Q3 returned a non-solution");
     }
+    fuzzSolve3Q3Batch(c);
 }
 
 // solveP3P on the problem's first 3 or 4 points (its own arrays when it has that many): poses finite
@@ -453,7 +483,7 @@ void fuzzSolveP3P(FuzzInput& in, const Problem& p)
     q.object.clone().reshape(1, static_cast<int>(q.object.total() * q.object.channels() / 3)).convertTo(asRead, CV_64F);
     if (asRead.rows == q.count)
         q.objectValues.assign(asRead.ptr<double>(), asRead.ptr<double>() + 3 * q.count);
-    const int flag = in.pick(4) == 0 ? cv::SOLVEPNP_AP3P : cv::poly4::SOLVEPNP_P3P_E3Q3;
+    const int flag = in.pick(4) == 0 ? static_cast<int>(cv::SOLVEPNP_AP3P) : static_cast<int>(cv::poly4::SOLVEPNP_P3P_E3Q3);
     std::vector<cv::Mat> rvecs, tvecs;
     const int k = cv::poly4::solveP3P(q.object, q.image, q.K, q.dist, rvecs, tvecs, flag);
     require(k >= 0 && k <= 4 && static_cast<int>(rvecs.size()) == k && static_cast<int>(tvecs.size()) == k,
@@ -465,6 +495,32 @@ void fuzzSolveP3P(FuzzInput& in, const Problem& p)
         require(finite(rvecs[i]) && finite(tvecs[i]), "solveP3P returned a non-finite pose");
         require(inFront(q, rvecs[i], tvecs[i]), "solveP3P returned a pose with a point behind the camera");
     }
+}
+
+// solveP4PfBatch on the problem's 4 points (which solveP4Pf took) as one row: a count of 0..8, the
+// total, finite solutions with rotations and a positive focal length, zeros past the count
+void fuzzP4PfBatch(const Problem& p, const cv::Point2d& pp)
+{
+    cv::Mat object, image;
+    p.object.clone().reshape(1, 4).convertTo(object, CV_64F);
+    p.image.clone().reshape(1, 4).convertTo(image, CV_64F);
+    image.col(0) -= pp.x;
+    image.col(1) -= pp.y;
+    cv::Mat poses, counts;
+    const int total = cv::poly4::solveP4PfBatch(object.reshape(1, 1), image.reshape(1, 1), poses, counts);
+    const int k = counts.at<int>(0);
+    require(k >= 0 && k <= 8 && total == k, "solveP4PfBatch: a wrong count");
+    const double* row = poses.ptr<double>(0);
+    for (int s = 0; s < k; s++)
+    {
+        const double* solution = row + 13 * s;
+        require(cv::checkRange(cv::Mat(1, 13, CV_64F, const_cast<double*>(solution))), "solveP4PfBatch: a non-finite solution");
+        const cv::Matx33d R(solution);
+        require(cv::norm(R * R.t() - cv::Matx33d::eye(), cv::NORM_INF) <= 1e-6, "solveP4PfBatch returned a non-rotation");
+        require(solution[12] > 0, "solveP4PfBatch returned a focal length <= 0");
+    }
+    for (int i = 13 * k; i < 104; i++)
+        require(row[i] == 0, "solveP4PfBatch: no zeros past the count");
 }
 
 // solveP4Pf (4 points), solvePnPf and solvePnPfRansac on the problem, the principal point from its
@@ -486,6 +542,7 @@ void fuzzFocal(FuzzInput& in, const Problem& p)
             require(finite(rvecs[i]) && finite(tvecs[i]) && focals.at<double>(i) > 0, "solveP4Pf: a non-finite solution");
             require(inFront(p, rvecs[i], tvecs[i]), "solveP4Pf returned a pose with a point behind the camera");
         }
+        fuzzP4PfBatch(p, pp);
         return;
     }
     cv::poly4::RansacParams params;

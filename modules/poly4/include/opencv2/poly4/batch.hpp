@@ -77,7 +77,9 @@ x, then zeros.
 @param counts output N x 1 CV_32S.
 @return the total number of solutions. The rows in case VIII (the general case) are eliminated to det
 M(x) together, in universal intrinsics on the current batch path (setP4PBatchPath); everything else,
-the roots included, row by row. The results are solve3Q3's, row for row, on every path. NaN or Inf
+the roots included, row by row. The results are solve3Q3's, row for row, on every path, to rounding:
+on a system that is nearly degenerate in the elimination (the fuzzer's coefficients spread over
+hundreds of orders of magnitude) the two roundings can keep a different number of roots. NaN or Inf
 raises cv::Exception naming the row. Batches over 4096 rows run in parallel (cv::parallel_for_). */
 CV_EXPORTS int solve3Q3Batch(InputArray coefficients, OutputArray solutions, OutputArray counts);
 
