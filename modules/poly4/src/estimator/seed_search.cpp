@@ -150,10 +150,7 @@ void SeedSearch::refineBest(Scratch<ScoredPose>& candidates, int toRefine, doubl
         refineMirrors(before);
 }
 
-// Each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity.
-// Often there is no second minimum and the mirror heads for a minimum already found: its refinement
-// stops as soon as it is within kSeedTolerance of one at a higher cost (LM only descends, so from a
-// higher cost it cannot reach a new minimum there), and it is dropped.
+// at (R, t), of this squared error, within kSeedTolerance of a minimum found, at a higher cost
 bool SeedSearch::headsForKnownMinimum(const Matx33d& R, const Vec3d& t, double squaredError) const
 {
     for (const Poly4Solution& k : solutions_)
@@ -173,6 +170,10 @@ RefineSettings SeedSearch::stoppingAtKnownMinima() const
     return s;
 }
 
+// Each planar local minimum seeds its mirror image, the other minimum of the two-fold ambiguity.
+// Often there is no second minimum and the mirror heads for a minimum already found: its refinement
+// stops as soon as it is within kSeedTolerance of one at a higher cost (LM only descends, so from a
+// higher cost it cannot reach a new minimum there), and it is dropped.
 void SeedSearch::refineMirrors(size_t firstNew)
 {
     const RefineSettings mirrorRefine = stoppingAtKnownMinima();
