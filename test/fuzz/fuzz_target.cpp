@@ -1,6 +1,7 @@
 // The fuzz target: one input byte string drives one public entry point (solvePnP, solvePnPGeneric,
 // solvePnPRefineCeres and solvePnPRansac with every flag, solveP4PBatch, p4pBatchPoses, solveP3PBatch,
-// refineSquareTagPose) with arrays of any count, type, layout and content. The oracle: only
+// refineSquareTagPose, solve3Q3 and solve3Q3Batch, solveP3P, the P4Pf calls with solveP4PfBatch,
+// calibrateHandEyeKnownTranslation) with arrays of any count, type, layout and content. The oracle: only
 // cv::Exception escapes; a true POLY4 result is a finite pose with every point in front of the camera;
 // Generic's errors are finite, sorted and the returned poses' own; solvePnP and Generic agree on
 // whether a pose exists; RANSAC's inliers are valid indices; every call returns within a time bound.
@@ -313,6 +314,22 @@ void fuzzRansac(FuzzInput& in, const Problem& p)
     }
 }
 
+// whether the row-major 3x3 at R is a rotation to 1e-6
+bool isRotation(const double* R)
+{
+    const cv::Matx33d M(R);
+    return cv::norm(M * M.t() - cv::Matx33d::eye(), cv::NORM_INF) <= 1e-6;
+}
+
+// whether row[from, to) is all zeros (a batch row past its count)
+bool zerosFrom(const double* row, int from, int to)
+{
+    for (int i = from; i < to; i++)
+        if (row[i] != 0)
+            return false;
+    return true;
+}
+
 // solveP3PBatch on the first three points of each 4-tuple (12 numbers a row): counts 0..4 summing to
 // the total, finite poses with rotations, zeros past each count
 void fuzzP3PBatch(const cv::Mat& quads, const cv::Mat& rayQuads)
@@ -329,12 +346,10 @@ void fuzzP3PBatch(const cv::Mat& quads, const cv::Mat& rayQuads)
         const double* row = poses.ptr<double>(r);
         for (int s = 0; s < k; s++)
         {
-            const cv::Matx33d R(row + 12 * s);
             require(cv::checkRange(cv::Mat(1, 12, CV_64F, const_cast<double*>(row + 12 * s))), "solveP3PBatch returned a non-finite pose");
-            require(cv::norm(R * R.t() - cv::Matx33d::eye(), cv::NORM_INF) <= 1e-6, "solveP3PBatch returned a non-rotation");
+            require(isRotation(row + 12 * s), "solveP3PBatch returned a non-rotation");
         }
-        for (int i = 12 * k; i < 48; i++)
-            require(row[i] == 0, "solveP3PBatch: no zeros past the count");
+        require(zerosFrom(row, 12 * k, 48), "solveP3PBatch: no zeros past the count");
     }
     require(total == sum, "solveP3PBatch: the total is not the sum of the counts");
 }
@@ -440,8 +455,7 @@ void fuzzSolve3Q3Batch(const cv::Mat& c)
         require(std::isfinite(x) && std::isfinite(y) && std::isfinite(z), "solve3Q3Batch returned a non-finite solution");
         require(satisfiesQuadrics(c, x, y, z), "solve3Q3Batch returned a non-solution");
     }
-    for (int i = 3 * k; i < 24; i++)
-        require(row[i] == 0, "solve3Q3Batch: no zeros past the count");
+    require(zerosFrom(row, 3 * k, 24), "solve3Q3Batch: no zeros past the count");
 }
 
 // solve3Q3 and e3q3Case on 30 fuzzed numbers: a cv::Exception for a non-finite one; otherwise at most
@@ -515,12 +529,10 @@ void fuzzP4PfBatch(const Problem& p, const cv::Point2d& pp)
     {
         const double* solution = row + 13 * s;
         require(cv::checkRange(cv::Mat(1, 13, CV_64F, const_cast<double*>(solution))), "solveP4PfBatch: a non-finite solution");
-        const cv::Matx33d R(solution);
-        require(cv::norm(R * R.t() - cv::Matx33d::eye(), cv::NORM_INF) <= 1e-6, "solveP4PfBatch returned a non-rotation");
+        require(isRotation(solution), "solveP4PfBatch returned a non-rotation");
         require(solution[12] > 0, "solveP4PfBatch returned a focal length <= 0");
     }
-    for (int i = 13 * k; i < 104; i++)
-        require(row[i] == 0, "solveP4PfBatch: no zeros past the count");
+    require(zerosFrom(row, 13 * k, 104), "solveP4PfBatch: no zeros past the count");
 }
 
 // solveP4Pf (4 points), solvePnPf and solvePnPfRansac on the problem, the principal point from its
