@@ -3,6 +3,7 @@
 #include "precomp.hpp"
 #include "refine/square_tag_edges.hpp"
 #include "geometry/camera_model.hpp"
+#include "geometry/normal_equations.hpp"
 #include "geometry/rotation.hpp"
 
 #include <ceres/jet.h>
@@ -15,13 +16,24 @@ namespace {
 const int kSamplesPerSide = 24;     // along the middle 80% of each side
 const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
 const int kRounds = 3;             // measure-and-fit rounds
-const int kStepsPerRound = 2;      // Gauss-Newton steps per round
+const int kMaxStepsPerRound = 2;   // Gauss-Newton steps per round at most ...
+const double kSettledStepPx = 0.05; // ... the next only after a step that moved a corner this far (pixels)
 
 // pixels between the samples of an edge's profile: the window over kProfileHalf, within these bounds
 // (a wide window at the coarse step, a narrow one, on a small tag, at the fine step)
 const double kFineProfileStep = 0.25, kCoarseProfileStep = 0.5;
 const int kProfileHalf = 6;
 const int kMaxProfile = 2 * kProfileHalf + 1;  // samples of a profile at most
+
+// llround's result (half away from zero) for |v| < 2^52, inline: the truncation, then the exact
+// fraction it dropped
+int64_t roundToInteger(double v)
+{
+    int64_t i = static_cast<int64_t>(v);
+    const double dropped = v - static_cast<double>(i);
+    i += dropped >= 0.5 ? 1 : (dropped <= -0.5 ? -1 : 0);
+    return i;
+}
 
 // `count` samples of the image, bilinearly interpolated, along p + tau n for tau = (i - count / 2) *
 // step; false when the segment leaves the image (its ends inside: every sample inside). The
@@ -35,20 +47,21 @@ bool sampleProfile(const Mat& gray, const Point2d& p, const Point2d& n, int coun
     if (!(x0 >= 0 && y0 >= 0 && x0 < xMax && y0 < yMax && x1 >= 0 && y1 >= 0 && x1 < xMax && y1 < yMax))
         return false;
     // positions in fixed point (16 fractional bits, 1.5e-5 px), stepped; the bilinear weights are their
-    // fractions: integer arithmetic throughout, one conversion per sample
-    const double kOne = 65536.0;
-    int64_t X = std::llround(x0 * kOne), Y = std::llround(y0 * kOne);
-    const int64_t DX = std::llround(step * n.x * kOne), DY = std::llround(step * n.y * kOne);
+    // fractions, exact in double: every product and sum below is exact (8-bit pixels times 16-bit
+    // weights, twice), so the sample is the exact bilinear value at the fixed-point position
+    const double kOne = 65536.0, kFraction = 1.0 / kOne;
+    int64_t X = roundToInteger(x0 * kOne), Y = roundToInteger(y0 * kOne);
+    const int64_t DX = roundToInteger(step * n.x * kOne), DY = roundToInteger(step * n.y * kOne);
     const size_t stride = gray.step[0];
     const int64_t lastX = gray.cols - 2, lastY = gray.rows - 2;
     for (int i = 0; i < count; i++, X += DX, Y += DY)
     {
         const int64_t xi = std::max<int64_t>(0, std::min(X >> 16, lastX)), yi = std::max<int64_t>(0, std::min(Y >> 16, lastY));
-        const int64_t fx = X & 0xFFFF, fy = Y & 0xFFFF;
+        const double fx = static_cast<double>(X & 0xFFFF) * kFraction, fy = static_cast<double>(Y & 0xFFFF) * kFraction;
         const uchar* r0 = gray.data + yi * stride + xi;
         const uchar* r1 = r0 + stride;
-        const int64_t top = r0[0] * (65536 - fx) + r0[1] * fx, bottom = r1[0] * (65536 - fx) + r1[1] * fx;
-        I[i] = static_cast<double>(top * (65536 - fy) + bottom * fy) * (1.0 / (kOne * kOne));
+        const double top = r0[0] + fx * (r0[1] - r0[0]), bottom = r1[0] + fx * (r1[1] - r1[0]);
+        I[i] = top + fy * (bottom - top);
     }
     return true;
 }
@@ -152,46 +165,73 @@ std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int border
     return samples;
 }
 
-// Gauss-Newton steps on the normal distances of the projected edge points to the measured ones,
-// with Huber weights (1 px). The rotation is updated on the left (R <- exp([w]x) R), so that a point's
-// derivative is the projection's (a Jet in the camera point alone) times [-(R P)x | I].
-void fitPose(const std::vector<EdgeSample>& samples, const CameraModel& model, Vec3d& rvec, Vec3d& tvec, int steps)
+// One Gauss-Newton step on the normal distances of the projected edge points to the measured ones,
+// with Huber weights (1 px): R <- exp([w]x) R, t <- t + dt. The rotation is updated on the left, so
+// that a point's derivative is the projection's (a Jet in the camera point alone) times [-(R P)x | I].
+// False where a point is behind the camera or the normal equations are singular.
+bool gaussNewtonStep(const std::vector<EdgeSample>& samples, const CameraModel& model, Matx33d& R, Vec3d& t)
 {
     typedef ceres::Jet<double, 3> Jet3;
-    Matx33d R = rotationOf(rvec.val);
-    for (int it = 0; it < steps; it++)
+    double N[6][6] = {}, g[6] = {};  // (N's upper triangle)
+    for (const EdgeSample& s : samples)
     {
-        Matx66d N = Matx66d::zeros();
-        Vec6d g = Vec6d::all(0);
-        for (const EdgeSample& s : samples)
+        const Vec3d Y = R * Vec3d(s.object.x, s.object.y, s.object.z);
+        const Jet3 X[3] = {Jet3(Y[0] + t[0], 0), Jet3(Y[1] + t[1], 1), Jet3(Y[2] + t[2], 2)};
+        if (!(X[2].a > 0))
+            return false;
+        Jet3 uv[2];
+        projectCameraPoint(model, X, uv);
+        const Jet3 res = s.normal.x * (uv[0] - s.measured.x) + s.normal.y * (uv[1] - s.measured.y);
+        const Vec3d a(res.v[0], res.v[1], res.v[2]);  // d res / d X
+        const Vec3d dw = Y.cross(a);
+        const double row[6] = {dw[0], dw[1], dw[2], a[0], a[1], a[2]};
+        const double w = std::abs(res.a) <= 1.0 ? 1.0 : 1.0 / std::abs(res.a);
+        for (int i = 0; i < 6; i++)
         {
-            const Vec3d Y = R * Vec3d(s.object.x, s.object.y, s.object.z);
-            const Jet3 X[3] = {Jet3(Y[0] + tvec[0], 0), Jet3(Y[1] + tvec[1], 1), Jet3(Y[2] + tvec[2], 2)};
-            if (!(X[2].a > 0))
-                return;
-            Jet3 uv[2];
-            projectCameraPoint(model, X, uv);
-            const Jet3 res = s.normal.x * (uv[0] - s.measured.x) + s.normal.y * (uv[1] - s.measured.y);
-            const Vec3d a(res.v[0], res.v[1], res.v[2]);  // d res / d X
-            const Vec3d dw = Y.cross(a);
-            const Vec6d row(dw[0], dw[1], dw[2], a[0], a[1], a[2]);
-            const double w = std::abs(res.a) <= 1.0 ? 1.0 : 1.0 / std::abs(res.a);
-            const Vec6d weighted = w * row;
-            for (int i = 0; i < 6; i++)
-                for (int j = i; j < 6; j++)
-                    N(i, j) += weighted[i] * row[j];  // (the upper triangle; mirrored below)
-            g += w * res.a * row;
+            const double weighted = w * row[i];
+            for (int j = i; j < 6; j++)
+                N[i][j] += weighted * row[j];
+            g[i] += weighted * res.a;
         }
-        for (int i = 1; i < 6; i++)
-            for (int j = 0; j < i; j++)
-                N(i, j) = N(j, i);
-        Vec6d delta;
-        if (!solve(N, -g, delta, DECOMP_CHOLESKY))
-            break;
-        const double dw[3] = {delta[0], delta[1], delta[2]};
-        R = rotationOf(dw) * R;
-        tvec += Vec3d(delta[3], delta[4], delta[5]);
-        if (norm(delta) < 1e-12)
+    }
+    double delta[6];
+    if (!solveNormalEquations<6>(N, g, delta))
+        return false;
+    const double dw[3] = {delta[0], delta[1], delta[2]};
+    R = rotationOf(dw) * R;
+    t += Vec3d(delta[3], delta[4], delta[5]);
+    return true;
+}
+
+// the largest image motion of the tag's corners between two poses (pixels; infinite where a corner is
+// behind the camera)
+double cornerMotion(const CameraModel& model, double halfSize, const Matx33d& R0, const Vec3d& t0, const Matx33d& R1,
+                    const Vec3d& t1)
+{
+    const Point3d corner[4] = {{-halfSize, halfSize, 0}, {halfSize, halfSize, 0}, {halfSize, -halfSize, 0}, {-halfSize, -halfSize, 0}};
+    double motion = 0;
+    for (const Point3d& c : corner)
+    {
+        Point2d a, b;
+        if (!projectTagPoint(model, R0, t0, c, a) || !projectTagPoint(model, R1, t1, c, b))
+            return HUGE_VAL;
+        motion = std::max(motion, norm(a - b));
+    }
+    return motion;
+}
+
+// Gauss-Newton steps on the edge points measured at (rvec, tvec): one, and up to kMaxStepsPerRound
+// while a step moves a corner by more than kSettledStepPx (a step that small leaves the next one
+// below the measurement's noise: the next round measures again)
+void fitPose(const std::vector<EdgeSample>& samples, const CameraModel& model, double halfSize, Vec3d& rvec,
+             Vec3d& tvec)
+{
+    Matx33d R = rotationOf(rvec.val);
+    for (int it = 0; it < kMaxStepsPerRound; it++)
+    {
+        const Matx33d R0 = R;
+        const Vec3d t0 = tvec;
+        if (!gaussNewtonStep(samples, model, R, tvec) || !(cornerMotion(model, halfSize, R0, t0, R, tvec) > kSettledStepPx))
             break;
     }
     rotationVectorOf(R, rvec.val);
@@ -206,7 +246,7 @@ bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, cons
         const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t);
         if (samples.size() < (size_t)kSamplesPerSide)
             return false;
-        fitPose(samples, model, r, t, kStepsPerRound);
+        fitPose(samples, model, tagSize / 2, r, t);
     }
     return checkRange(r) && checkRange(t) && t[2] > 0;
 }

@@ -3,6 +3,7 @@
 // the nearest rotation to the projection's rows and f the mean of their norms; under noise these do
 // not reproject the points as well as the pose and focal length that minimise the error.
 #include "precomp.hpp"
+#include "geometry/normal_equations.hpp"
 #include "geometry/rotation.hpp"
 #include "solvers/e3q3/p4pf.hpp"
 
@@ -58,38 +59,6 @@ void normalEquations(const NormalizedP4Pf& p, const NormalizedSolution& s, doubl
     }
 }
 
-// solves J^T J d = -J^T r by Cholesky on the upper triangle; false where J^T J is not positive definite
-bool solveNormal(double a[7][7], const double b[7], double d[7])
-{
-    for (int j = 0; j < 7; j++)
-    {
-        for (int k = 0; k < j; k++)
-            for (int i = j; i < 7; i++)
-                a[j][i] -= a[k][j] * a[k][i];
-        if (!(a[j][j] > 1e-300))
-            return false;
-        const double r = 1 / std::sqrt(a[j][j]);
-        for (int i = j; i < 7; i++)
-            a[j][i] *= r;  // row j of U, J^T J = U^T U
-    }
-    double y[7];
-    for (int i = 0; i < 7; i++)
-    {
-        double v = -b[i];
-        for (int k = 0; k < i; k++)
-            v -= a[k][i] * y[k];
-        y[i] = v / a[i][i];
-    }
-    for (int i = 6; i >= 0; i--)
-    {
-        double v = y[i];
-        for (int k = i + 1; k < 7; k++)
-            v -= a[i][k] * d[k];
-        d[i] = v / a[i][i];
-    }
-    return true;
-}
-
 }  // namespace
 
 void polishP4Pf(const NormalizedP4Pf& p, NormalizedSolution& s)
@@ -99,7 +68,7 @@ void polishP4Pf(const NormalizedP4Pf& p, NormalizedSolution& s)
     {
         double jtj[7][7], jtr[7], d[7];
         normalEquations(p, s, jtj, jtr);
-        if (!solveNormal(jtj, jtr, d))
+        if (!cv::poly4::detail::solveNormalEquations<7>(jtj, jtr, d))
             break;
         const Matx33d R = cv::poly4::detail::rotationOf(d) * s.R;
         const Vec3d t = s.t + Vec3d(d[3], d[4], d[5]);
