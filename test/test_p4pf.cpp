@@ -116,6 +116,34 @@ TEST(Poly4_P4Pf, under_noise_the_first_solution_fits_the_points)
     EXPECT_LT(median(focalErrors), 0.06);
 }
 
+// Two algebraic solutions of a nearly double root polish to one minimum, returned once: no two
+// solutions agree in R, t and f to 1e-6 (RNG 78, 1 px: its scene 137 had such a pair).
+TEST(Poly4_P4Pf, a_minimum_is_returned_once)
+{
+    RNG rng(78);
+    int pairs = 0, solutions = 0;
+    for (int k = 0; k < 400; k++)
+    {
+        const FocalScene s = randomFocalScene(rng, 4, k % 3 == 0 ? 0.0 : 1.0, k % 7 == 0);
+        Matx33d R[poly4::e3q3::kMaxSolutions];
+        Vec3d t[poly4::e3q3::kMaxSolutions];
+        double f[poly4::e3q3::kMaxSolutions];
+        const int n = poly4::e3q3::solveP4Pf(s.X.data(), s.u.data(), R, t, f);
+        solutions += n;
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < i; j++)
+            {
+                const double scale = 1 + std::max(cv::norm(t[i]), cv::norm(t[j]));
+                const bool same = cv::norm(R[i] - R[j], NORM_INF) <= 1e-6 && cv::norm(t[i] - t[j], NORM_INF) <= 1e-6 * scale &&
+                                  std::abs(f[i] - f[j]) <= 1e-6 * std::max(f[i], f[j]);
+                pairs += same ? 1 : 0;
+                EXPECT_FALSE(same) << "scene " << k << ": solutions " << j << " and " << i << ", f " << f[j] << " and " << f[i];
+            }
+    }
+    EXPECT_EQ(pairs, 0);
+    EXPECT_GT(solutions, 400);  // (several solutions per scene: the pairs were there to compare)
+}
+
 TEST(Poly4_P4Pf, degenerate_input_gives_no_solution)
 {
     RNG rng(8);

@@ -22,6 +22,7 @@ const double kCoplanar = 1e-9;    // the tetrahedron's volume below this of its 
 const int kPolarSteps = 12;       // Newton steps toward the nearest rotation
 const double kSingularB = 1e-12;  // |det B| relative to the product of its rows' norms
 const double kAspect = 2.0;       // f_x / f_y beyond this (or its inverse) is not a square-pixel camera
+const double kSamePolished = 1e-6; // two polished solutions this close (relative) are one minimum
 
 using Matrix34 = Eigen::Matrix<double, 3, 4>;
 
@@ -101,6 +102,15 @@ bool poseOf(const NormalizedP4Pf& p, const Eigen::Matrix<double, 8, 4>& n, const
     s.f = 0.5 * (fx + fy);
     s.aspectError = std::abs(std::log(fx / fy));
     return allInFront(p, s);
+}
+
+// two polished solutions within kSamePolished of each other: in R, t (the normalized object is of
+// radius 1) and f, relative
+bool samePolished(const NormalizedSolution& a, const NormalizedSolution& b)
+{
+    const double tScale = 1 + std::max(norm(a.t), norm(b.t));
+    return norm(a.R - b.R, NORM_INF) <= kSamePolished && norm(a.t - b.t, NORM_INF) <= kSamePolished * tScale &&
+           std::abs(a.f - b.f) <= kSamePolished * std::max(a.f, b.f);
 }
 
 }  // namespace
@@ -246,6 +256,17 @@ int finishP4Pf(const NormalizedP4Pf& p, NormalizedSolution s[kMaxSolutions], int
     std::sort(s, s + found, [](const NormalizedSolution& a, const NormalizedSolution& b) {
         return a.residual < b.residual || (a.residual == b.residual && a.aspectError < b.aspectError);
     });
+    // two algebraic solutions of a nearly double root polish to one minimum: it is returned once
+    int distinct = 0;
+    for (int i = 0; i < found; i++)
+    {
+        bool seen = false;
+        for (int j = 0; j < distinct && !seen; j++)
+            seen = samePolished(s[j], s[i]);
+        if (!seen)
+            s[distinct++] = s[i];
+    }
+    found = distinct;
     for (int i = 0; i < found; i++)
     {
         // R X~ + t~ with X~ = (X - c) / s is (R X + s t~ - R c) / s: the same image
