@@ -25,6 +25,8 @@ void CameraModel::set(const Matx33d& K, const Vec<double, 14>& dist)
         nonZero |= bits & magnitude;
     }
     distorted = nonZero != 0;
+    rational = k[5] != 0 || k[6] != 0 || k[7] != 0;
+    thinPrism = k[8] != 0 || k[9] != 0 || k[10] != 0 || k[11] != 0;
     tilted = k[12] != 0 || k[13] != 0;
     if (!tilted)
         tilt = Matx33d::eye();

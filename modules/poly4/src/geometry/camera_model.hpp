@@ -12,6 +12,8 @@ struct CameraModel
     double fx = 1, fy = 1, cx = 0, cy = 0;
     double k[14] = {};       //!< k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x tau_y (zeros where not given)
     bool distorted = false;  //!< any of k is non-zero
+    bool rational = false;   //!< k4, k5 or k6 is non-zero (the radial factor has a denominator)
+    bool thinPrism = false;  //!< s1..s4 is non-zero
     bool tilted = false;     //!< tau_x or tau_y is non-zero
     Matx33d tilt = Matx33d::eye();  //!< OpenCV's tilt projection matrix (computeTiltProjectionMatrix)
 
@@ -23,12 +25,21 @@ struct CameraModel
 template <typename T>
 inline void distortNormalized(const CameraModel& m, const T& x, const T& y, T& xd, T& yd)
 {
+    // (the terms of zero coefficients are left out: they add exact zeros, and a Jet division by 1 is
+    // the costliest part of the common five-coefficient model)
     const double* k = m.k;
     const T r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
-    const T radial = (T(1.0) + k[0] * r2 + k[1] * r4 + k[4] * r6) / (T(1.0) + k[5] * r2 + k[6] * r4 + k[7] * r6);
+    T radial = T(1.0) + k[0] * r2 + k[1] * r4 + k[4] * r6;
+    if (m.rational)
+        radial = radial / (T(1.0) + k[5] * r2 + k[6] * r4 + k[7] * r6);
     const T a1 = T(2.0) * x * y, a2 = r2 + T(2.0) * x * x, a3 = r2 + T(2.0) * y * y;
-    xd = x * radial + k[2] * a1 + k[3] * a2 + k[8] * r2 + k[9] * r4;
-    yd = y * radial + k[2] * a3 + k[3] * a1 + k[10] * r2 + k[11] * r4;
+    xd = x * radial + k[2] * a1 + k[3] * a2;
+    yd = y * radial + k[2] * a3 + k[3] * a1;
+    if (m.thinPrism)
+    {
+        xd = xd + k[8] * r2 + k[9] * r4;
+        yd = yd + k[10] * r2 + k[11] * r4;
+    }
     if (m.tilted)
     {
         const Matx33d& t = m.tilt;
