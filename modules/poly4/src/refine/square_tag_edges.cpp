@@ -15,9 +15,10 @@ namespace {
 
 const int kSamplesPerSide = 24;     // along the middle 80% of each side
 const double kMaxSearchPx = 3.0;   // half-width of the step search, pixels (0.35 cell below that)
-const int kRounds = 3;             // measure-and-fit rounds
+const int kRounds = 3;             // measure-and-fit rounds at most
 const int kMaxStepsPerRound = 2;   // Gauss-Newton steps per round at most ...
 const double kSettledStepPx = 0.05; // ... the next only after a step that moved a corner this far (pixels)
+const double kSettledRoundPx = 0.01; // the rounds end early after one that moved no corner this far (pixels)
 
 // pixels between the samples of an edge's profile: the window over kProfileHalf, within these bounds
 // (a wide window at the coarse step, a narrow one, on a small tag, at the fine step)
@@ -246,7 +247,10 @@ bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, cons
         const std::vector<EdgeSample> samples = measureEdges(gray, tagSize, borderCells, model, r, t);
         if (samples.size() < (size_t)kSamplesPerSide)
             return false;
+        const Vec3d r0 = r, t0 = t;
         fitPose(samples, model, tagSize / 2, r, t);
+        if (round + 1 < kRounds && cornerMotion(model, tagSize / 2, rotationOf(r0.val), t0, rotationOf(r.val), t) < kSettledRoundPx)
+            break;
     }
     return checkRange(r) && checkRange(t) && t[2] > 0;
 }
