@@ -239,8 +239,8 @@ back to the image: points along the four sides of the border's outer edge (the s
 tagSize) are projected with the camera's distortion, the light-to-dark step is located along each
 one's edge normal (the crossing of the mid level between the light margin and the dark border),
 and the pose minimizes the normal distances (Gauss-Newton with Huber weights, up to three rounds of
-measure-and-fit, fewer once a round moves no corner by 0.01 px). The search stays within 0.35 of a cell of the border, so that neither the
-margin's far side nor the data bits inside reach it.
+measure-and-fit, fewer once a round moves no corner by 0.01 px). The search stays within 0.35 of a
+cell of the border, so that neither the margin's far side nor the data bits inside reach it.
 
 @param image 8-bit grayscale (CV_8UC1) image the tag was detected in.
 @param tagSize side of the border's outer edge, in the units of tvec.
