@@ -67,6 +67,15 @@ bool sampleProfile(const Mat& gray, const Point2d& p, const Point2d& n, int coun
     return true;
 }
 
+// the tag's corners in its frame (x right, y down), in the order of the sides that join them
+void tagCorners(double halfSize, Point3d corner[4])
+{
+    corner[0] = Point3d(-halfSize, halfSize, 0);
+    corner[1] = Point3d(halfSize, halfSize, 0);
+    corner[2] = Point3d(halfSize, -halfSize, 0);
+    corner[3] = Point3d(-halfSize, -halfSize, 0);
+}
+
 // An edge observation: a point of the border's outer edge in the tag frame, the image normal of the
 // edge there (pointing into the tag), and the measured edge position along it.
 struct EdgeSample
@@ -136,8 +145,9 @@ bool projectTagPoint(const CameraModel& model, const Matx33d& R, const Vec3d& t,
 std::vector<EdgeSample> measureEdges(const Mat& gray, double tagSize, int borderCells, const CameraModel& model,
                                      const Vec3d& rvec, const Vec3d& tvec)
 {
-    const double h = tagSize / 2, cell = tagSize / borderCells;
-    const Point3d corner[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+    const double cell = tagSize / borderCells;
+    Point3d corner[4];
+    tagCorners(tagSize / 2, corner);
     const Matx33d R = rotationOf(rvec.val);
     std::vector<EdgeSample> samples;
     for (int e = 0; e < 4; e++)
@@ -209,7 +219,8 @@ bool gaussNewtonStep(const std::vector<EdgeSample>& samples, const CameraModel& 
 double cornerMotion(const CameraModel& model, double halfSize, const Matx33d& R0, const Vec3d& t0, const Matx33d& R1,
                     const Vec3d& t1)
 {
-    const Point3d corner[4] = {{-halfSize, halfSize, 0}, {halfSize, halfSize, 0}, {halfSize, -halfSize, 0}, {-halfSize, -halfSize, 0}};
+    Point3d corner[4];
+    tagCorners(halfSize, corner);
     double motion = 0;
     for (const Point3d& c : corner)
     {
@@ -249,7 +260,8 @@ bool refineSquareTagEdges(const Mat& gray, double tagSize, int borderCells, cons
             return false;
         const Vec3d r0 = r, t0 = t;
         fitPose(samples, model, tagSize / 2, r, t);
-        if (round + 1 < kRounds && cornerMotion(model, tagSize / 2, rotationOf(r0.val), t0, rotationOf(r.val), t) < kSettledRoundPx)
+        const bool settled = cornerMotion(model, tagSize / 2, rotationOf(r0.val), t0, rotationOf(r.val), t) < kSettledRoundPx;
+        if (settled)
             break;
     }
     return checkRange(r) && checkRange(t) && t[2] > 0;
